@@ -1,0 +1,1 @@
+"""Benchmarks: the step timer and the closed-loop suite."""

@@ -1,0 +1,56 @@
+"""Time one planning step over particles x obstacles and print median and p99 [us].
+
+Obstacles are spread uniformly over a square of ``--area`` metres around the robot, moving
+at up to 0.5 m/s, so the broad phase keeps the ones that can matter within the horizon;
+the table reports how many that was. Usage: ``spsoipf-step-bench [--repeats N]``.
+"""
+import argparse
+import time
+
+import numpy as np
+
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.planner import plan
+from spsoipf_ros.core.types import RobotState, Tracks
+
+
+def time_step(particles, obstacles, repeats, area, seed=0):
+    rng = np.random.default_rng(seed)
+    cfg = PlannerConfig(particles=particles)
+    centers = rng.uniform(-area / 2, area / 2, (obstacles, 2))
+    centers = centers[np.linalg.norm(centers, axis=1) > 1.0][:obstacles]
+    while len(centers) < obstacles:
+        extra = rng.uniform(-area / 2, area / 2, (obstacles, 2))
+        centers = np.vstack([centers, extra[np.linalg.norm(extra, axis=1) > 1.0]])[:obstacles]
+    tracks = Tracks(centers, rng.uniform(0.1, 0.4, obstacles),
+                    rng.uniform(-0.5, 0.5, (obstacles, 2)))
+    state = RobotState(0.0, 0.0, 0.0, 0.5, 0.0)
+    swarm, times = None, []
+    for i in range(repeats + 5):
+        t0 = time.perf_counter()
+        step = plan(state, [20.0, 5.0], tracks, cfg, rng, swarm)
+        dt = time.perf_counter() - t0
+        swarm = step.swarm
+        if i >= 5:
+            times.append(dt)
+    t = np.array(times) * 1e6
+    return np.median(t), np.percentile(t, 99), step.info['tracks_considered']
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--repeats', type=int, default=200)
+    ap.add_argument('--area', type=float, default=20.0, help='side of the obstacle square [m]')
+    ap.add_argument('--particles', type=int, nargs='+', default=[16, 64, 256])
+    ap.add_argument('--obstacles', type=int, nargs='+', default=[10, 100, 1000])
+    a = ap.parse_args(argv)
+    print('| particles | obstacles | considered | median [us] | p99 [us] |')
+    print('|---:|---:|---:|---:|---:|')
+    for p in a.particles:
+        for m in a.obstacles:
+            med, p99, used = time_step(p, m, a.repeats, a.area)
+            print(f'| {p} | {m} | {used} | {med:.0f} | {p99:.0f} |', flush=True)
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,92 @@
+"""Unicycle kinematics: exact arc integration, acceleration ramps and batched rollouts."""
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Kinematic limits of the robot.
+
+    v_min, v_max [m/s]; w_max [rad/s] (|w| <= w_max); acc_v [m/s^2], acc_w [rad/s^2]
+    bound how fast the command may change (``inf`` = unbounded).
+    """
+
+    v_min: float = 0.0
+    v_max: float = 0.8
+    w_max: float = np.pi / 6
+    acc_v: float = np.inf
+    acc_w: float = np.inf
+
+    def __post_init__(self):
+        for name in ('v_min', 'v_max', 'w_max', 'acc_v', 'acc_w'):
+            val = getattr(self, name)
+            if not isinstance(val, (int, float)) or np.isnan(val):
+                raise ValueError(f'limits.{name}: not a number ({val!r})')
+        if not np.isfinite(self.v_min) or not np.isfinite(self.v_max):
+            raise ValueError('limits.v_min/v_max: must be finite')
+        if self.v_min > self.v_max:
+            raise ValueError(f'limits.v_min ({self.v_min}) > limits.v_max ({self.v_max})')
+        if not np.isfinite(self.w_max) or self.w_max <= 0:
+            raise ValueError(f'limits.w_max: must be finite and > 0, got {self.w_max}')
+        if self.acc_v <= 0 or self.acc_w <= 0:
+            raise ValueError('limits.acc_v/acc_w: must be > 0 (inf for unbounded)')
+
+    @property
+    def low(self):
+        """(2,) lower command bounds (v, w)."""
+        return np.array([self.v_min, -self.w_max])
+
+    @property
+    def high(self):
+        """(2,) upper command bounds (v, w)."""
+        return np.array([self.v_max, self.w_max])
+
+    def clamp(self, command):
+        """Clip (..., 2) commands into the bounds; non-finite entries become the stop command."""
+        stop = np.clip(0.0, self.low, self.high)
+        command = np.where(np.isfinite(command), command, stop)
+        return np.clip(command, self.low, self.high)
+
+
+def ramp(current, target, limits, t):
+    """Command in force t [s] after starting to move from ``current`` towards ``target``.
+
+    current: (2,) (v, w); target: (..., 2); t: (K,) [s]. Returns (..., K, 2): each
+    component moves at its acceleration limit until it reaches its target.
+    """
+    t = np.asarray(t, dtype=float)
+    step = np.stack([limits.acc_v * t, limits.acc_w * t], axis=-1)          # (K, 2)
+    delta = np.asarray(target)[..., None, :] - current                      # (..., 1, 2)
+    return current + np.clip(delta, -step, step)
+
+
+def arc_step(x, y, yaw, v, w, dt):
+    """Exact unicycle motion over dt [s] with constant (v, w); broadcasts. -> (x, y, yaw)."""
+    yaw1 = yaw + w * dt
+    small = np.abs(w) < 1e-9
+    w_safe = np.where(small, 1.0, w)
+    dx = np.where(small, v * np.cos(yaw) * dt, v / w_safe * (np.sin(yaw1) - np.sin(yaw)))
+    dy = np.where(small, v * np.sin(yaw) * dt, -v / w_safe * (np.cos(yaw1) - np.cos(yaw)))
+    return x + dx, y + dy, yaw1
+
+
+def rollout(pose, commands, dt):
+    """Integrate piecewise-constant commands from a pose, exactly.
+
+    pose: (3,) x [m], y [m], yaw [rad]; commands: (P, K, 2), the command during each step;
+    dt: step length [s]. Returns (P, K, 3): the pose at the end of each step.
+    """
+    v, w = commands[..., 0], commands[..., 1]
+    yaw_end = pose[2] + np.cumsum(w * dt, axis=-1)                   # (P, K)
+    yaw_start = np.concatenate([np.full(yaw_end.shape[:-1] + (1,), pose[2]),
+                                yaw_end[..., :-1]], axis=-1)
+    x1, y1, _ = arc_step(0.0, 0.0, yaw_start, v, w, dt)               # displacements
+    x = pose[0] + np.cumsum(x1, axis=-1)
+    y = pose[1] + np.cumsum(y1, axis=-1)
+    return np.stack([x, y, yaw_end], axis=-1)
+
+
+def wrap_angle(a):
+    """Wrap angles to [-pi, pi)."""
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi

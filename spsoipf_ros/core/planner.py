@@ -1,0 +1,183 @@
+"""One SPSO-IPF control tick as a pure function (method.md section 7).
+
+``plan(state, goal, tracks, cfg, rng, swarm)`` -> ``StepResult(command, swarm, diagnostics)``.
+"""
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .costs import Problem, evaluate
+from .kinematics import ramp, wrap_angle
+from .swarm import (
+    Swarm,
+    adaptive_inertia,
+    evolutionary_factor,
+    init_swarm,
+    move,
+    remember,
+    to_commands,
+)
+from .types import RobotState, Tracks, finite_array
+
+
+@dataclass
+class StepResult:
+    """Output of one tick.
+
+    command: (2,) (v, w) to publish, finite and within the limits; target: (2,) the chosen
+    target command it ramps towards; swarm: state to pass to the next tick (None for the
+    optimisers without one); path: (K, 3) predicted poses of the chosen command;
+    cost, terms: its total and weighted per-term costs; info: scalar diagnostics.
+    """
+
+    command: np.ndarray
+    target: np.ndarray
+    swarm: Swarm
+    path: np.ndarray
+    cost: float
+    terms: dict
+    info: dict = field(default_factory=dict)
+
+
+def goal_reached(state, goal, tolerance):
+    """True when the robot centre is within ``tolerance`` [m] of the goal (2,)."""
+    return math.hypot(goal[0] - state.x, goal[1] - state.y) <= tolerance
+
+
+def select_tracks(tracks, position, cfg):
+    """The tracks that can matter within the horizon, at most ``cfg.max_obstacles`` nearest.
+
+    A track matters if its clearance now is within what robot and track can close over the
+    horizon plus the largest influence distance of eq. 8. Returns (Tracks, count before cap).
+    """
+    if len(tracks) == 0:
+        return tracks, 0
+    gap = (np.linalg.norm(tracks.centers - position, axis=1) - tracks.radii - cfg.robot_radius)
+    speed = np.linalg.norm(tracks.velocities, axis=1)
+    v_max = cfg.max_linear_velocity
+    u_max = cfg.max_obstacle_speed or 2.0 * v_max
+    reach = (v_max + np.maximum(speed, np.where(tracks.observed, 0.0, u_max))) \
+        * (cfg.horizon + cfg.influence_lookahead) + cfg.influence_margin \
+        + cfg.fixed_influence_distance + cfg.safety_margin
+    keep = np.flatnonzero(gap <= reach)
+    if cfg.max_obstacles and keep.size > cfg.max_obstacles:
+        nearest = np.argpartition(gap[keep], cfg.max_obstacles - 1)[:cfg.max_obstacles]
+        return tracks.subset(keep[np.sort(nearest)]), keep.size
+    return tracks.subset(keep), keep.size
+
+
+def preferred_speed(state, target, cfg):
+    """v_des [m/s]: v_max, lowered so the robot can still brake (at its acceleration limit,
+    1 m/s^2 if unbounded) and turn into a target off its heading (turning radius v / w_max
+    no larger than the circle through robot and target tangent to the heading)."""
+    d = target - state.position
+    dist = float(np.hypot(*d))
+    bearing = abs(float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw)))
+    brake = cfg.limits.acc_v if math.isfinite(cfg.limits.acc_v) else 1.0
+    sin_b = math.sin(bearing) if bearing < math.pi / 2 else 1.0
+    turn = cfg.max_angular_velocity * dist / (2.0 * sin_b) if sin_b > 1e-9 else math.inf
+    return float(np.clip(min(math.sqrt(2.0 * brake * dist), turn), 0.0,
+                         cfg.max_linear_velocity))
+
+
+def candidates(state, target, previous, cfg):
+    """Fixed commands scored every tick beside the swarm (method.md section 8): stop,
+    rotate either way, straight, full arcs, half arcs, the previous command, and a
+    proportional turn towards the target. Returns (C, 2), clamped."""
+    lim = cfg.limits
+    v, w = lim.v_max, lim.w_max
+    d = target - state.position
+    bearing = float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw))
+    pursuit = [preferred_speed(state, target, cfg) * max(0.0, math.cos(bearing)),
+               2.0 * bearing]
+    fixed = np.array([[0, 0], [0, w], [0, -w], [v, 0], [v, w], [v, -w], [v / 2, w / 2],
+                      [v / 2, -w / 2], previous, pursuit], dtype=float)
+    return lim.clamp(fixed)
+
+
+def _validate(state, goal, tracks, cfg):
+    if not isinstance(state, RobotState):
+        raise ValueError(f'state: expected RobotState, got {type(state).__name__}')
+    if not isinstance(tracks, Tracks):
+        raise ValueError(f'tracks: expected Tracks, got {type(tracks).__name__}')
+    return finite_array('goal', goal, (2,))
+
+
+def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None):
+    """Run one control tick.
+
+    state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
+    rng: numpy.random.Generator; swarm: the previous tick's Swarm, or None to start anew;
+    previous_command: (2,) command in force (defaults to (state.v, state.w));
+    target: (2,) point to attract to instead of the goal (global guidance) [m].
+    Raises ValueError naming the field on bad input.
+    """
+    goal = _validate(state, goal, tracks, cfg)
+    target = goal if target is None else finite_array('target', target, (2,))
+    limits = cfg.limits
+    prev = limits.clamp(np.array([state.v, state.w]) if previous_command is None
+                        else finite_array('previous_command', previous_command, (2,)))
+    considered, relevant = select_tracks(tracks, state.position, cfg)
+    steps = max(1, int(round(cfg.horizon / cfg.rollout_dt)))
+    problem = Problem(cfg=cfg, pose=np.array([state.x, state.y, state.yaw]), command=prev,
+                      goal=goal, target=target, tracks=considered,
+                      times=cfg.rollout_dt * np.arange(1, steps + 1),
+                      preferred_speed=preferred_speed(state, target, cfg))
+    fixed = candidates(state, target, prev, cfg)
+    best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
+        problem, fixed, swarm, rng)
+    command = limits.clamp(ramp(prev, best, limits, [cfg.rollout_dt])[0])
+    info.update(tracks=len(tracks), tracks_relevant=relevant, tracks_considered=len(considered),
+                min_clearance=float(batch.min_clearance[i].min()),
+                preferred_speed=problem.preferred_speed)
+    return StepResult(command=command, target=best, swarm=swarm, path=batch.poses[i],
+                      cost=float(total[i]), terms={k: float(v[i]) for k, v in parts.items()},
+                      info=info)
+
+
+def _swarm(problem, fixed, swarm, rng):
+    """SPSO with one evaluation per iteration: the particles move on the scores they have
+    (from the last tick, for the first iteration), then positions, personal bests (re-scored,
+    as the objective changed) and the fixed candidates are scored together.
+
+    Returns (best target (2,), swarm, info, (total, parts, batch, index of the best)).
+    """
+    cfg = problem.cfg
+    low, high = cfg.limits.low, cfg.limits.high
+    fresh = swarm is None or len(swarm) != cfg.particles
+    swarm = init_swarm(rng, cfg.particles, cfg.particle_speed_fraction) if fresh \
+        else swarm.copy()
+    n = len(swarm)
+    info = {}
+    for it in range(cfg.iterations):
+        if it or not fresh:
+            g = int(np.argmin(swarm.best_costs))
+            fe = evolutionary_factor(swarm.positions, g)
+            inertia = adaptive_inertia(fe) if cfg.adaptive_inertia else cfg.inertia
+            move(swarm, swarm.best_positions[g], inertia, cfg.c1, cfg.c2,
+                 cfg.particle_speed_fraction, rng)
+            info.update(evolutionary_factor=float(fe), inertia=float(inertia))
+        targets = np.vstack([to_commands(swarm.positions, low, high),
+                             to_commands(swarm.best_positions, low, high), fixed])
+        total, parts, batch = evaluate(problem, targets)
+        swarm.best_costs = total[n:2 * n].copy()
+        remember(swarm, total[:n])
+    i = int(np.argmin(total))
+    info['best_from'] = 'candidate' if i >= 2 * n else 'swarm'
+    return targets[i], swarm, info, (total, parts, batch, i)
+
+
+def _grid(problem, fixed, swarm, rng):
+    """Exhaustive grid over the command bounds (the sampled window of DWA), no swarm."""
+    cfg = problem.cfg
+    lim = cfg.limits
+    v, w = np.meshgrid(np.linspace(lim.v_min, lim.v_max, cfg.grid_v),
+                       np.linspace(-lim.w_max, lim.w_max, cfg.grid_w), indexing='ij')
+    pool = np.vstack([np.stack([v.ravel(), w.ravel()], axis=1), fixed])
+    scored = evaluate(problem, pool)
+    i = int(np.argmin(scored[0]))
+    return pool[i], None, dict(samples=len(pool)), (*scored, i)
+
+
+OPTIMISERS = {'swarm': _swarm, 'grid': _grid}

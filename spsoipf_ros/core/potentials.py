@@ -1,0 +1,97 @@
+"""The improved potential field (method.md sections 1-2, paper eq. 2-7).
+
+All functions broadcast: ``q`` is (..., 2) [m]; obstacle arrays broadcast against
+``q[..., None, :]`` so a batch of P particles x K rollout steps x M obstacles is one call.
+"""
+import numpy as np
+
+
+def attractive_potential(q, goal, eps, d_goal):
+    """Quadratic within ``d_goal`` of the goal, conic beyond (eq. 2).
+
+    q: (..., 2) [m]; goal: (2,) [m]; eps: gain [1/m^2 per unit cost]; d_goal [m].
+    Returns (...,).
+    """
+    rho = np.linalg.norm(q - goal, axis=-1)
+    return np.where(rho <= d_goal, 0.5 * eps * rho ** 2,
+                    d_goal * eps * rho - 0.5 * eps * d_goal ** 2)
+
+
+def attractive_force(q, goal, eps, d_goal):
+    """-grad of :func:`attractive_potential` (eq. 3). Returns (..., 2)."""
+    diff = q - goal
+    rho = np.linalg.norm(diff, axis=-1, keepdims=True)
+    scale = np.where(rho <= d_goal, eps, d_goal * eps / np.maximum(rho, 1e-12))
+    return -scale * diff
+
+
+def clearance(q, centers, radii, robot_radius):
+    """Signed free distance from the robot disc at q to obstacle discs.
+
+    q: (..., 2); centers: (..., M, 2) (broadcast against q[..., None, :]); radii: (M,) [m].
+    Returns (..., M) [m]; negative means overlap.
+    """
+    return np.linalg.norm(q[..., None, :] - centers, axis=-1) - radii - robot_radius
+
+
+def goal_factor(rho_g, power, cap):
+    """The Ge & Cui factor ``min(rho_g, cap)^power`` and its derivative in rho_g.
+
+    It vanishes at the goal (GNRON) and, capped, stops growing with the distance to a far
+    goal (method.md section 8). ``power = 0`` gives 1: the classic (Khatib) field.
+    Returns (factor, dfactor/drho_g), both shaped like rho_g.
+    """
+    r = np.minimum(rho_g, cap)
+    if power == 0:
+        return np.ones_like(r), np.zeros_like(r)
+    factor = r ** power
+    deriv = np.where(rho_g < cap, power * r ** (power - 1), 0.0)
+    return factor, deriv
+
+
+def repulsive_from_clearance(rho, rho_g, eta, d0, power, cap):
+    """Repulsive potential from clearances: ``1/2 eta (1/rho - 1/d0)^2 min(rho_g, cap)^n``.
+
+    rho: (..., M) clearances already floored at rho_min [m]; rho_g: (..., 1) distance to the
+    goal [m]; d0 broadcastable to rho [m]. Returns (..., M), 0 outside d0.
+    """
+    gap = np.maximum(1.0 / rho - 1.0 / d0, 0.0)        # 0 exactly where rho >= d0
+    return (0.5 * eta) * (gap * gap) * goal_factor(rho_g, power, cap)[0]
+
+
+def repulsive_potential(q, centers, radii, robot_radius, goal, eta, d0, power=2.0,
+                        cap=np.inf, rho_min=1e-3):
+    """Per-obstacle repulsive potential (eq. 4 read as method.md section 2).
+
+    ``U = 1/2 eta (1/rho - 1/d0)^2 min(rho_g, cap)^power`` inside d0, else 0, with
+    ``rho`` the clearance floored at ``rho_min``.
+    q: (..., 2); centers: (..., M, 2); radii: (M,); d0: broadcastable to (..., M) [m].
+    Returns (..., M).
+    """
+    rho = np.maximum(clearance(q, centers, radii, robot_radius), rho_min)
+    rho_g = np.linalg.norm(q - goal, axis=-1)[..., None]
+    return repulsive_from_clearance(rho, rho_g, eta, d0, power, cap)
+
+
+def repulsive_force(q, centers, radii, robot_radius, goal, eta, d0, power=2.0,
+                    cap=np.inf, rho_min=1e-3):
+    """-grad of :func:`repulsive_potential` per obstacle (eq. 5-7). Returns (..., M, 2).
+
+    F1 (away from the obstacle) = eta (1/rho - 1/d0) f(rho_g) / rho^2 along n_obstacle;
+    F2 (towards the goal) = 1/2 eta (1/rho - 1/d0)^2 f'(rho_g) along n_goal, where
+    f'(rho_g) = power rho_g^(power-1) below the cap. Where the clearance is floored at
+    rho_min the potential is flat in rho, so F1 is zero there.
+    """
+    diff = q[..., None, :] - centers                                # (..., M, 2)
+    dist = np.linalg.norm(diff, axis=-1)                            # (..., M)
+    raw = dist - radii - robot_radius
+    rho = np.maximum(raw, rho_min)
+    gap = np.maximum(1.0 / rho - 1.0 / d0, 0.0)
+    to_goal = goal - q
+    rho_g = np.linalg.norm(to_goal, axis=-1, keepdims=True)         # (..., 1)
+    fac, dfac = goal_factor(rho_g, power, cap)
+    f1 = np.where(raw < rho_min, 0.0, eta * gap * fac / rho ** 2)
+    n_obs = diff / np.maximum(dist, 1e-12)[..., None]
+    n_goal = to_goal / np.maximum(rho_g, 1e-12)
+    f2 = 0.5 * eta * gap ** 2 * dfac
+    return f1[..., None] * n_obs + f2[..., None] * n_goal[..., None, :]

@@ -1,0 +1,223 @@
+"""Scenario files (``docs/scenario-format.md``): a strict parser and obstacle motion.
+
+Unknown keys, missing required keys and wrong types are errors naming the key and the file.
+"""
+import math
+import pathlib
+from dataclasses import dataclass
+
+import numpy as np
+import yaml
+
+
+class ScenarioError(ValueError):
+    """A scenario file that does not follow the format; the message names file and key."""
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """One circular obstacle: static or constant-velocity (center, velocity) or shuttling
+    between waypoints at ``speed`` (waypoints (W, 2))."""
+
+    id: str
+    radius: float
+    center: np.ndarray = None
+    velocity: np.ndarray = None
+    waypoints: np.ndarray = None
+    speed: float = 0.0
+
+    @property
+    def moving(self):
+        if self.waypoints is not None:
+            return self.speed > 0 and np.ptp(self.waypoints, axis=0).any()
+        return bool(np.any(self.velocity != 0))
+
+
+@dataclass(frozen=True)
+class GridMap:
+    """Optional static map: occupied (R, C) bool with row 0 at the BOTTOM (lowest y),
+    resolution [m], origin (2,) world position of the lower-left corner [m]."""
+
+    occupied: np.ndarray
+    resolution: float
+    origin: np.ndarray
+
+    def cell_boxes(self):
+        """(N, 4) occupied squares as x0, y0, x1, y1 [m]."""
+        r, c = np.nonzero(self.occupied)
+        x0 = self.origin[0] + c * self.resolution
+        y0 = self.origin[1] + r * self.resolution
+        return np.stack([x0, y0, x0 + self.resolution, y0 + self.resolution], axis=1)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A parsed scenario; start (3,) x, y, yaw; goal (2,)."""
+
+    name: str
+    description: str
+    start: np.ndarray
+    robot_radius: float
+    goal: np.ndarray
+    goal_tolerance: float
+    time_limit: float
+    obstacles: tuple
+    map: GridMap = None
+    source: str = '<memory>'
+
+
+def _check_keys(where, data, required, optional, src):
+    if not isinstance(data, dict):
+        raise ScenarioError(f'{src}: {where}: expected a mapping, got {type(data).__name__}')
+    for key in data:
+        if key not in required and key not in optional:
+            raise ScenarioError(f'{src}: {where}{key}: unknown key')
+    for key in required:
+        if key not in data:
+            raise ScenarioError(f'{src}: {where}{key}: missing required key')
+
+
+def _number(src, key, value, low=-math.inf, positive=False):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) \
+            or not math.isfinite(value):
+        raise ScenarioError(f'{src}: {key}: expected a finite number, got {value!r}')
+    if value < low or (positive and value <= 0):
+        bound = '> 0' if positive else f'>= {low}'
+        raise ScenarioError(f'{src}: {key}: must be {bound}, got {value!r}')
+    return float(value)
+
+
+def _vector(src, key, value, n):
+    if not isinstance(value, (list, tuple)) or len(value) != n:
+        raise ScenarioError(f'{src}: {key}: expected a list of {n} numbers, got {value!r}')
+    return np.array([_number(src, f'{key}[{i}]', v) for i, v in enumerate(value)])
+
+
+def _obstacle(src, i, data):
+    where = f'obstacles[{i}].'
+    _check_keys(where, data, ('id', 'radius'),
+                ('center', 'velocity', 'waypoints', 'speed'), src)
+    if not isinstance(data['id'], (str, int)) or isinstance(data['id'], bool):
+        raise ScenarioError(f'{src}: {where}id: expected a string, got {data["id"]!r}')
+    radius = _number(src, where + 'radius', data['radius'], low=0.0)
+    if 'waypoints' in data:
+        for bad in ('center', 'velocity'):
+            if bad in data:
+                raise ScenarioError(f'{src}: {where}{bad}: not allowed with waypoints')
+        if 'speed' not in data:
+            raise ScenarioError(f'{src}: {where}speed: missing required key (with waypoints)')
+        pts = data['waypoints']
+        if not isinstance(pts, list) or len(pts) < 1:
+            raise ScenarioError(f'{src}: {where}waypoints: expected a list of [x, y]')
+        wps = np.array([_vector(src, f'{where}waypoints[{k}]', p, 2) for k, p in enumerate(pts)])
+        return Obstacle(str(data['id']), radius, waypoints=wps,
+                        speed=_number(src, where + 'speed', data['speed'], low=0.0))
+    if 'speed' in data:
+        raise ScenarioError(f'{src}: {where}speed: only allowed with waypoints')
+    if 'center' not in data:
+        raise ScenarioError(f'{src}: {where}center: missing required key (or waypoints)')
+    velocity = _vector(src, where + 'velocity', data['velocity'], 2) if 'velocity' in data \
+        else np.zeros(2)
+    return Obstacle(str(data['id']), radius, center=_vector(src, where + 'center',
+                                                              data['center'], 2),
+                    velocity=velocity)
+
+
+def _map(src, data):
+    _check_keys('map.', data, ('resolution', 'origin', 'rows'), (), src)
+    res = _number(src, 'map.resolution', data['resolution'], positive=True)
+    origin = _vector(src, 'map.origin', data['origin'], 2)
+    rows = data['rows']
+    if not isinstance(rows, list) or not rows or not all(isinstance(r, str) for r in rows):
+        raise ScenarioError(f'{src}: map.rows: expected a non-empty list of strings')
+    if len({len(r) for r in rows}) != 1:
+        raise ScenarioError(f'{src}: map.rows: all rows must have the same length')
+    bad = {ch for r in rows for ch in r} - {'#', '.'}
+    if bad:
+        raise ScenarioError(f'{src}: map.rows: unexpected characters {sorted(bad)}')
+    grid = np.array([[ch == '#' for ch in r] for r in rows[::-1]], dtype=bool)
+    return GridMap(grid, res, origin)
+
+
+def parse_scenario(data, source='<memory>'):
+    """Validate a loaded YAML mapping and return a :class:`Scenario`."""
+    src = source
+    _check_keys('', data, ('name', 'robot', 'goal'),
+                ('description', 'goal_tolerance', 'time_limit', 'obstacles', 'map'), src)
+    if not isinstance(data['name'], str) or not data['name']:
+        raise ScenarioError(f'{src}: name: expected a non-empty string')
+    _check_keys('robot.', data['robot'], ('start', 'radius'), (), src)
+    start = _vector(src, 'robot.start', data['robot']['start'], 3)
+    radius = _number(src, 'robot.radius', data['robot']['radius'], low=0.0)
+    obstacles = data.get('obstacles') or []
+    if not isinstance(obstacles, list):
+        raise ScenarioError(f'{src}: obstacles: expected a list')
+    obs = tuple(_obstacle(src, i, o) for i, o in enumerate(obstacles))
+    ids = [o.id for o in obs]
+    dup = sorted({i for i in ids if ids.count(i) > 1})
+    if dup:
+        raise ScenarioError(f'{src}: obstacles.id: duplicate ids {dup}')
+    desc = data.get('description', '')
+    if not isinstance(desc, str):
+        raise ScenarioError(f'{src}: description: expected a string')
+    scn = Scenario(
+        name=data['name'], description=desc, start=start, robot_radius=radius,
+        goal=_vector(src, 'goal', data['goal'], 2),
+        goal_tolerance=_number(src, 'goal_tolerance', data.get('goal_tolerance', 0.2),
+                               positive=True),
+        time_limit=_number(src, 'time_limit', data.get('time_limit', 120.0), positive=True),
+        obstacles=obs, map=_map(src, data['map']) if data.get('map') is not None else None,
+        source=src)
+    for o, clear in zip(obs, start_clearances(scn)):
+        if clear < 0:
+            raise ScenarioError(f'{src}: obstacles[{ids.index(o.id)}] ({o.id}): overlaps the '
+                                f'robot at the start (clearance {clear:.3f} m)')
+    return scn
+
+
+def load_scenario(path):
+    """Read and validate a scenario file; errors name the file and the key."""
+    path = pathlib.Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise ScenarioError(f'{path}: cannot read ({exc.strerror})') from None
+    except yaml.YAMLError as exc:
+        raise ScenarioError(f'{path}: not valid YAML ({exc})') from None
+    return parse_scenario(data, str(path))
+
+
+def obstacle_positions(obstacles, t):
+    """Centres of the obstacles at time t [s] -> (M, 2) [m] (waypoints shuttle back and
+    forth, starting at the first)."""
+    out = np.zeros((len(obstacles), 2))
+    for i, o in enumerate(obstacles):
+        if o.waypoints is None:
+            out[i] = o.center + t * o.velocity
+            continue
+        loop = np.vstack([o.waypoints, o.waypoints[-2:0:-1], o.waypoints[:1]])
+        seg = np.linalg.norm(np.diff(loop, axis=0), axis=1)
+        total = seg.sum()
+        if total == 0 or o.speed == 0:
+            out[i] = loop[0]
+            continue
+        s = (t * o.speed) % total
+        k = min(int(np.searchsorted(np.cumsum(seg), s, side='right')), len(seg) - 1)
+        f = (s - seg[:k].sum()) / seg[k] if seg[k] > 0 else 0.0
+        out[i] = loop[k] + f * (loop[k + 1] - loop[k])
+    return out
+
+
+def obstacle_velocities(obstacles, t, dt=1e-3):
+    """Velocities at time t [s] -> (M, 2) [m/s] (central difference for waypoints)."""
+    return (obstacle_positions(obstacles, t + dt) - obstacle_positions(obstacles, max(t - dt, 0)))\
+        / (t + dt - max(t - dt, 0))
+
+
+def start_clearances(scn):
+    """(M,) clearance of the robot disc at the start to each obstacle at t = 0 [m]."""
+    if not scn.obstacles:
+        return np.zeros(0)
+    c = obstacle_positions(scn.obstacles, 0.0)
+    r = np.array([o.radius for o in scn.obstacles])
+    return np.linalg.norm(c - scn.start[:2], axis=1) - r - scn.robot_radius

@@ -1,0 +1,88 @@
+"""Particle swarm in a normalised command space (method.md sections 5-6, paper eq. 11-14).
+
+Particles live in the unit square; :func:`to_commands` maps them to (v, w) within the
+bounds, so one clamp and one velocity limit serve both dimensions, and distances between
+particles (the evolutionary factor) weigh v and w alike.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class Swarm:
+    """Swarm state, P particles in [0, 1]^2.
+
+    positions, velocities, best_positions: (P, 2); best_costs: (P,) personal best scores
+    (stale across ticks: re-scored before use).
+    """
+
+    positions: np.ndarray
+    velocities: np.ndarray
+    best_positions: np.ndarray
+    best_costs: np.ndarray
+
+    def __len__(self):
+        return self.positions.shape[0]
+
+    def copy(self):
+        return Swarm(self.positions.copy(), self.velocities.copy(),
+                     self.best_positions.copy(), self.best_costs.copy())
+
+
+def init_swarm(rng, n, speed_fraction):
+    """Uniform positions in the unit square, uniform velocities within +-speed_fraction."""
+    pos = rng.uniform(0.0, 1.0, (n, 2))
+    vel = rng.uniform(-speed_fraction, speed_fraction, (n, 2))
+    return Swarm(pos, vel, pos.copy(), np.full(n, np.inf))
+
+
+def to_commands(unit, low, high):
+    """(..., 2) unit-square points -> (v, w) commands in [low, high]."""
+    return low + unit * (high - low)
+
+
+def to_unit(commands, low, high):
+    """Inverse of :func:`to_commands`, clipped into the unit square."""
+    width = np.maximum(high - low, 1e-12)
+    return np.clip((commands - low) / width, 0.0, 1.0)
+
+
+def evolutionary_factor(positions, best_index):
+    """APSO evolutionary factor f_e in [0, 1] (Zhan et al. 2009).
+
+    d_i is particle i's mean distance to the others; f_e = (d_g - d_min) / (d_max - d_min)
+    with d_g that of the globally best particle; 0 when all d_i are equal.
+    """
+    n = positions.shape[0]
+    if n < 2:
+        return 0.0
+    dist = np.linalg.norm(positions[:, None, :] - positions[None, :, :], axis=-1)
+    mean = dist.sum(axis=1) / (n - 1)
+    span = mean.max() - mean.min()
+    return float((mean[best_index] - mean.min()) / span) if span > 1e-12 else 0.0
+
+
+def adaptive_inertia(f_e):
+    """APSO inertia w = 1 / (1 + 1.5 exp(-2.6 f_e)), in [0.4, 0.9] for f_e in [0, 1]."""
+    return 1.0 / (1.0 + 1.5 * np.exp(-2.6 * f_e))
+
+
+def move(swarm, global_best, inertia, c1, c2, speed_fraction, rng):
+    """One velocity and position update (eq. 11-12) in place, velocities and positions
+    clamped. global_best: (2,) unit-square point."""
+    n = len(swarm)
+    r1 = rng.uniform(0.0, 1.0, (n, 1))
+    r2 = rng.uniform(0.0, 1.0, (n, 1))
+    vel = (inertia * swarm.velocities
+           + c1 * r1 * (swarm.best_positions - swarm.positions)
+           + c2 * r2 * (global_best - swarm.positions))
+    swarm.velocities = np.clip(vel, -speed_fraction, speed_fraction)
+    swarm.positions = np.clip(swarm.positions + swarm.velocities, 0.0, 1.0)
+
+
+def remember(swarm, costs):
+    """Update personal bests (eq. 13) with the costs (P,) of the current positions."""
+    better = costs < swarm.best_costs
+    swarm.best_positions[better] = swarm.positions[better]
+    swarm.best_costs[better] = costs[better]

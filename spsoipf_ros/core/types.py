@@ -1,0 +1,101 @@
+"""Plain data types of the core and their validation.
+
+Every array is float64. Positions and radii are in metres, velocities in m/s,
+angles in radians, angular rates in rad/s, times in seconds.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+def finite_array(name, value, shape=None):
+    """Return ``value`` as a float64 array, or raise ``ValueError`` naming ``name``.
+
+    shape: expected shape, ``None`` entries match any length.
+    """
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f'{name}: not numeric ({exc})') from None
+    if shape is not None:
+        if arr.ndim != len(shape) or any(
+                s is not None and s != a for s, a in zip(shape, arr.shape)):
+            raise ValueError(f'{name}: expected shape {shape}, got {arr.shape}')
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f'{name}: contains NaN or inf')
+    return arr
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """Robot pose and the command in force.
+
+    x, y [m], yaw [rad] in the odometry frame; v [m/s], w [rad/s] the measured
+    (or last commanded) velocity.
+    """
+
+    x: float
+    y: float
+    yaw: float
+    v: float = 0.0
+    w: float = 0.0
+
+    def __post_init__(self):
+        for name in ('x', 'y', 'yaw', 'v', 'w'):
+            val = finite_array(f'state.{name}', getattr(self, name), ())
+            object.__setattr__(self, name, float(val))
+
+    @property
+    def position(self):
+        """(2,) [m]."""
+        return np.array([self.x, self.y])
+
+
+@dataclass(frozen=True)
+class Tracks:
+    """Circular obstacle tracks, M of them.
+
+    centers: (M, 2) [m]; radii: (M,) [m], >= 0; velocities: (M, 2) [m/s];
+    observed: (M,) bool, True where the velocity is known (measured or estimated),
+    False where it is a placeholder (zeros) and d0 falls back to eq. 8's other cases.
+    """
+
+    centers: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    radii: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    velocities: np.ndarray = None
+    observed: np.ndarray = None
+
+    def __post_init__(self):
+        c = finite_array('tracks.centers', self.centers)
+        c = c.reshape(-1, 2) if c.size == 0 else c
+        if c.ndim != 2 or c.shape[1] != 2:
+            raise ValueError(f'tracks.centers: expected shape (M, 2), got {c.shape}')
+        m = c.shape[0]
+        r = finite_array('tracks.radii', self.radii, (m,))
+        if np.any(r < 0):
+            raise ValueError('tracks.radii: negative radius')
+        u = np.zeros((m, 2)) if self.velocities is None else finite_array(
+            'tracks.velocities', self.velocities, (m, 2))
+        if self.observed is None:
+            obs = np.full(m, self.velocities is not None)
+        else:
+            obs = np.asarray(self.observed, dtype=bool)
+            if obs.shape != (m,):
+                raise ValueError(f'tracks.observed: expected shape ({m},), got {obs.shape}')
+        object.__setattr__(self, 'centers', c)
+        object.__setattr__(self, 'radii', r)
+        object.__setattr__(self, 'velocities', u)
+        object.__setattr__(self, 'observed', obs)
+
+    def __len__(self):
+        return self.centers.shape[0]
+
+    def subset(self, index):
+        """Tracks at ``index`` (an integer index array or a boolean mask)."""
+        return Tracks(self.centers[index], self.radii[index], self.velocities[index],
+                      self.observed[index])
+
+    def predicted(self, t):
+        """Constant-velocity centres at times t: (...,) [s] -> (..., M, 2) [m]."""
+        t = np.asarray(t, dtype=float)
+        return self.centers + t[..., None, None] * self.velocities

@@ -1,0 +1,89 @@
+"""The simulated world of a scenario: exact unicycle motion, obstacle motion and the
+format's outcome rules (collision, success, timeout), checked every physics step."""
+import math
+
+import numpy as np
+
+from .kinematics import arc_step, wrap_angle
+from .scenario import obstacle_positions
+
+PHYSICS_STEP = 0.02   # [s], the format's coarsest collision-check interval
+
+
+def box_clearance(point, boxes):
+    """Distance from a point (2,) to axis-aligned boxes (N, 4) x0, y0, x1, y1 -> (N,) [m]."""
+    dx = np.maximum.reduce([boxes[:, 0] - point[0], np.zeros(len(boxes)), point[0] - boxes[:, 2]])
+    dy = np.maximum.reduce([boxes[:, 1] - point[1], np.zeros(len(boxes)), point[1] - boxes[:, 3]])
+    return np.hypot(dx, dy)
+
+
+class World:
+    """A scenario in motion. ``advance(v, w, duration)`` integrates in physics steps of at
+    most PHYSICS_STEP and stops at the first collision, arrival or the time limit.
+
+    status: 'running', 'success', 'collision' or 'timeout'. rows: logged (t, x, y, yaw, v, w)
+    at every physics step, the trajectory layout of the format.
+    """
+
+    def __init__(self, scenario):
+        self.scenario = scenario
+        self.radii = np.array([o.radius for o in scenario.obstacles])
+        self.boxes = scenario.map.cell_boxes() if scenario.map is not None else np.zeros((0, 4))
+        self.reset()
+
+    def reset(self):
+        s = self.scenario
+        self.t = 0.0
+        self.x, self.y, self.yaw = (float(a) for a in s.start)
+        self.v = self.w = 0.0
+        self.status = 'running'
+        self.path_length = 0.0
+        self.min_clearance = self.clearance()
+        self.rows = [(0.0, self.x, self.y, self.yaw, 0.0, 0.0)]
+
+    def obstacles_at(self, t=None):
+        """(M, 2) obstacle centres at time t (default now) [m]."""
+        return obstacle_positions(self.scenario.obstacles, self.t if t is None else t)
+
+    def clearance(self):
+        """Smallest clearance of the robot disc to any obstacle or map cell now [m]."""
+        s = self.scenario
+        p = np.array([self.x, self.y])
+        c = [np.inf]
+        if s.obstacles:
+            c.append(np.min(np.linalg.norm(self.obstacles_at() - p, axis=1) - self.radii)
+                     - s.robot_radius)
+        if len(self.boxes):
+            c.append(np.min(box_clearance(p, self.boxes)) - s.robot_radius)
+        return float(min(c))
+
+    def advance(self, v, w, duration):
+        """Apply (v, w) [m/s, rad/s] for ``duration`` [s]; returns the status."""
+        n = max(1, int(math.ceil(duration / PHYSICS_STEP - 1e-9)))
+        dt = duration / n
+        s = self.scenario
+        for _ in range(n):
+            if self.status != 'running':
+                break
+            x, y, yaw = arc_step(self.x, self.y, self.yaw, v, w, dt)
+            self.path_length += math.hypot(float(x) - self.x, float(y) - self.y)
+            self.x, self.y, self.yaw = float(x), float(y), float(wrap_angle(yaw))
+            self.t = round(self.t + dt, 9)
+            self.v, self.w = float(v), float(w)
+            self.rows.append((self.t, self.x, self.y, self.yaw, self.v, self.w))
+            clear = self.clearance()
+            self.min_clearance = min(self.min_clearance, clear)
+            if clear < 0:
+                self.status = 'collision'
+            elif math.hypot(self.x - s.goal[0], self.y - s.goal[1]) <= s.goal_tolerance:
+                self.status = 'success'
+            elif self.t >= s.time_limit - 1e-9:
+                self.status = 'timeout'
+        return self.status
+
+    def write_trajectory(self, path):
+        """Write the rows as CSV t,x,y,yaw,v,w."""
+        with open(path, 'w') as f:
+            f.write('t,x,y,yaw,v,w\n')
+            for r in self.rows:
+                f.write('%.4f,%.6f,%.6f,%.6f,%.6f,%.6f\n' % r)

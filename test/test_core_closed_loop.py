@@ -1,0 +1,26 @@
+"""The core driving the pure simulator, no ROS: static circles and walkers."""
+import numpy as np
+import pytest
+
+from spsoipf_ros.core.closed_loop import run
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.scenario import load_scenario
+
+
+@pytest.mark.parametrize('name', ['static_circles', 'crossing_walker', 'headon_walker',
+                                  'gnron', 'mixed'])
+def test_reaches_goal_without_collision(scenario_dir, name):
+    scn = load_scenario(scenario_dir / f'{name}.yaml')
+    world, infos = run(scn, PlannerConfig(), seed=0)
+    assert world.status == 'success', (world.status, world.t, world.x, world.y)
+    assert world.min_clearance > 0
+    straight = np.linalg.norm(scn.goal - scn.start[:2])
+    assert world.path_length < 1.3 * straight
+
+
+def test_walker_is_actually_avoided(scenario_dir):
+    # the same crossing with the walker ignored would collide: the avoidance is real
+    scn = load_scenario(scenario_dir / 'crossing_walker.yaml')
+    blind = PlannerConfig(cost_terms=['attraction', 'speed', 'heading'])
+    world, _ = run(scn, blind, seed=0)
+    assert world.status == 'collision'

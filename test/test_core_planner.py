@@ -1,0 +1,152 @@
+"""The planning step: bounds, determinism, bad input, overlap, kinematics, swarm."""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.kinematics import Limits, arc_step, ramp, rollout
+from spsoipf_ros.core.planner import plan
+from spsoipf_ros.core.swarm import adaptive_inertia, evolutionary_factor
+from spsoipf_ros.core.types import RobotState, Tracks
+
+CFG = PlannerConfig()
+
+
+def field(n=5, seed=0):
+    rng = np.random.default_rng(seed)
+    return Tracks(rng.uniform(1, 6, (n, 2)), rng.uniform(0.2, 0.6, n),
+                  rng.uniform(-0.5, 0.5, (n, 2)))
+
+
+def test_core_does_not_import_rclpy():
+    code = ('import sys, spsoipf_ros.core.planner, spsoipf_ros.core.closed_loop, '
+            'spsoipf_ros.core.scenario; '
+            'bad = [m for m in sys.modules if m.split(".")[0] in '
+            '("rclpy", "geometry_msgs", "nav_msgs", "visualization_msgs")]; '
+            'print(bad); sys.exit(1 if bad else 0)')
+    assert subprocess.run([sys.executable, '-c', code]).returncode == 0
+
+
+def test_seeded_determinism():
+    state = RobotState(0.0, 0.0, 0.3, 0.4, 0.1)
+    out = []
+    for _ in range(2):
+        rng, swarm = np.random.default_rng(7), None
+        cmds = []
+        for _ in range(5):
+            step = plan(state, [7.0, 3.0], field(), CFG, rng, swarm)
+            swarm = step.swarm
+            cmds.append(step.command)
+        out.append(np.array(cmds))
+    assert np.array_equal(out[0], out[1])
+    other = plan(state, [7.0, 3.0], field(), CFG, np.random.default_rng(8)).swarm
+    assert not np.array_equal(other.positions, swarm.positions)
+
+
+def finite_floats(lo=-50, hi=50):
+    return st.floats(lo, hi, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=60, deadline=None)
+@given(x=finite_floats(), y=finite_floats(), yaw=finite_floats(-10, 10),
+       v=finite_floats(-2, 2), w=finite_floats(-2, 2), gx=finite_floats(), gy=finite_floats(),
+       n=st.integers(0, 6), seed=st.integers(0, 2 ** 16),
+       acc=st.sampled_from([0.0, 1.0]), optimizer=st.sampled_from(['swarm', 'grid']))
+def test_command_always_finite_and_within_bounds(x, y, yaw, v, w, gx, gy, n, seed, acc,
+                                                 optimizer):
+    rng = np.random.default_rng(seed)
+    tracks = Tracks(rng.uniform(-50, 50, (n, 2)) + [x, y], rng.uniform(0, 3, n),
+                    rng.uniform(-2, 2, (n, 2)))
+    cfg = CFG.with_values(max_linear_acceleration=acc, optimizer=optimizer, particles=16)
+    step = plan(RobotState(x, y, yaw, v, w), [gx, gy], tracks, cfg, rng)
+    lim = cfg.limits
+    assert np.all(np.isfinite(step.command))
+    assert lim.v_min <= step.command[0] <= lim.v_max
+    assert abs(step.command[1]) <= lim.w_max
+
+
+def test_acceleration_limit_bounds_the_change_of_command():
+    cfg = CFG.with_values(max_linear_acceleration=1.0, max_angular_acceleration=1.5)
+    step = plan(RobotState(0, 0, 0), [0.0, 5.0], Tracks(), cfg, np.random.default_rng(0),
+                previous_command=[0.2, 0.0])
+    assert abs(step.command[0] - 0.2) <= 0.1 + 1e-12
+    assert abs(step.command[1]) <= 0.15 + 1e-12
+
+
+@pytest.mark.parametrize('kwargs,field_name', [
+    (dict(goal=[np.nan, 0.0]), 'goal'),
+    (dict(goal=[np.inf, 0.0]), 'goal'),
+    (dict(goal=[1.0]), 'goal'),
+    (dict(previous_command=[0.0, np.nan]), 'previous_command'),
+])
+def test_bad_step_input_names_the_field(kwargs, field_name):
+    args = dict(state=RobotState(0, 0, 0), goal=[1.0, 1.0], tracks=Tracks(), cfg=CFG,
+                rng=np.random.default_rng(0))
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=field_name):
+        plan(**args)
+
+
+@pytest.mark.parametrize('make,field_name', [
+    (lambda: RobotState(np.nan, 0, 0), 'state.x'),
+    (lambda: RobotState(0, 0, np.inf), 'state.yaw'),
+    (lambda: Tracks([[0, 0]], [-0.1]), 'tracks.radii'),
+    (lambda: Tracks([[0, np.nan]], [0.1]), 'tracks.centers'),
+    (lambda: Tracks([[0, 0]], [0.1], [[np.inf, 0]]), 'tracks.velocities'),
+    (lambda: PlannerConfig(particles=0), 'particles'),
+    (lambda: PlannerConfig(min_linear_velocity=0.5, max_linear_velocity=0.2),
+     'min_linear_velocity'),
+    (lambda: PlannerConfig(cost_terms=['attraction', 'teleport']), 'cost_terms'),
+    (lambda: PlannerConfig(horizon=float('nan')), 'horizon'),
+    (lambda: Limits(v_min=1.0, v_max=0.5), 'v_min'),
+])
+def test_bad_values_raise_naming_the_field(make, field_name):
+    with pytest.raises(ValueError, match=field_name):
+        make()
+
+
+@pytest.mark.parametrize('v_min', [0.0, -0.3])
+def test_overlapping_robot_does_not_push_in(v_min):
+    # robot 0.1 m inside an obstacle's edge, facing it: nothing is non-finite, the barrier
+    # is active, and the chosen motion never deepens the overlap; with reverse allowed it
+    # backs out.
+    tracks = Tracks([[0.8, 0.0]], [0.7], [[0.0, 0.0]])
+    state = RobotState(0.0, 0.0, 0.0)
+    cfg = CFG.with_values(min_linear_velocity=v_min, max_linear_acceleration=0.0,
+                          max_angular_acceleration=0.0)
+    step = plan(state, [5.0, 0.0], tracks, cfg, np.random.default_rng(0))
+    assert np.all(np.isfinite(step.command)) and np.isfinite(step.cost)
+    assert step.terms['barrier'] > 0
+    dist = np.linalg.norm(step.path[:, :2] - [0.8, 0.0], axis=1)
+    assert dist.min() >= 0.8 - 1e-9
+    if v_min < 0:
+        assert step.command[0] < 0 and dist[-1] > 0.9 + 1e-9
+
+
+def test_rollout_matches_sequential_integration():
+    rng = np.random.default_rng(3)
+    cmds = rng.uniform([0, -0.5], [0.8, 0.5], (4, 6, 2))
+    poses = rollout(np.array([1.0, 2.0, 0.4]), cmds, 0.1)
+    for p in range(4):
+        x, y, yaw = 1.0, 2.0, 0.4
+        for k in range(6):
+            x, y, yaw = arc_step(x, y, yaw, cmds[p, k, 0], cmds[p, k, 1], 0.1)
+            np.testing.assert_allclose(poses[p, k], [x, y, yaw], atol=1e-12)
+
+
+def test_ramp_respects_acceleration():
+    lim = Limits(acc_v=1.0, acc_w=2.0)
+    out = ramp(np.array([0.0, 0.0]), np.array([[0.8, -0.5]]), lim, [0.1, 0.2, 1.0])
+    np.testing.assert_allclose(out[0], [[0.1, -0.2], [0.2, -0.4], [0.8, -0.5]])
+
+
+def test_apso_inertia_range_and_factor():
+    assert adaptive_inertia(0.0) == pytest.approx(0.4)
+    assert adaptive_inertia(1.0) == pytest.approx(1 / (1 + 1.5 * np.exp(-2.6)))
+    pts = np.array([[0.0, 0.0], [0.1, 0.0], [0.0, 0.1], [1.0, 1.0]])
+    assert evolutionary_factor(pts, 3) == pytest.approx(1.0)   # the outlier is the best
+    assert 0.0 <= evolutionary_factor(pts, 0) < 0.1

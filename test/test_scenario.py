@@ -1,0 +1,104 @@
+"""The scenario parser follows the format's contract and names what is wrong."""
+import numpy as np
+import pytest
+import yaml
+
+from spsoipf_ros.core.scenario import (
+    ScenarioError,
+    load_scenario,
+    obstacle_positions,
+    parse_scenario,
+)
+from spsoipf_ros.core.world import World
+
+BASE = {'name': 't', 'robot': {'start': [0, 0, 0], 'radius': 0.2}, 'goal': [5, 0]}
+
+
+def with_(**changes):
+    data = yaml.safe_load(yaml.safe_dump(BASE))
+    data.update(changes)
+    return data
+
+
+def test_every_bundled_scenario_parses(scenario_dir):
+    files = sorted(scenario_dir.glob('*.yaml'))
+    assert files
+    names = [load_scenario(f).name for f in files]
+    assert len(set(names)) == len(names)
+
+
+def test_defaults():
+    scn = parse_scenario(with_())
+    assert scn.goal_tolerance == 0.2 and scn.time_limit == 120.0 and scn.obstacles == ()
+
+
+@pytest.mark.parametrize('data,key', [
+    (with_(colour='red'), 'colour'),
+    ({'robot': BASE['robot'], 'goal': [1, 1]}, 'name'),
+    (with_(goal=[1, 'x']), r'goal\[1\]'),
+    (with_(goal=[1]), 'goal'),
+    (with_(robot={'start': [0, 0, 0]}), 'robot.radius'),
+    (with_(robot={'start': [0, 0], 'radius': 0.2}), 'robot.start'),
+    (with_(time_limit=-1), 'time_limit'),
+    (with_(obstacles=[{'id': 'a', 'center': [3, 0]}]), r'obstacles\[0\].radius'),
+    (with_(obstacles=[{'id': 'a', 'center': [3, 0], 'radius': 0.1, 'spin': 1}]),
+     r'obstacles\[0\].spin'),
+    (with_(obstacles=[{'id': 'a', 'center': [3, 0], 'radius': 0.1,
+                       'waypoints': [[0, 0]], 'speed': 1}]), r'obstacles\[0\].center'),
+    (with_(obstacles=[{'id': 'a', 'radius': 0.1, 'waypoints': [[0, 3], [1, 3]]}]),
+     r'obstacles\[0\].speed'),
+    (with_(obstacles=[{'id': 'a', 'center': [3, 0], 'radius': -0.1}]),
+     r'obstacles\[0\].radius'),
+    (with_(obstacles=[{'id': 'a', 'center': [0.3, 0], 'radius': 0.2}]), r'obstacles\[0\]'),
+    (with_(obstacles=[{'id': 'a', 'center': [3, 0], 'radius': 0.1},
+                      {'id': 'a', 'center': [4, 0], 'radius': 0.1}]), 'obstacles.id'),
+    (with_(map={'resolution': 0.1, 'origin': [0, 0], 'rows': ['#.', '#']}), 'map.rows'),
+    (with_(map={'resolution': 0.1, 'rows': ['#.']}), 'map.origin'),
+])
+def test_bad_files_name_the_key(tmp_path, data, key):
+    path = tmp_path / 'bad.yaml'
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ScenarioError, match=key) as err:
+        load_scenario(path)
+    assert str(path) in str(err.value)
+
+
+def test_unreadable_and_invalid_yaml(tmp_path):
+    with pytest.raises(ScenarioError, match='cannot read'):
+        load_scenario(tmp_path / 'missing.yaml')
+    (tmp_path / 'x.yaml').write_text('name: [unclosed')
+    with pytest.raises(ScenarioError, match='not valid YAML'):
+        load_scenario(tmp_path / 'x.yaml')
+
+
+def test_waypoints_shuttle_back_and_forth():
+    scn = parse_scenario(with_(obstacles=[{'id': 'g', 'radius': 0.1, 'speed': 0.5,
+                                           'waypoints': [[2, 2], [2, -2]]}]))
+    pos = lambda t: obstacle_positions(scn.obstacles, t)[0]  # noqa: E731
+    np.testing.assert_allclose(pos(0.0), [2, 2])
+    np.testing.assert_allclose(pos(4.0), [2, 0])
+    np.testing.assert_allclose(pos(8.0), [2, -2])
+    np.testing.assert_allclose(pos(12.0), [2, 0])
+    np.testing.assert_allclose(pos(16.0), [2, 2])
+
+
+def test_map_rows_top_first_and_collision():
+    grid = {'resolution': 1.0, 'origin': [2.0, -1.0], 'rows': ['#..', '...']}
+    scn = parse_scenario(with_(map=grid, robot={'start': [0, -0.5, 0], 'radius': 0.2}))
+    np.testing.assert_allclose(scn.map.cell_boxes(), [[2.0, 0.0, 3.0, 1.0]])  # top row is upper
+    world = World(scn)
+    world.advance(0.8, 0.0, 5.0)                    # along y = -0.5, below the cell
+    assert world.status == 'running' and world.x > 3.5
+    world = World(parse_scenario(with_(map=grid, robot={'start': [0, 0.5, 0], 'radius': 0.2})))
+    world.advance(0.8, 0.0, 5.0)                    # along y = 0.5, into the cell
+    assert world.status == 'collision' and world.x == pytest.approx(1.8, abs=0.02)
+
+
+def test_world_success_and_timeout():
+    world = World(parse_scenario(with_(time_limit=3.0)))
+    world.advance(0.8, 0.0, 10.0)
+    assert world.status == 'timeout' and world.t == pytest.approx(3.0)
+    world = World(parse_scenario(with_()))
+    for _ in range(100):
+        world.advance(0.8, 0.0, 0.1)
+    assert world.status == 'success' and world.x == pytest.approx(4.8, abs=0.02)
