@@ -22,6 +22,12 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
+            'planner = spsoipf_ros.ros.planner_node:main',
+            'fake_world = spsoipf_ros.ros.fake_world_node:main',
+            'send_goal = spsoipf_ros.ros.send_goal:main',
+            'run_scenario = spsoipf_ros.ros.run_scenario:main',
+            'spsoipf-run = spsoipf_ros.ros.run_scenario:main',
+            'step_bench = spsoipf_ros.bench.step_timing:main',
             'spsoipf-step-bench = spsoipf_ros.bench.step_timing:main',
         ],
     },

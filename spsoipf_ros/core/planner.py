@@ -28,6 +28,7 @@ class StepResult:
     command: (2,) (v, w) to publish, finite and within the limits; target: (2,) the chosen
     target command it ramps towards; swarm: state to pass to the next tick (None for the
     optimisers without one); path: (K, 3) predicted poses of the chosen command;
+    ends: (N, 2) rollout end points of every command scored this tick [m];
     cost, terms: its total and weighted per-term costs; info: scalar diagnostics.
     """
 
@@ -35,6 +36,7 @@ class StepResult:
     target: np.ndarray
     swarm: Swarm
     path: np.ndarray
+    ends: np.ndarray
     cost: float
     terms: dict
     info: dict = field(default_factory=dict)
@@ -132,6 +134,7 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                 min_clearance=float(batch.min_clearance[i].min()),
                 preferred_speed=problem.preferred_speed)
     return StepResult(command=command, target=best, swarm=swarm, path=batch.poses[i],
+                      ends=batch.end[:, :2],
                       cost=float(total[i]), terms={k: float(v[i]) for k, v in parts.items()},
                       info=info)
 

@@ -25,7 +25,10 @@ class World:
     at every physics step, the trajectory layout of the format.
     """
 
-    def __init__(self, scenario):
+    def __init__(self, scenario, physics_step=PHYSICS_STEP):
+        if not 0 < physics_step <= PHYSICS_STEP:
+            raise ValueError(f'physics_step: must be in (0, {PHYSICS_STEP}], got {physics_step}')
+        self.physics_step = physics_step
         self.scenario = scenario
         self.radii = np.array([o.radius for o in scenario.obstacles])
         self.boxes = scenario.map.cell_boxes() if scenario.map is not None else np.zeros((0, 4))
@@ -59,7 +62,7 @@ class World:
 
     def advance(self, v, w, duration):
         """Apply (v, w) [m/s, rad/s] for ``duration`` [s]; returns the status."""
-        n = max(1, int(math.ceil(duration / PHYSICS_STEP - 1e-9)))
+        n = max(1, int(math.ceil(duration / self.physics_step - 1e-9)))
         dt = duration / n
         s = self.scenario
         for _ in range(n):

@@ -1,0 +1,53 @@
+# Parameters of the planner node (descriptions and ranges: `ros2 param describe`).
+spsoipf_planner:
+  ros__parameters:
+    robot_radius: 0.2
+    min_linear_velocity: 0.0
+    max_linear_velocity: 0.8
+    max_angular_velocity: 0.5235987755982988
+    max_linear_acceleration: 1.0
+    max_angular_acceleration: 1.5
+    goal_tolerance: 0.2
+    optimizer: swarm
+    particles: 48
+    iterations: 1
+    c1: 2.0
+    c2: 2.0
+    adaptive_inertia: true
+    inertia: 0.7
+    particle_speed_fraction: 0.25
+    grid_v: 7
+    grid_w: 11
+    seed: 0
+    horizon: 2.0
+    rollout_dt: 0.1
+    safety_margin: 0.05
+    max_obstacles: 0
+    attraction_gain: 1.0
+    attraction_switch_distance: 2.0
+    repulsion_gain: 0.05
+    repulsion_goal_power: 2.0
+    repulsion_goal_cap: 2.0
+    min_clearance: 0.01
+    influence_lookahead: 1.0
+    influence_margin: 0.5
+    max_obstacle_speed: 0.0
+    fixed_influence_distance: 0.0
+    line_of_sight_epsilon: 0.01
+    cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier]
+    attraction_weight: 1.0
+    repulsion_weight: 1.0
+    kinematic_weight: 1.0
+    speed_weight: 1.0
+    smoothness_weight: 0.3
+    heading_weight: 1.0
+    barrier_weight: 1000.0
+    goal_distance_weight: 1.0
+    control_frequency: 10.0
+    odom_timeout: 0.5
+    track_timeout: 1.0
+    track_velocity_smoothing: 0.5
+    blocked_timeout: 20.0
+    progress_distance: 0.3
+    stamped: false
+    publish_swarm: true

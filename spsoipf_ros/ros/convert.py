@@ -1,0 +1,170 @@
+"""The one place that converts between ROS messages and core types.
+
+Readers raise ``ValueError`` naming the offending field; writers take plain numbers.
+"""
+import math
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from nav_msgs.msg import Odometry, Path
+from visualization_msgs.msg import Marker, MarkerArray
+
+from spsoipf_ros.core.types import RobotState
+
+MAX_COORDINATE = 1e6     # [m]; anything larger is a corrupt message, not a place
+
+
+def stamp_to_sec(stamp):
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def sec_to_stamp(t):
+    sec = math.floor(t)
+    return Time(sec=int(sec), nanosec=min(int(round((t - sec) * 1e9)), 999_999_999))
+
+
+def _finite(name, value, limit=MAX_COORDINATE):
+    if not math.isfinite(value):
+        raise ValueError(f'{name} is not finite ({value})')
+    if abs(value) > limit:
+        raise ValueError(f'{name} is out of range (|{value}| > {limit:g})')
+    return float(value)
+
+
+def yaw_from_quaternion(q, name='orientation'):
+    """Yaw [rad] of a unit quaternion; a zero, non-unit or non-finite one is refused."""
+    for axis in 'xyzw':
+        _finite(f'{name}.{axis}', getattr(q, axis), 2.0)
+    norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
+    if abs(norm - 1.0) > 1e-2:
+        raise ValueError(f'{name} is not a unit quaternion (norm {norm:.3g})')
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def yaw_to_quaternion(yaw, q):
+    q.x = q.y = 0.0
+    q.z = math.sin(yaw / 2.0)
+    q.w = math.cos(yaw / 2.0)
+    return q
+
+
+def odometry_to_state(msg):
+    """nav_msgs/Odometry -> (RobotState, stamp [s], frame id)."""
+    p, t = msg.pose.pose.position, msg.twist.twist
+    state = RobotState(_finite('pose.position.x', p.x), _finite('pose.position.y', p.y),
+                       yaw_from_quaternion(msg.pose.pose.orientation, 'pose.orientation'),
+                       _finite('twist.linear.x', t.linear.x, 1e3),
+                       _finite('twist.angular.z', t.angular.z, 1e3))
+    return state, stamp_to_sec(msg.header.stamp), msg.header.frame_id
+
+
+def goal_from_pose(msg):
+    """geometry_msgs/PoseStamped -> (goal (2,) [m], yaw [rad], frame id)."""
+    p = msg.pose.position
+    goal = np.array([_finite('pose.position.x', p.x), _finite('pose.position.y', p.y)])
+    return goal, yaw_from_quaternion(msg.pose.orientation, 'pose.orientation'), \
+        msg.header.frame_id
+
+
+def marker_updates(msg, fallback_stamp):
+    """visualization_msgs/MarkerArray -> (updates, problems).
+
+    updates: list of ('deleteall',), ('delete', key) or ('add', key, (x, y), radius, stamp)
+    in message order, key = (ns, id), centre = pose.position, radius = scale.x / 2;
+    problems: list of 'marker ns/id: reason' for markers dropped as invalid.
+    A marker with a zero stamp takes ``fallback_stamp`` [s].
+    """
+    updates, problems = [], []
+    for m in msg.markers:
+        key = (m.ns, m.id)
+        if m.action == Marker.DELETEALL:
+            updates.append(('deleteall',))
+        elif m.action == Marker.DELETE:
+            updates.append(('delete', key))
+        elif m.action == Marker.ADD:      # ADD and MODIFY share the value 0
+            try:
+                x = _finite('pose.position.x', m.pose.position.x)
+                y = _finite('pose.position.y', m.pose.position.y)
+                radius = _finite('scale.x', m.scale.x) / 2.0
+                if radius < 0:
+                    raise ValueError(f'scale.x is negative ({m.scale.x})')
+            except ValueError as exc:
+                problems.append(f'marker {m.ns}/{m.id}: {exc}')
+                continue
+            stamp = stamp_to_sec(m.header.stamp) or fallback_stamp
+            updates.append(('add', key, (x, y), radius, stamp))
+        else:
+            problems.append(f'marker {m.ns}/{m.id}: unknown action {m.action}')
+    return updates, problems
+
+
+def twist(command, stamped=False, stamp=None, frame_id=''):
+    """(v, w) -> geometry_msgs/Twist, or TwistStamped when ``stamped``."""
+    t = Twist()
+    t.linear.x, t.angular.z = float(command[0]), float(command[1])
+    if not stamped:
+        return t
+    msg = TwistStamped()
+    msg.header.stamp, msg.header.frame_id, msg.twist = stamp, frame_id, t
+    return msg
+
+
+def twist_command(msg):
+    """geometry_msgs/Twist -> (v, w), refusing non-finite values."""
+    return _finite('linear.x', msg.linear.x, 1e3), _finite('angular.z', msg.angular.z, 1e3)
+
+
+def path(poses, frame_id, stamp):
+    """(K, 3) poses -> nav_msgs/Path."""
+    msg = Path()
+    msg.header.frame_id, msg.header.stamp = frame_id, stamp
+    for x, y, yaw in poses:
+        ps = PoseStamped()
+        ps.header = msg.header
+        ps.pose.position.x, ps.pose.position.y = float(x), float(y)
+        yaw_to_quaternion(float(yaw), ps.pose.orientation)
+        msg.poses.append(ps)
+    return msg
+
+
+def odometry(x, y, yaw, v, w, frame_id, child_frame_id, stamp):
+    msg = Odometry()
+    msg.header.frame_id, msg.header.stamp, msg.child_frame_id = frame_id, stamp, child_frame_id
+    msg.pose.pose.position.x, msg.pose.pose.position.y = float(x), float(y)
+    yaw_to_quaternion(float(yaw), msg.pose.pose.orientation)
+    msg.twist.twist.linear.x, msg.twist.twist.angular.z = float(v), float(w)
+    return msg
+
+
+def circle_markers(ns, ids, centers, radii, frame_id, stamp, color=(0.8, 0.2, 0.2, 0.8),
+                   height=0.5):
+    """Circles as CYLINDER markers (scale.x = diameter): the tracks the planner reads."""
+    msg = MarkerArray()
+    for i, (c, r) in zip(ids, zip(centers, radii)):
+        m = Marker()
+        m.header.frame_id, m.header.stamp = frame_id, stamp
+        m.ns, m.id, m.type, m.action = ns, int(i), Marker.CYLINDER, Marker.ADD
+        m.pose.position.x, m.pose.position.y = float(c[0]), float(c[1])
+        m.pose.position.z = height / 2
+        m.pose.orientation.w = 1.0
+        m.scale.x = m.scale.y = 2.0 * float(r)
+        m.scale.z = height
+        m.color.r, m.color.g, m.color.b, m.color.a = color
+        msg.markers.append(m)
+    return msg
+
+
+def point_markers(ns, points, frame_id, stamp, color=(0.1, 0.4, 1.0, 0.9), size=0.05):
+    """(N, 2) points as one POINTS marker (the swarm's rollout end points)."""
+    m = Marker()
+    m.header.frame_id, m.header.stamp = frame_id, stamp
+    m.ns, m.id, m.type, m.action = ns, 0, Marker.POINTS, Marker.ADD
+    m.pose.orientation.w = 1.0
+    m.scale.x = m.scale.y = size
+    m.color.r, m.color.g, m.color.b, m.color.a = color
+    for x, y in points:
+        p = type(m.pose.position)()
+        p.x, p.y = float(x), float(y)
+        m.points.append(p)
+    return MarkerArray(markers=[m])

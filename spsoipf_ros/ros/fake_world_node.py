@@ -1,0 +1,133 @@
+"""The ``fake_world`` node: a scenario simulated for closed-loop tests and benchmarks.
+
+Integrates unicycle kinematics from ``cmd_vel``, publishes ``odom``, ``obstacles`` (the
+MarkerArray the planner reads), ``/clock`` and the run's outcome on ``~/outcome``
+(std_msgs/String holding JSON). ``~/reset`` (std_srvs/Trigger) starts the run again.
+In lockstep, simulated time advances ``lockstep_period`` per cmd_vel received (or after
+``lockstep_timeout`` of wall time without one), so a run is as fast as the planner.
+"""
+import json
+import time
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+from visualization_msgs.msg import MarkerArray
+
+from spsoipf_ros.core.scenario import load_scenario
+from spsoipf_ros.core.world import World
+from spsoipf_ros.ros import convert
+from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator, with_default_params
+
+LATCHED = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+
+
+class FakeWorldNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__('fake_world', **kwargs)
+        self.values = declare(self, FAKE_WORLD_NODE)
+        self.add_on_set_parameters_callback(validator(self.values, FAKE_WORLD_NODE,
+                                                      core=False))
+        if not self.values['scenario']:
+            raise ValueError('parameter scenario: a scenario file is required')
+        self.scenario = load_scenario(self.values['scenario'])
+        self.world = World(self.scenario, self.values['physics_step'])
+        self.command = (0.0, 0.0)
+        self.command_time = None       # simulated time [s] the newest cmd_vel arrived at
+        self.pending = False           # lockstep: a cmd_vel arrived since the last advance
+        self.waiting_since = time.monotonic()
+        self.written = False
+        self.odom_pub = self.create_publisher(Odometry, 'odom', 10)
+        self.obstacle_pub = self.create_publisher(MarkerArray, 'obstacles', 10)
+        self.clock_pub = self.create_publisher(Clock, '/clock', 10)
+        self.outcome_pub = self.create_publisher(String, '~/outcome', LATCHED)
+        self.create_subscription(Twist, 'cmd_vel', self.on_cmd_vel, 10)
+        self.create_service(Trigger, '~/reset', self.on_reset)
+        period = 1.0 / self.values['publish_rate']
+        self.timer = self.create_timer(0.005 if self.values['lockstep'] else period,
+                                       self.on_timer)
+        self.publish_state()
+
+    def on_cmd_vel(self, msg):
+        try:
+            v, w = convert.twist_command(msg)
+        except ValueError as exc:
+            self.get_logger().warn(f'cmd_vel dropped: {exc}', throttle_duration_sec=2.0)
+            return
+        self.command, self.command_time, self.pending = (v, w), self.world.t, True
+
+    def on_reset(self, request, response):
+        self.world.reset()
+        self.command, self.command_time, self.pending, self.written = (0.0, 0.0), None, \
+            False, False
+        self.publish_state()
+        response.success, response.message = True, f'{self.scenario.name} reset'
+        return response
+
+    def on_timer(self):
+        if self.world.status != 'running':
+            return
+        if self.values['lockstep']:
+            waited = time.monotonic() - self.waiting_since
+            if not self.pending and waited < self.values['lockstep_timeout']:
+                return
+            self.step(self.values['lockstep_period'])
+        else:
+            self.step(1.0 / self.values['publish_rate'])
+
+    def step(self, duration):
+        """Advance ``duration`` [s] of simulated time under the command in force; a command
+        older than cmd_timeout (simulated time) is replaced by a stop."""
+        fresh = self.command_time is not None and \
+            self.world.t - self.command_time <= self.values['cmd_timeout']
+        v, w = self.command if fresh else (0.0, 0.0)
+        self.world.advance(v, w, duration)
+        self.pending, self.waiting_since = False, time.monotonic()
+        self.publish_state()
+
+    def publish_state(self):
+        w, v = self.world, self.values
+        stamp = convert.sec_to_stamp(w.t)
+        self.odom_pub.publish(convert.odometry(w.x, w.y, w.yaw, w.v, w.w, v['frame_id'],
+                                               v['child_frame_id'], stamp))
+        obs = self.scenario.obstacles
+        self.obstacle_pub.publish(convert.circle_markers(
+            'obstacles', range(len(obs)), w.obstacles_at(), [o.radius for o in obs],
+            v['frame_id'], stamp))
+        self.clock_pub.publish(Clock(clock=stamp))
+        self.publish_outcome()
+
+    def outcome(self):
+        w = self.world
+        return {'scenario': self.scenario.name, 'status': w.status, 'time': round(w.t, 4),
+                'path_length': round(w.path_length, 4),
+                'min_clearance': None if not np.isfinite(w.min_clearance)
+                else round(w.min_clearance, 4)}
+
+    def publish_outcome(self):
+        self.outcome_pub.publish(String(data=json.dumps(self.outcome())))
+        if self.world.status != 'running' and not self.written and \
+                self.values['trajectory_file']:
+            self.world.write_trajectory(self.values['trajectory_file'])
+            self.written = True
+
+
+def main(args=None):
+    rclpy.init(args=with_default_params(args, 'fake_world.yaml'))
+    node = None
+    try:
+        node = FakeWorldNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()

@@ -1,0 +1,219 @@
+"""The ``spsoipf_planner`` node: odometry, goal and obstacle tracks in; one SPSO-IPF epoch
+per control tick; a clamped ``cmd_vel`` out. Plumbing only: convert, cache, call, publish."""
+import math
+import time
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from nav_msgs.msg import Odometry, Path
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile, qos_profile_sensor_data
+from std_msgs.msg import Header, String
+from visualization_msgs.msg import MarkerArray
+
+from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
+from spsoipf_ros.core.planner import goal_reached, plan
+from spsoipf_ros.core.tracking import TrackTable
+from spsoipf_ros.ros import convert
+from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator, with_default_params
+
+LATCHED = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+STATUSES = ('idle', 'navigating', 'reached', 'stale_input', 'blocked')
+
+
+class PlannerNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__('spsoipf_planner', **kwargs)
+        self.values = {**declare(self, PARAMETERS), **declare(self, PLANNER_NODE)}
+        problems = validator(self.values, PLANNER_NODE)(
+            [rclpy.parameter.Parameter(k, value=v) for k, v in self.values.items()])
+        if not problems.successful:
+            raise ValueError(f'invalid parameters: {problems.reason}')
+        self.add_on_set_parameters_callback(validator(self.values, PLANNER_NODE))
+        self.add_post_set_parameters_callback(self.on_parameters_set)
+
+        self.state = None            # RobotState from the newest good odometry
+        self.odom_frame = None
+        self.odom_received = None    # node-clock time [s] of that odometry
+        self.goal = self.goal_frame = None
+        self.swarm = None
+        self.command = np.zeros(2)
+        self.status = None
+        self.stopped = False         # a zero command has been sent since the last motion
+        self.last_tick = None
+        self.progress = None         # (best distance to goal [m], time of that [s])
+
+        self.cmd_pub = self.create_publisher(
+            TwistStamped if self.values['stamped'] else Twist, 'cmd_vel', 10)
+        self.plan_pub = self.create_publisher(Path, '~/plan', 1)
+        self.swarm_pub = self.create_publisher(MarkerArray, '~/swarm', 1)
+        self.status_pub = self.create_publisher(String, '~/status', LATCHED)
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(Odometry, 'odom', self.on_odometry, qos_profile_sensor_data)
+        self.create_subscription(PoseStamped, 'goal_pose', self.on_goal, 10)
+        self.create_subscription(MarkerArray, 'obstacles', self.on_obstacles,
+                                 qos_profile_sensor_data)
+        self.configure()
+        self.set_status('idle')
+
+    # -- configuration ---------------------------------------------------------------
+    def configure(self):
+        v = self.values
+        self.cfg = PlannerConfig(**{k: v[k] for k in PARAMETERS})
+        self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'])
+        self.rng = np.random.default_rng(v['seed'])
+        if getattr(self, 'timer', None) is not None:
+            self.destroy_timer(self.timer)
+        self.timer = self.create_timer(1.0 / v['control_frequency'], self.on_tick)
+
+    def on_parameters_set(self, params):
+        for p in params:
+            self.values[p.name] = p.value
+        if any(p.name == 'stamped' for p in params):
+            self.get_logger().warn('stamped takes effect at the next start')
+        keep = self.tracks
+        self.configure()
+        self.tracks = keep if not any(p.name.startswith('track_') for p in params) \
+            else self.tracks
+        self.get_logger().info('parameters set: ' + ', '.join(
+            f'{p.name}={p.value}' for p in params))
+
+    # -- inputs ----------------------------------------------------------------------
+    def now(self):
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def on_odometry(self, msg):
+        try:
+            state, _, frame = convert.odometry_to_state(msg)
+        except ValueError as exc:
+            self.get_logger().warn(f'odometry dropped: {exc}', throttle_duration_sec=2.0)
+            return
+        self.state, self.odom_frame, self.odom_received = state, frame, self.now()
+
+    def on_goal(self, msg):
+        try:
+            goal, _, frame = convert.goal_from_pose(msg)
+        except ValueError as exc:
+            self.get_logger().warn(f'goal refused: {exc}')
+            return
+        if not frame:
+            self.get_logger().error('goal refused: it has no header.frame_id')
+            return
+        self.goal, self.goal_frame = goal, frame
+        self.progress = None
+        self.stopped = False
+        self.get_logger().info(f'new goal ({goal[0]:.2f}, {goal[1]:.2f}) in {frame}')
+
+    def on_obstacles(self, msg):
+        now = self.now()
+        updates, problems = convert.marker_updates(msg, now)
+        for p in problems:
+            self.get_logger().warn(f'track dropped: {p}', throttle_duration_sec=2.0)
+        for u in updates:
+            if u[0] == 'deleteall':
+                self.tracks.clear()
+            elif u[0] == 'delete':
+                self.tracks.remove(u[1])
+            else:
+                _, key, pos, radius, stamp = u
+                if abs(stamp - now) > self.tracks.timeout:   # clock skew: trust receipt
+                    stamp = now
+                self.tracks.update(key, pos, radius, stamp)
+
+    # -- control loop ----------------------------------------------------------------
+    def on_tick(self):
+        t0 = time.perf_counter()
+        now = self.now()
+        if self.last_tick is not None and now < self.last_tick:
+            self.get_logger().warn(f'time jumped back ({self.last_tick:.2f} -> {now:.2f} s): '
+                                   'resetting timers and track estimates')
+            self.tracks.clear()
+            self.swarm, self.progress, self.odom_received = None, None, None
+        self.last_tick = now
+        if self.goal is None:
+            return self.halt('idle' if self.status not in ('reached', 'blocked')
+                             else self.status)
+        if self.state is None or now - self.odom_received > self.values['odom_timeout']:
+            return self.halt('stale_input', 'no fresh odometry')
+        if self.goal_frame != self.odom_frame:
+            self.get_logger().error(f'goal refused: its frame "{self.goal_frame}" is not the '
+                                    f'odometry frame "{self.odom_frame}" (no tf here)')
+            self.goal = None
+            return self.halt('idle')
+        if goal_reached(self.state, self.goal, self.cfg.goal_tolerance):
+            self.goal = None
+            return self.halt('reached')
+        if self.no_progress(now):
+            self.get_logger().error(
+                f'blocked: no progress of {self.values["progress_distance"]} m towards the '
+                f'goal in {self.values["blocked_timeout"]} s; goal dropped')
+            self.goal = None
+            return self.halt('blocked')
+        self.tracks.expire(now)
+        step = plan(self.state, self.goal, self.tracks.tracks(now), self.cfg, self.rng,
+                    self.swarm, self.command)
+        self.swarm = step.swarm
+        self.publish_command(step.command)
+        self.set_status('navigating')
+        self.publish_views(step, now, (time.perf_counter() - t0) * 1e3)
+
+    def no_progress(self, now):
+        dist = math.hypot(*(self.goal - self.state.position))
+        if self.progress is None or dist < self.progress[0] - self.values['progress_distance']:
+            self.progress = (dist, now)
+        return now - self.progress[1] > self.values['blocked_timeout']
+
+    def halt(self, status, reason=None):
+        if not self.stopped:
+            self.publish_command(np.zeros(2))
+            self.stopped = True
+            if reason:
+                self.get_logger().warn(f'stopping: {reason}', throttle_duration_sec=5.0)
+        self.set_status(status)
+
+    def publish_command(self, command):
+        command = self.cfg.limits.clamp(np.asarray(command, dtype=float))
+        if np.any(command != 0):
+            self.stopped = False
+        self.command = command
+        self.cmd_pub.publish(convert.twist(command, self.values['stamped'],
+                                           self.get_clock().now().to_msg(),
+                                           'base_link'))
+
+    def set_status(self, status):
+        if status != self.status:
+            self.status = status
+            self.status_pub.publish(String(data=status))
+
+    def publish_views(self, step, now, tick_ms):
+        stamp = convert.sec_to_stamp(now)
+        if self.values['publish_swarm']:
+            self.plan_pub.publish(convert.path(step.path, self.odom_frame, stamp))
+            self.swarm_pub.publish(convert.point_markers('swarm', step.ends, self.odom_frame,
+                                                         stamp))
+        info = {'tick_ms': f'{tick_ms:.3f}', 'cost': f'{step.cost:.4g}',
+                'v': f'{step.command[0]:.3f}', 'w': f'{step.command[1]:.3f}'}
+        info.update({k: str(v) for k, v in step.info.items()})
+        st = DiagnosticStatus(level=DiagnosticStatus.OK, name='spsoipf_planner: control loop',
+                              message=self.status, hardware_id='spsoipf_planner',
+                              values=[KeyValue(key=k, value=v) for k, v in info.items()])
+        self.diag_pub.publish(DiagnosticArray(header=Header(stamp=stamp),
+                                              status=[st]))
+
+
+def main(args=None):
+    rclpy.init(args=with_default_params(args, 'planner.yaml'))
+    node = None
+    try:
+        node = PlannerNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+

@@ -1,0 +1,135 @@
+"""Planner and fake world in closed loop, in one process, in lockstep simulated time.
+
+``spsoipf-run SCENARIO [--seed N] [--out DIR] [-p name:=value ...]`` prints the outcome
+(JSON) and writes ``DIR/<scenario>.csv`` (trajectory) and ``DIR/<scenario>.png``.
+``run(...)`` is the same from Python: the tests and the benchmark call it.
+"""
+import argparse
+import json
+import os
+import pathlib
+import sys
+import time
+
+import rclpy
+import yaml
+from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile
+from std_msgs.msg import String
+
+from spsoipf_ros.core.scenario import load_scenario
+from spsoipf_ros.ros.fake_world_node import FakeWorldNode
+from spsoipf_ros.ros.parameters import default_params_file
+from spsoipf_ros.ros.planner_node import PlannerNode
+from spsoipf_ros.ros.send_goal import GoalSender
+
+
+def node_file_parameters(name, node_name):
+    """The ros__parameters of ``node_name`` in config/<name> as a dict."""
+    path = default_params_file(name)
+    if path is None:
+        return {}
+    return (yaml.safe_load(pathlib.Path(path).read_text()) or {}).get(
+        node_name, {}).get('ros__parameters', {})
+
+
+def overrides(values):
+    return [Parameter(k, value=v) for k, v in values.items()]
+
+
+def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
+        domain_id=None):
+    """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
+    tick statistics (``ticks``, ``tick_ms``: list of per-tick milliseconds)."""
+    scn = load_scenario(scenario_path)
+    context = Context()
+    rclpy.init(context=context, domain_id=domain_id)
+    nodes = []
+    try:
+        params = node_file_parameters('planner.yaml', 'spsoipf_planner')
+        params.update(goal_tolerance=scn.goal_tolerance, robot_radius=scn.robot_radius,
+                      seed=seed, use_sim_time=True)
+        params.update(planner_params or {})
+        world_params = node_file_parameters('fake_world.yaml', 'fake_world')
+        world_params.update(scenario=str(scenario_path), lockstep=True,
+                            trajectory_file=str(trajectory_file))
+        world = FakeWorldNode(context=context, parameter_overrides=overrides(world_params))
+        planner = PlannerNode(context=context, parameter_overrides=overrides(params))
+        client = Node('spsoipf_run', context=context)
+        nodes = [world, planner, client]
+        executor = SingleThreadedExecutor(context=context)
+        for n in nodes:
+            executor.add_node(n)
+        ticks = []
+        client.create_subscription(
+            DiagnosticArray, '/diagnostics', lambda m: ticks.extend(
+                float(kv.value) for st in m.status for kv in st.values if kv.key == 'tick_ms'),
+            10)
+        outcome = {}
+        client.create_subscription(
+            String, 'fake_world/outcome', lambda m: outcome.update(json.loads(m.data)),
+            QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+        sender = GoalSender(client)
+        deadline = time.monotonic() + wall_timeout
+        while planner.state is None and time.monotonic() < deadline:   # odometry first
+            executor.spin_once(timeout_sec=0.05)
+        if not sender.send(executor, *scn.goal, frame=world.values['frame_id']):
+            raise RuntimeError('the planner did not subscribe to goal_pose')
+        while outcome.get('status', 'running') == 'running' and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        if outcome.get('status', 'running') == 'running':
+            outcome['status'] = 'wall_timeout'
+        outcome.update(ticks=len(ticks), tick_ms=ticks)
+        return outcome
+    finally:
+        for n in nodes:
+            n.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+
+def parse_value(text):
+    return yaml.safe_load(text)
+
+
+def main(args=None):
+    argv = sys.argv[1:] if args is None else args
+    ap = argparse.ArgumentParser(prog='spsoipf-run', description=__doc__.splitlines()[0])
+    ap.add_argument('scenario', help='scenario file')
+    ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument('--out', default='out', help='folder for the CSV and PNG')
+    ap.add_argument('-p', dest='params', action='append', default=[],
+                    metavar='NAME:=VALUE', help='planner parameter override')
+    a = ap.parse_args(argv)
+    try:
+        params = dict(p.split(':=', 1) for p in a.params)
+    except ValueError:
+        ap.error('-p takes NAME:=VALUE')
+    params = {k: parse_value(v) for k, v in params.items()}
+    try:
+        scn = load_scenario(a.scenario)
+    except ValueError as exc:
+        print(f'error: {exc}', file=sys.stderr)
+        return 2
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    csv = out / f'{scn.name}.csv'
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    result = run(a.scenario, params, a.seed, csv)
+    ticks = sorted(result.pop('tick_ms'))
+    if ticks:
+        result['tick_ms_p50'] = round(ticks[len(ticks) // 2], 3)
+        result['tick_ms_p99'] = round(ticks[min(len(ticks) - 1, int(0.99 * len(ticks)))], 3)
+    from spsoipf_ros.bench.plot import plot_runs, read_trajectory
+    png = out / f'{scn.name}.png'
+    plot_runs(scn, {'spsoipf': read_trajectory(csv)}, png)
+    result.update(trajectory=str(csv), picture=str(png))
+    print(json.dumps(result, indent=2))
+    return 0 if result['status'] == 'success' else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())

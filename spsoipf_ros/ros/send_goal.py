@@ -1,0 +1,112 @@
+"""``send_goal X Y [--yaw A] [--frame odom] [--wait]``: publish one goal on ``goal_pose``.
+
+The goal is published once a subscriber is matched (a goal published into the void is
+lost). With ``--wait`` it exits 0 when the planner reports ``reached`` on
+``spsoipf_planner/status``, 1 on ``blocked``, 2 on timeout.
+"""
+import argparse
+import math
+import sys
+import time
+
+import rclpy
+from geometry_msgs.msg import PoseStamped
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile
+from std_msgs.msg import String
+
+from spsoipf_ros.ros import convert
+
+STATUS_TOPIC = 'spsoipf_planner/status'
+
+
+def goal_message(x, y, yaw, frame, stamp):
+    msg = PoseStamped()
+    msg.header.frame_id, msg.header.stamp = frame, stamp
+    msg.pose.position.x, msg.pose.position.y = float(x), float(y)
+    convert.yaw_to_quaternion(float(yaw), msg.pose.orientation)
+    return msg
+
+
+class GoalSender:
+    """Publishes a goal from ``node`` when matched and follows the planner's status."""
+
+    def __init__(self, node, status_topic=STATUS_TOPIC):
+        self.node = node
+        self.pub = node.create_publisher(PoseStamped, 'goal_pose', 10)
+        self.statuses = []
+        qos = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+        node.create_subscription(String, status_topic,
+                                 lambda m: self.statuses.append(m.data), qos)
+
+    def send(self, executor, x, y, yaw=0.0, frame='odom', match_timeout=10.0):
+        """Spin until a subscriber matches, publish the goal; False if none matched."""
+        deadline = time.monotonic() + match_timeout
+        while self.pub.get_subscription_count() == 0:
+            if time.monotonic() > deadline:
+                return False
+            executor.spin_once(timeout_sec=0.05)
+        self.statuses.clear()
+        self.pub.publish(goal_message(x, y, yaw, frame, self.node.get_clock().now().to_msg()))
+        return True
+
+    def wait(self, executor, timeout, done=('reached', 'blocked')):
+        """Spin until the planner reports one of ``done`` after navigating; returns it, or
+        None on timeout."""
+        deadline = time.monotonic() + timeout
+        seen_navigating = False
+        while time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+            while self.statuses:
+                s = self.statuses.pop(0)
+                seen_navigating |= s == 'navigating'
+                if s in done and (seen_navigating or s == 'blocked'):
+                    return s
+        return None
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(prog='send_goal', description=__doc__.splitlines()[0])
+    ap.add_argument('x', type=float, help='goal x [m]')
+    ap.add_argument('y', type=float, help='goal y [m]')
+    ap.add_argument('--yaw', type=float, default=0.0, help='goal yaw [rad]')
+    ap.add_argument('--frame', default='odom', help='frame of the goal (odometry frame)')
+    ap.add_argument('--wait', action='store_true', help='wait for reached or blocked')
+    ap.add_argument('--timeout', type=float, default=300.0, help='wait at most this [s]')
+    a = ap.parse_args(argv)
+    for name in ('x', 'y', 'yaw', 'timeout'):
+        if not math.isfinite(getattr(a, name)):
+            ap.error(f'{name} must be finite')
+    return a
+
+
+def main(args=None):
+    argv = sys.argv if args is None else args
+    a = parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
+    rclpy.init(args=argv)
+    node = None
+    try:
+        node = Node('send_goal')
+        executor = rclpy.executors.SingleThreadedExecutor()
+        executor.add_node(node)
+        sender = GoalSender(node)
+        if not sender.send(executor, a.x, a.y, a.yaw, a.frame):
+            node.get_logger().error('no subscriber on goal_pose: is the planner running?')
+            return 2
+        node.get_logger().info(f'goal ({a.x}, {a.y}, yaw {a.yaw}) sent in {a.frame}')
+        if not a.wait:
+            return 0
+        result = sender.wait(executor, a.timeout)
+        node.get_logger().info(f'planner status: {result or "timeout"}')
+        return {'reached': 0, 'blocked': 1}.get(result, 2)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        return 130
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,41 @@
+"""Shared helpers for in-process ROS tests: a private Context and ROS domain per test,
+discovery on localhost only, bounded waits."""
+import contextlib
+import itertools
+import os
+import time
+
+import rclpy
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+_domains = itertools.count(1 + (os.getpid() * 7) % 150)
+
+
+def next_domain():
+    worker = os.environ.get('PYTEST_XDIST_WORKER', 'gw0')
+    offset = int(worker[2:]) * 50 if worker[2:].isdigit() else 0
+    return (next(_domains) + offset) % 200 + 1
+
+
+@contextlib.contextmanager
+def ros_context():
+    """(context, executor, domain id) torn down on exit."""
+    context = Context()
+    domain = next_domain()
+    rclpy.init(context=context, domain_id=domain)
+    executor = SingleThreadedExecutor(context=context)
+    try:
+        yield context, executor, domain
+    finally:
+        executor.shutdown()
+        rclpy.try_shutdown(context=context)
+
+
+def spin_until(executor, predicate, timeout=10.0):
+    """Spin until predicate() is true or ``timeout`` [s] passes; returns predicate()."""
+    deadline = time.monotonic() + timeout
+    while not predicate() and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.02)
+    return predicate()

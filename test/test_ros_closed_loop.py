@@ -1,0 +1,38 @@
+"""Planner and fake world in one executor, lockstep simulated time, judged by the referee."""
+import json
+import math
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import pytest
+from ros_fixtures import next_domain
+
+from spsoipf_ros.ros.run_scenario import run
+
+REFEREE = pathlib.Path(__file__).resolve().parents[2] / 'shared' / 'tools' / 'check_runs.py'
+
+
+@pytest.mark.parametrize('name', ['static_circles', 'crossing_walker', 'headon_walker'])
+def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
+    csv = tmp_path / f'{name}__spsoipf__s0.csv'
+    out = run(scenario_dir / f'{name}.yaml', seed=0, trajectory_file=csv,
+              domain_id=next_domain(), wall_timeout=240)
+    assert out['status'] == 'success', out
+    assert out['ticks'] > 10
+    rows = [line.split(',') for line in csv.read_text().splitlines()[1:]]
+    v = [float(r[4]) for r in rows]
+    w = [float(r[5]) for r in rows]
+    assert all(0.0 <= x <= 0.8 + 1e-9 for x in v)
+    assert all(abs(x) <= math.pi / 6 + 1e-9 for x in w)
+    if REFEREE.exists():     # the shared referee recomputes the outcome from the CSV alone
+        scn = tmp_path / 'scn'
+        scn.mkdir()
+        shutil.copy(scenario_dir / f'{name}.yaml', scn)
+        res = json.loads(subprocess.run([sys.executable, str(REFEREE), str(scn),
+                                         str(tmp_path), '--json'], capture_output=True,
+                                        text=True, check=True).stdout)
+        assert len(res) == 1 and res[0]['success'] and not res[0]['collision']
+        assert res[0]['time'] == pytest.approx(out['time'], abs=0.021)
+        assert res[0]['path_length'] == pytest.approx(out['path_length'], rel=1e-3)

@@ -1,0 +1,164 @@
+"""The planner node's contract: parameters, stale input, frames, bounds, send_goal."""
+import os
+import subprocess
+import sys
+import threading
+
+import pytest
+import yaml
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile
+from ros_fixtures import ros_context, spin_until
+from std_msgs.msg import String
+
+from spsoipf_ros.core.config import PARAMETERS
+from spsoipf_ros.ros import convert
+from spsoipf_ros.ros.fake_world_node import FakeWorldNode
+from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, PLANNER_NODE, default_params_file
+from spsoipf_ros.ros.planner_node import PlannerNode
+from spsoipf_ros.ros.send_goal import goal_message
+
+
+class Probe:
+    """A test node that publishes odometry and goals and records cmd_vel and status."""
+
+    def __init__(self, context, executor):
+        self.node = Node('probe', context=context)
+        executor.add_node(self.node)
+        self.cmds, self.statuses = [], []
+        self.odom = self.node.create_publisher(Odometry, 'odom', 10)
+        self.goal = self.node.create_publisher(PoseStamped, 'goal_pose', 10)
+        self.node.create_subscription(Twist, 'cmd_vel',
+                                      lambda m: self.cmds.append((m.linear.x, m.angular.z)), 10)
+        self.node.create_subscription(
+            String, 'spsoipf_planner/status', lambda m: self.statuses.append(m.data),
+            QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+
+    def send_odom(self, x=0.0, y=0.0, yaw=0.0, frame='odom'):
+        self.odom.publish(convert.odometry(x, y, yaw, 0.0, 0.0, frame, 'base_link',
+                                           self.node.get_clock().now().to_msg()))
+
+    def send_goal(self, x, y, frame='odom'):
+        self.goal.publish(goal_message(x, y, 0.0, frame, self.node.get_clock().now().to_msg()))
+
+
+@pytest.fixture
+def rig():
+    with ros_context() as (context, executor, domain):
+        planner = PlannerNode(context=context, parameter_overrides=[
+            Parameter('odom_timeout', value=0.3)])
+        executor.add_node(planner)
+        probe = Probe(context, executor)
+        assert spin_until(executor, lambda: probe.odom.get_subscription_count() > 0
+                          and probe.goal.get_subscription_count() > 0)
+        yield planner, probe, executor
+        planner.destroy_node()
+        probe.node.destroy_node()
+
+
+def drive(executor, probe, predicate, timeout=5.0, odom=True):
+    def step():
+        if odom:
+            probe.send_odom()
+        return predicate()
+    return spin_until(executor, step, timeout)
+
+
+def test_moves_towards_goal_within_bounds_then_stale_odometry_stops(rig):
+    planner, probe, executor = rig
+    probe.send_odom()
+    probe.send_goal(5.0, 0.0)
+    assert drive(executor, probe, lambda: len(probe.cmds) > 5)
+    assert 'navigating' in probe.statuses
+    for v, w in probe.cmds:
+        assert 0.0 <= v <= 0.8 and abs(w) <= 3.14159 / 6 + 1e-9
+    assert any(v > 0 for v, _ in probe.cmds)
+    assert spin_until(executor, lambda: 'stale_input' in probe.statuses
+                      and probe.cmds[-1] == (0.0, 0.0), 3.0)
+    n = len(probe.cmds)
+    spin_until(executor, lambda: False, 0.5)
+    assert len(probe.cmds) == n                                # one zero, then silence
+    assert probe.cmds.count((0.0, 0.0)) == 1
+
+
+def test_goal_in_another_frame_is_refused(rig):
+    planner, probe, executor = rig
+    probe.send_odom()
+    probe.send_goal(5.0, 0.0, frame='map')
+    drive(executor, probe, lambda: False, 1.0)
+    assert planner.goal is None and planner.status == 'idle'
+    assert all(c == (0.0, 0.0) for c in probe.cmds)
+
+
+def test_parameters_change_at_runtime_and_bad_ones_are_refused(rig):
+    planner, probe, executor = rig
+    ok = planner.set_parameters([Parameter('particles', value=16)])[0]
+    assert ok.successful and planner.cfg.particles == 16
+    for bad in ([Parameter('max_linear_velocity', value=-1.0)],
+                [Parameter('min_linear_velocity', value=0.9)],
+                [Parameter('cost_terms', value=['attraction', 'teleport'])],
+                [Parameter('optimizer', value='annealing')],
+                [Parameter('control_frequency', value=0.0)]):
+        result = planner.set_parameters(bad)[0]
+        assert not result.successful and result.reason
+    assert planner.cfg.max_linear_velocity == 0.8 and planner.cfg.min_linear_velocity == 0.0
+    assert planner.get_parameter('cost_terms').value == list(PARAMETERS['cost_terms'].default)
+    ok = planner.set_parameters([Parameter('max_linear_velocity', value=0.4)])[0]
+    assert ok.successful
+    probe.send_odom()
+    probe.send_goal(5.0, 0.0)
+    assert drive(executor, probe, lambda: len(probe.cmds) > 20)
+    assert max(v for v, _ in probe.cmds) <= 0.4 + 1e-12
+
+
+def test_invalid_startup_parameters_are_refused():
+    with ros_context() as (context, executor, domain):
+        with pytest.raises(Exception, match='min_linear_velocity'):
+            PlannerNode(context=context, parameter_overrides=[
+                Parameter('min_linear_velocity', value=0.5),
+                Parameter('max_linear_velocity', value=0.3)])
+        with pytest.raises(Exception, match='particles'):
+            PlannerNode(context=context, parameter_overrides=[Parameter('particles', value=0)])
+
+
+def test_config_files_cover_every_parameter_with_valid_values():
+    planner = yaml.safe_load(open(default_params_file('planner.yaml')))
+    values = planner['spsoipf_planner']['ros__parameters']
+    assert set(values) == set(PARAMETERS) | set(PLANNER_NODE)
+    from spsoipf_ros.core.config import PlannerConfig
+    PlannerConfig(**{k: values[k] for k in PARAMETERS})
+    world = yaml.safe_load(open(default_params_file('fake_world.yaml')))
+    assert set(world['fake_world']['ros__parameters']) == set(FAKE_WORLD_NODE)
+
+
+def test_send_goal_wait_returns_zero_on_reachable_goal(tmp_path):
+    scn = tmp_path / 'short.yaml'
+    scn.write_text(yaml.safe_dump({'name': 'short', 'robot': {'start': [0, 0, 0],
+                                                              'radius': 0.2},
+                                   'goal': [9, 9], 'time_limit': 60}))
+    with ros_context() as (context, executor, domain):
+        world = FakeWorldNode(context=context, parameter_overrides=[
+            Parameter('scenario', value=str(scn)), Parameter('lockstep', value=True)])
+        planner = PlannerNode(context=context, parameter_overrides=[
+            Parameter('use_sim_time', value=True)])
+        executor.add_node(world)
+        executor.add_node(planner)
+        stop = threading.Event()
+        spinner = threading.Thread(target=lambda: [executor.spin_once(timeout_sec=0.02)
+                                                   for _ in iter(stop.is_set, True)])
+        spinner.start()
+        try:
+            env = dict(os.environ, ROS_DOMAIN_ID=str(domain))
+            done = subprocess.run([sys.executable, '-m', 'spsoipf_ros.ros.send_goal', '2.0',
+                                   '0.5', '--wait', '--timeout', '60'], env=env, timeout=90,
+                                  capture_output=True, text=True)
+        finally:
+            stop.set()
+            spinner.join()
+            world.destroy_node()
+            planner.destroy_node()
+        assert done.returncode == 0, done.stderr
+        assert 'reached' in done.stderr
