@@ -28,8 +28,9 @@ def plot_runs(scenario, trajectories, path, title=None):
     for o in scenario.obstacles:
         if o.moving:
             track = np.array([obstacle_positions([o], t)[0] for t in times])
-            ax.plot(track[:, 0], track[:, 1], color='tab:red', alpha=0.15,
-                    linewidth=2 * o.radius * 72 / 1.0 / 10, solid_capstyle='round')
+            for c in track[::4]:                  # the tube the disc sweeps during the run
+                ax.add_patch(Circle(c, o.radius, color='tab:red', alpha=0.04, lw=0))
+            ax.plot(track[:, 0], track[:, 1], color='tab:red', alpha=0.4, lw=0.8)
             ax.add_patch(Circle(track[0], o.radius, fill=False, color='tab:red', ls='--'))
         else:
             ax.add_patch(Circle(o.center, o.radius, color='0.35'))
