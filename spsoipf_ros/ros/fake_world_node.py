@@ -10,10 +10,8 @@ import json
 import time
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile
 from rosgraph_msgs.msg import Clock
@@ -24,7 +22,8 @@ from visualization_msgs.msg import MarkerArray
 from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.core.world import World
 from spsoipf_ros.ros import convert
-from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator, with_default_params
+from spsoipf_ros.ros.entry import spin_node
+from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator
 
 LATCHED = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
 
@@ -120,14 +119,4 @@ class FakeWorldNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=with_default_params(args, 'fake_world.yaml'))
-    node = None
-    try:
-        node = FakeWorldNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    return spin_node(FakeWorldNode, 'fake_world.yaml', args)

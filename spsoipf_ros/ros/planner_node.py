@@ -8,7 +8,6 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry, Path
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, qos_profile_sensor_data
 from std_msgs.msg import Header, String
@@ -18,7 +17,8 @@ from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
 from spsoipf_ros.core.planner import goal_reached, plan
 from spsoipf_ros.core.tracking import TrackTable
 from spsoipf_ros.ros import convert
-from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator, with_default_params
+from spsoipf_ros.ros.entry import spin_node
+from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
 
 LATCHED = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
 STATUSES = ('idle', 'navigating', 'reached', 'stale_input', 'blocked')
@@ -205,15 +205,4 @@ class PlannerNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=with_default_params(args, 'planner.yaml'))
-    node = None
-    try:
-        node = PlannerNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-
+    return spin_node(PlannerNode, 'planner.yaml', args)
