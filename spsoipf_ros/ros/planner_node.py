@@ -60,24 +60,30 @@ class PlannerNode(Node):
         self.set_status('idle')
 
     # -- configuration ---------------------------------------------------------------
-    def configure(self):
+    def configure(self, changed=None):
+        """Build what depends on the parameters; ``changed`` (names) limits the rebuild to
+        what those affect, so a weight change keeps the tracks, the random stream and the
+        timer. None rebuilds everything."""
         v = self.values
+
+        def touched(*names):
+            return changed is None or not changed.isdisjoint(names)
         self.cfg = PlannerConfig(**{k: v[k] for k in PARAMETERS})
-        self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'])
-        self.rng = np.random.default_rng(v['seed'])
-        if getattr(self, 'timer', None) is not None:
-            self.destroy_timer(self.timer)
-        self.timer = self.create_timer(1.0 / v['control_frequency'], self.on_tick)
+        if touched('track_timeout', 'track_velocity_smoothing'):
+            self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'])
+        if touched('seed'):
+            self.rng = np.random.default_rng(v['seed'])
+        if touched('control_frequency'):
+            if getattr(self, 'timer', None) is not None:
+                self.destroy_timer(self.timer)
+            self.timer = self.create_timer(1.0 / v['control_frequency'], self.on_tick)
 
     def on_parameters_set(self, params):
         for p in params:
             self.values[p.name] = p.value
         if any(p.name == 'stamped' for p in params):
             self.get_logger().warn('stamped takes effect at the next start')
-        keep = self.tracks
-        self.configure()
-        self.tracks = keep if not any(p.name.startswith('track_') for p in params) \
-            else self.tracks
+        self.configure({p.name for p in params})
         self.get_logger().info('parameters set: ' + ', '.join(
             f'{p.name}={p.value}' for p in params))
 

@@ -91,10 +91,6 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         rclpy.try_shutdown(context=context)
 
 
-def parse_value(text):
-    return yaml.safe_load(text)
-
-
 def main(args=None):
     argv = sys.argv[1:] if args is None else args
     ap = argparse.ArgumentParser(prog='spsoipf-run', description=__doc__.splitlines()[0])
@@ -108,7 +104,7 @@ def main(args=None):
         params = dict(p.split(':=', 1) for p in a.params)
     except ValueError:
         ap.error('-p takes NAME:=VALUE')
-    params = {k: parse_value(v) for k, v in params.items()}
+    params = {k: yaml.safe_load(v) for k, v in params.items()}
     try:
         scn = load_scenario(a.scenario)
     except ValueError as exc:
