@@ -2,7 +2,8 @@
 
 Obstacles are spread uniformly over a square of ``--area`` metres around the robot, moving
 at up to 0.5 m/s, so the broad phase keeps the ones that can matter within the horizon;
-the table reports how many that was. Usage: ``spsoipf-step-bench [--repeats N]``.
+the table reports how many that was, and how many the narrow phase then kept on average
+(those within reach of the rollouts' bounding boxes). Usage: ``spsoipf-step-bench [--repeats N]``.
 """
 import argparse
 import time
@@ -25,7 +26,7 @@ def time_step(particles, obstacles, repeats, area, seed=0):
     tracks = Tracks(centers, rng.uniform(0.1, 0.4, obstacles),
                     rng.uniform(-0.5, 0.5, (obstacles, 2)))
     state = RobotState(0.0, 0.0, 0.0, 0.5, 0.0)
-    swarm, times = None, []
+    swarm, times, near = None, [], []
     for i in range(repeats + 5):
         t0 = time.perf_counter()
         step = plan(state, [20.0, 5.0], tracks, cfg, rng, swarm)
@@ -33,8 +34,9 @@ def time_step(particles, obstacles, repeats, area, seed=0):
         swarm = step.swarm
         if i >= 5:
             times.append(dt)
+            near.append(step.info['tracks_near'])
     t = np.array(times) * 1e6
-    return np.median(t), np.percentile(t, 99), step.info['tracks_considered']
+    return np.median(t), np.percentile(t, 99), step.info['tracks_considered'], np.mean(near)
 
 
 def main(argv=None):
@@ -44,12 +46,12 @@ def main(argv=None):
     ap.add_argument('--particles', type=int, nargs='+', default=[16, 64, 256])
     ap.add_argument('--obstacles', type=int, nargs='+', default=[10, 100, 1000])
     a = ap.parse_args(argv)
-    print('| particles | obstacles | considered | median [us] | p99 [us] |')
-    print('|---:|---:|---:|---:|---:|')
+    print('| particles | obstacles | considered | near (mean) | median [us] | p99 [us] |')
+    print('|---:|---:|---:|---:|---:|---:|')
     for p in a.particles:
         for m in a.obstacles:
-            med, p99, used = time_step(p, m, a.repeats, a.area)
-            print(f'| {p} | {m} | {used} | {med:.0f} | {p99:.0f} |', flush=True)
+            med, p99, used, near = time_step(p, m, a.repeats, a.area)
+            print(f'| {p} | {m} | {used} | {near:.1f} | {med:.0f} | {p99:.0f} |', flush=True)
 
 
 if __name__ == '__main__':

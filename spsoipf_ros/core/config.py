@@ -5,6 +5,7 @@ defaults, descriptions and ranges live here and nowhere else.
 """
 import math
 from dataclasses import dataclass, field, fields, make_dataclass, replace
+from functools import cached_property
 
 from .costs import TERMS
 from .kinematics import Limits
@@ -95,7 +96,7 @@ class _PlannerConfigMethods:
                                            for f in fields(self)}).items():
             raise ValueError(f'{name}: {problem}')
 
-    @property
+    @cached_property
     def limits(self):
         """The kinematic :class:`Limits` (0 acceleration = unbounded)."""
         return Limits(float(self.min_linear_velocity), float(self.max_linear_velocity),

@@ -11,7 +11,7 @@ import numpy as np
 
 from .influence import influence_affine
 from .kinematics import ramp, rollout, wrap_angle
-from .potentials import attractive_potential, repulsive_from_clearance
+from .potentials import attractive_potential, goal_factor, influence_gap
 
 
 @dataclass(frozen=True)
@@ -54,7 +54,9 @@ class Batch:
     """N candidate target commands, their rollouts and the derived quantities, lazily.
 
     targets: (N, 2) (v, w). commands: (N, K, 2) the ramped command in each rollout step.
-    poses: (N, K, 3) the pose at the end of each step.
+    poses: (N, K, 3) the pose at the end of each step; x, y: (N, K) contiguous copies of
+    its position [m]. Per-obstacle arrays put the obstacle axis first, (M', N, K), so the
+    sums over obstacles add whole blocks instead of reducing a short trailing axis.
     """
 
     def __init__(self, problem, targets):
@@ -63,13 +65,20 @@ class Batch:
         dt = problem.cfg.rollout_dt
         self.commands = ramp(problem.command, targets, problem.cfg.limits, problem.times)
         self.poses = rollout(problem.pose, self.commands, dt)
+        self.x = np.ascontiguousarray(self.poses[..., 0])
+        self.y = np.ascontiguousarray(self.poses[..., 1])
+
+    @cached_property
+    def goal_distance(self):
+        """(N, K) distance from each rollout pose to the goal [m]."""
+        goal = self.problem.goal
+        return np.hypot(self.x - goal[0], self.y - goal[1])
 
     @cached_property
     def end_index(self):
         """(N,) the step at which the rollout ends: the first within the goal tolerance
         (the run is over there), else the last."""
-        p = self.problem
-        near = np.linalg.norm(self.poses[..., :2] - p.goal, axis=-1) <= p.cfg.goal_tolerance
+        near = self.goal_distance <= self.problem.cfg.goal_tolerance
         return np.where(near.any(axis=1), near.argmax(axis=1), near.shape[1] - 1)
 
     @cached_property
@@ -88,20 +97,57 @@ class Batch:
         return self.commands[np.arange(len(self.poses)), self.end_index, 0]
 
     @cached_property
-    def clearances(self):
-        """(N, K, M) signed clearance to each predicted obstacle [m]."""
+    def reach(self):
+        """(M,) the clearance [m] beyond which an obstacle costs nothing: its largest d0
+        (eq. 8 at the top speed) when the repulsion is on, and the barrier's margin."""
+        p = self.problem
+        cfg = p.cfg
+        reach = np.full(len(p.tracks), cfg.safety_margin)
+        if 'repulsion' in cfg.cost_terms:
+            base, slope = p.influence
+            top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
+            reach = np.maximum(reach, base + slope * top)
+        return reach
+
+    @cached_property
+    def near(self):
+        """Indices of the obstacles within :attr:`reach` of some rollout pose (narrow phase).
+
+        Per step, the distance from an obstacle's predicted centre to the box around all N
+        poses bounds its clearance from below, so the obstacles left out cost exactly 0.
+        """
         p = self.problem
         obs = p.obstacle_positions                                        # (K, M, 2)
-        dx = self.poses[:, :, 0, None] - obs[None, :, :, 0]
-        dy = self.poses[:, :, 1, None] - obs[None, :, :, 1]
-        return np.sqrt(dx * dx + dy * dy) - (p.tracks.radii + p.cfg.robot_radius)
+        ox, oy = obs[..., 0], obs[..., 1]
+        gx = np.maximum(np.maximum(self.x.min(axis=0)[:, None] - ox,
+                                   ox - self.x.max(axis=0)[:, None]), 0.0)
+        gy = np.maximum(np.maximum(self.y.min(axis=0)[:, None] - oy,
+                                   oy - self.y.max(axis=0)[:, None]), 0.0)
+        gap = np.hypot(gx, gy) - p.tracks.radii - p.cfg.robot_radius     # (K, M)
+        return np.flatnonzero((gap <= self.reach).any(axis=0))
+
+    @cached_property
+    def clearances(self):
+        """(M', N, K) signed clearance to each near predicted obstacle [m]
+        (the obstacles :attr:`near` lists, in that order)."""
+        p = self.problem
+        obs = p.obstacle_positions[:, self.near].transpose(2, 1, 0)       # (2, M', K)
+        rad = p.tracks.radii[self.near] + p.cfg.robot_radius
+        dx = self.x - obs[0][:, None, :]                                  # (M', N, K)
+        dy = self.y - obs[1][:, None, :]
+        dx *= dx
+        dy *= dy
+        dx += dy
+        np.sqrt(dx, out=dx)
+        dx -= rad[:, None, None]
+        return dx
 
     @cached_property
     def min_clearance(self):
-        """(N, K) clearance to the nearest obstacle, inf without obstacles or after the end
-        step [m]."""
+        """(N, K) clearance to the nearest near obstacle; inf with none within reach or after
+        the end step [m]."""
         c = self.clearances
-        c = c.min(axis=-1) if c.shape[-1] else np.full(c.shape[:2], np.inf)
+        c = c.min(axis=0) if len(c) else np.full(self.x.shape, np.inf)
         return np.where(self.active, c, np.inf)
 
 
@@ -123,15 +169,15 @@ def repulsion(p, b):
     candidate feels obstacles from farther away.
     """
     cfg = p.cfg
-    if len(p.tracks) == 0:
+    if len(b.near) == 0:
         return np.zeros(len(b.targets))
-    base, slope = p.influence
-    d0 = base + slope * np.abs(b.commands[..., :1])                      # (N, K, M)
-    rho = np.maximum(b.clearances, cfg.min_clearance)
-    rho_g = np.linalg.norm(b.poses[..., :2] - p.goal, axis=-1)[..., None]
-    u = repulsive_from_clearance(rho, rho_g, cfg.repulsion_gain, d0,
-                                 cfg.repulsion_goal_power, cfg.repulsion_goal_cap)
-    return np.where(b.active, u.sum(axis=-1), 0.0).sum(axis=-1) / b.active.sum(axis=-1)
+    base, slope = (a[b.near, None, None] for a in p.influence)
+    d0 = base + slope * np.abs(b.commands[..., 0])                       # (M', N, K)
+    gap = influence_gap(np.maximum(b.clearances, cfg.min_clearance), d0, out=d0)
+    gap *= gap
+    factor = goal_factor(b.goal_distance, cfg.repulsion_goal_power, cfg.repulsion_goal_cap)[0]
+    u = (0.5 * cfg.repulsion_gain) * gap.sum(axis=0) * factor            # (N, K)
+    return np.where(b.active, u, 0.0).sum(axis=-1) / b.active.sum(axis=-1)
 
 
 def kinematic(p, b):

@@ -4,6 +4,12 @@ from dataclasses import dataclass
 import numpy as np
 
 
+def clip(a, low, high):
+    """``np.clip`` without its dispatch overhead (several microseconds a call in numpy 2,
+    which the hot path pays a dozen times a tick); NaN stays NaN."""
+    return np.minimum(np.maximum(a, low), high)
+
+
 @dataclass(frozen=True)
 class Limits:
     """Kinematic limits of the robot.
@@ -44,9 +50,9 @@ class Limits:
 
     def clamp(self, command):
         """Clip (..., 2) commands into the bounds; non-finite entries become the stop command."""
-        stop = np.clip(0.0, self.low, self.high)
+        stop = clip(0.0, self.low, self.high)
         command = np.where(np.isfinite(command), command, stop)
-        return np.clip(command, self.low, self.high)
+        return clip(command, self.low, self.high)
 
 
 def ramp(current, target, limits, t):
@@ -58,17 +64,22 @@ def ramp(current, target, limits, t):
     t = np.asarray(t, dtype=float)
     step = np.stack([limits.acc_v * t, limits.acc_w * t], axis=-1)          # (K, 2)
     delta = np.asarray(target)[..., None, :] - current                      # (..., 1, 2)
-    return current + np.clip(delta, -step, step)
+    return current + clip(delta, -step, step)
+
+
+def chord(v, w, dt):
+    """Length [m] and turn [rad] of the exact unicycle arc over dt [s] at constant (v, w):
+    the robot moves ``length`` along the heading it has half-way, ``yaw + turn / 2``.
+    Broadcasts; exact for any w, w = 0 included (the sinc)."""
+    turn = w * dt
+    return v * dt * np.sinc(turn / (2.0 * np.pi)), turn
 
 
 def arc_step(x, y, yaw, v, w, dt):
     """Exact unicycle motion over dt [s] with constant (v, w); broadcasts. -> (x, y, yaw)."""
-    yaw1 = yaw + w * dt
-    small = np.abs(w) < 1e-9
-    w_safe = np.where(small, 1.0, w)
-    dx = np.where(small, v * np.cos(yaw) * dt, v / w_safe * (np.sin(yaw1) - np.sin(yaw)))
-    dy = np.where(small, v * np.sin(yaw) * dt, -v / w_safe * (np.cos(yaw1) - np.cos(yaw)))
-    return x + dx, y + dy, yaw1
+    length, turn = chord(v, w, dt)
+    mid = yaw + 0.5 * turn
+    return x + length * np.cos(mid), y + length * np.sin(mid), yaw + turn
 
 
 def rollout(pose, commands, dt):
@@ -77,14 +88,15 @@ def rollout(pose, commands, dt):
     pose: (3,) x [m], y [m], yaw [rad]; commands: (P, K, 2), the command during each step;
     dt: step length [s]. Returns (P, K, 3): the pose at the end of each step.
     """
-    v, w = commands[..., 0], commands[..., 1]
-    yaw_end = pose[2] + np.cumsum(w * dt, axis=-1)                   # (P, K)
-    yaw_start = np.concatenate([np.full(yaw_end.shape[:-1] + (1,), pose[2]),
-                                yaw_end[..., :-1]], axis=-1)
-    x1, y1, _ = arc_step(0.0, 0.0, yaw_start, v, w, dt)               # displacements
-    x = pose[0] + np.cumsum(x1, axis=-1)
-    y = pose[1] + np.cumsum(y1, axis=-1)
-    return np.stack([x, y, yaw_end], axis=-1)
+    length, turn = chord(commands[..., 0], commands[..., 1], dt)      # (P, K)
+    out = np.empty(commands.shape[:-1] + (3,))
+    yaw = np.cumsum(turn, axis=-1, out=out[..., 2])
+    yaw += pose[2]
+    mid = yaw - 0.5 * turn
+    for axis, trig in ((0, np.cos), (1, np.sin)):
+        np.cumsum(length * trig(mid), axis=-1, out=out[..., axis])
+        out[..., axis] += pose[axis]
+    return out
 
 
 def wrap_angle(a):

@@ -131,6 +131,7 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
         problem, fixed, swarm, rng)
     command = limits.clamp(ramp(prev, best, limits, [cfg.rollout_dt])[0])
     info.update(tracks=len(tracks), tracks_relevant=relevant, tracks_considered=len(considered),
+                tracks_near=len(batch.near),
                 min_clearance=float(batch.min_clearance[i].min()),
                 preferred_speed=problem.preferred_speed)
     return StepResult(command=command, target=best, swarm=swarm, path=batch.poses[i],

@@ -52,11 +52,23 @@ def goal_factor(rho_g, power, cap):
 def repulsive_from_clearance(rho, rho_g, eta, d0, power, cap):
     """Repulsive potential from clearances: ``1/2 eta (1/rho - 1/d0)^2 min(rho_g, cap)^n``.
 
-    rho: (..., M) clearances already floored at rho_min [m]; rho_g: (..., 1) distance to the
-    goal [m]; d0 broadcastable to rho [m]. Returns (..., M), 0 outside d0.
+    rho: clearances already floored at rho_min [m], any shape (e.g. (..., M) or
+    (M, N, K)); rho_g: distance to the goal [m] and d0 [m], both broadcastable to rho.
+    Returns rho's shape, 0 outside d0.
     """
-    gap = np.maximum(1.0 / rho - 1.0 / d0, 0.0)        # 0 exactly where rho >= d0
+    gap = influence_gap(rho, d0)
     return (0.5 * eta) * (gap * gap) * goal_factor(rho_g, power, cap)[0]
+
+
+def influence_gap(rho, d0, out=None):
+    """``max(1/rho - 1/d0, 0)``: 0 exactly where the clearance rho [m] reaches d0 [m].
+
+    rho and d0 broadcast; ``out`` (e.g. rho itself, or d0) receives the result in place.
+    """
+    inv_d0 = np.reciprocal(d0)
+    gap = np.reciprocal(rho, out=out)
+    gap -= inv_d0
+    return np.maximum(gap, 0.0, out=gap)
 
 
 def repulsive_potential(q, centers, radii, robot_radius, goal, eta, d0, power=2.0,

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .kinematics import clip
+
 
 @dataclass
 class Swarm:
@@ -45,7 +47,7 @@ def to_commands(unit, low, high):
 def to_unit(commands, low, high):
     """Inverse of :func:`to_commands`, clipped into the unit square."""
     width = np.maximum(high - low, 1e-12)
-    return np.clip((commands - low) / width, 0.0, 1.0)
+    return clip((commands - low) / width, 0.0, 1.0)
 
 
 def evolutionary_factor(positions, best_index):
@@ -57,8 +59,8 @@ def evolutionary_factor(positions, best_index):
     n = positions.shape[0]
     if n < 2:
         return 0.0
-    dist = np.linalg.norm(positions[:, None, :] - positions[None, :, :], axis=-1)
-    mean = dist.sum(axis=1) / (n - 1)
+    x, y = positions[:, 0], positions[:, 1]
+    mean = np.hypot(x[:, None] - x, y[:, None] - y).sum(axis=1) / (n - 1)
     span = mean.max() - mean.min()
     return float((mean[best_index] - mean.min()) / span) if span > 1e-12 else 0.0
 
@@ -77,8 +79,8 @@ def move(swarm, global_best, inertia, c1, c2, speed_fraction, rng):
     vel = (inertia * swarm.velocities
            + c1 * r1 * (swarm.best_positions - swarm.positions)
            + c2 * r2 * (global_best - swarm.positions))
-    swarm.velocities = np.clip(vel, -speed_fraction, speed_fraction)
-    swarm.positions = np.clip(swarm.positions + swarm.velocities, 0.0, 1.0)
+    swarm.velocities = clip(vel, -speed_fraction, speed_fraction)
+    swarm.positions = clip(swarm.positions + swarm.velocities, 0.0, 1.0)
 
 
 def remember(swarm, costs):
