@@ -150,3 +150,15 @@ def test_apso_inertia_range_and_factor():
     pts = np.array([[0.0, 0.0], [0.1, 0.0], [0.0, 0.1], [1.0, 1.0]])
     assert evolutionary_factor(pts, 3) == pytest.approx(1.0)   # the outlier is the best
     assert 0.0 <= evolutionary_factor(pts, 0) < 0.1
+
+
+@pytest.mark.parametrize('w', [0.0, 1e-12, 0.3, -2.0])
+def test_arc_step_is_the_circular_arc(w):
+    x, y, yaw = arc_step(1.0, -1.0, 0.7, 0.6, w, 0.5)
+    if abs(w) < 1e-9:
+        expect = (1.0 + 0.3 * np.cos(0.7), -1.0 + 0.3 * np.sin(0.7))
+    else:
+        r = 0.6 / w
+        expect = (1.0 + r * (np.sin(0.7 + w * 0.5) - np.sin(0.7)),
+                  -1.0 - r * (np.cos(0.7 + w * 0.5) - np.cos(0.7)))
+    np.testing.assert_allclose([x, y, yaw], [*expect, 0.7 + w * 0.5], atol=1e-12)

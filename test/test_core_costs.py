@@ -1,0 +1,42 @@
+"""The batched cost terms against the per-point reference functions of core.potentials."""
+import numpy as np
+import pytest
+
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.costs import Problem, evaluate
+from spsoipf_ros.core.potentials import clearance, repulsive_potential
+from spsoipf_ros.core.types import Tracks
+
+
+def problem(seed, n_tracks=40, **cfg):
+    rng = np.random.default_rng(seed)
+    cfg = PlannerConfig(**cfg)
+    tracks = Tracks(rng.uniform(-8, 8, (n_tracks, 2)), rng.uniform(0.1, 0.8, n_tracks),
+                    rng.uniform(-0.6, 0.6, (n_tracks, 2)),
+                    observed=rng.uniform(size=n_tracks) < 0.7)
+    return Problem(cfg=cfg, pose=np.array([0.0, 0.0, rng.uniform(-3, 3)]),
+                   command=np.array([0.4, 0.1]), goal=np.array([5.0, 1.0]),
+                   target=np.array([5.0, 1.0]), tracks=tracks,
+                   times=cfg.rollout_dt * np.arange(1, 21), preferred_speed=0.8), rng
+
+
+@pytest.mark.parametrize('seed', range(5))
+def test_repulsion_and_clearance_equal_the_unpruned_reference(seed):
+    """The narrow phase skips obstacles; what it skips must cost exactly nothing."""
+    p, rng = problem(seed)
+    targets = rng.uniform([0.0, -0.52], [0.8, 0.52], (30, 2))
+    _, parts, b = evaluate(p, targets)
+    assert 0 < len(b.near) < len(p.tracks)          # the test exercises the pruning
+    cfg = p.cfg
+    obs = p.obstacle_positions                                          # (K, M, 2)
+    base, slope = p.influence
+    d0 = base + slope * np.abs(b.commands[..., :1])                     # (N, K, M)
+    u = repulsive_potential(b.poses[..., :2], obs[None], p.tracks.radii, cfg.robot_radius,
+                            p.goal, cfg.repulsion_gain, d0, cfg.repulsion_goal_power,
+                            cfg.repulsion_goal_cap, cfg.min_clearance).sum(axis=-1)
+    expect = (u * b.active).sum(axis=1) / b.active.sum(axis=1)
+    np.testing.assert_allclose(parts['repulsion'], cfg.repulsion_weight * expect,
+                               rtol=1e-12, atol=1e-15)
+    full = clearance(b.poses[..., :2], obs[None], p.tracks.radii, cfg.robot_radius).min(-1)
+    within = full <= cfg.safety_margin
+    np.testing.assert_allclose(b.min_clearance[within & b.active], full[within & b.active])
