@@ -12,6 +12,7 @@ setup(
         ('share/ament_index/resource_index/packages', [f'resource/{PACKAGE}']),
         (f'share/{PACKAGE}', ['package.xml']),
         (f'share/{PACKAGE}/config', glob('config/*.yaml')),
+        (f'share/{PACKAGE}/config/planners', glob('config/planners/*.yaml')),
         (f'share/{PACKAGE}/scenarios', glob('scenarios/*.yaml')),
     ],
     install_requires=['setuptools', 'numpy', 'pyyaml'],
@@ -29,6 +30,10 @@ setup(
             'spsoipf-run = spsoipf_ros.ros.run_scenario:main',
             'step_bench = spsoipf_ros.bench.step_timing:main',
             'spsoipf-step-bench = spsoipf_ros.bench.step_timing:main',
+            'bench = spsoipf_ros.bench.run_bench:main',
+            'spsoipf-bench = spsoipf_ros.bench.run_bench:main',
+            'make_suite = spsoipf_ros.bench.make_suite:main',
+            'spsoipf-make-suite = spsoipf_ros.bench.make_suite:main',
         ],
     },
 )

@@ -33,6 +33,7 @@ spsoipf_planner:
     influence_margin: 0.5
     max_obstacle_speed: 0.0
     fixed_influence_distance: 0.0
+    proximity_distance: 1.0
     line_of_sight_epsilon: 0.01
     cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier]
     attraction_weight: 1.0
@@ -43,6 +44,7 @@ spsoipf_planner:
     heading_weight: 1.0
     barrier_weight: 1000.0
     goal_distance_weight: 1.0
+    proximity_weight: 1.0
     control_frequency: 10.0
     odom_timeout: 0.5
     track_timeout: 1.0

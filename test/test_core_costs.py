@@ -1,4 +1,6 @@
 """The batched cost terms against the per-point reference functions of core.potentials."""
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -40,3 +42,12 @@ def test_repulsion_and_clearance_equal_the_unpruned_reference(seed):
     full = clearance(b.poses[..., :2], obs[None], p.tracks.radii, cfg.robot_radius).min(-1)
     within = full <= cfg.safety_margin
     np.testing.assert_allclose(b.min_clearance[within & b.active], full[within & b.active])
+
+
+def test_proximity_is_one_at_contact_and_zero_beyond_its_distance():
+    p, _ = problem(0, cost_terms=['proximity'], proximity_distance=0.5)
+    _, parts, b = evaluate(p, np.array([[0.0, 0.0], [0.8, 0.0], [0.8, 0.5]]))
+    c = np.clip(b.min_clearance.min(axis=1), 0.0, 0.5)
+    np.testing.assert_allclose(parts['proximity'], (1 - c / 0.5) ** 2)
+    far = replace(p, tracks=p.tracks.subset(np.array([], dtype=int)))
+    assert np.all(evaluate(far, np.array([[0.5, 0.0]]))[1]['proximity'] == 0.0)

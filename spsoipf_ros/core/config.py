@@ -11,7 +11,7 @@ from .costs import TERMS
 from .kinematics import Limits
 
 COST_TERMS = tuple(TERMS)
-OPTIMIZERS = ('swarm', 'grid')
+OPTIMIZERS = ('swarm', 'grid', 'gradient')
 
 
 @dataclass(frozen=True)
@@ -36,8 +36,9 @@ PARAMETERS = {
                                      0.0, 100.0),
     'goal_tolerance': Spec(0.2, 'Distance at which the goal counts as reached [m]', 0.01, 10.0),
     # optimiser
-    'optimizer': Spec('swarm', 'How the command is chosen: swarm (SPSO) or grid (a sampled '
-                      'window of commands, as DWA)'),
+    'optimizer': Spec('swarm', 'How the command is chosen: swarm (SPSO), grid (a sampled '
+                      'window of commands, as DWA) or gradient (down the potential field, no '
+                      'search)'),
     'particles': Spec(48, 'Swarm size', 1, 4096),
     'iterations': Spec(1, 'Swarm iterations per control tick (1 = one epoch per tick)', 1, 100),
     'c1': Spec(2.0, 'Cognitive coefficient c1 (eq. 11)', 0.0, 4.0),
@@ -70,6 +71,8 @@ PARAMETERS = {
                                '0 = unknown', 0.0, 20.0),
     'fixed_influence_distance': Spec(0.0, 'If > 0, d0 for every obstacle instead of eq. 8 '
                                      '[m]', 0.0, 100.0),
+    'proximity_distance': Spec(1.0, 'Clearance beyond which the proximity term is 0 [m]',
+                               1e-3, 100.0),
     'line_of_sight_epsilon': Spec(0.01, 'eps0 of eq. 10 [m^2]', 1e-9, 10.0),
     # cost terms
     'cost_terms': Spec(['attraction', 'repulsion', 'kinematic', 'speed', 'smoothness',
@@ -84,6 +87,7 @@ PARAMETERS = {
     'heading_weight': Spec(1.0, 'Weight of facing the goal at the rollout end', 0.0, 1e9),
     'barrier_weight': Spec(1000.0, 'Weight of the collision barrier', 0.0, 1e12),
     'goal_distance_weight': Spec(1.0, 'Weight of the plain goal distance (mere PSO)', 0.0, 1e9),
+    'proximity_weight': Spec(1.0, 'Weight of the obstacle-proximity term (DWA)', 0.0, 1e9),
 }
 
 

@@ -98,11 +98,14 @@ class Batch:
 
     @cached_property
     def reach(self):
-        """(M,) the clearance [m] beyond which an obstacle costs nothing: its largest d0
-        (eq. 8 at the top speed) when the repulsion is on, and the barrier's margin."""
+        """(M,) the clearance [m] beyond which an obstacle costs nothing: the barrier's
+        margin, the proximity distance, its largest d0 (eq. 8 at the top speed), for the
+        terms that are on."""
         p = self.problem
         cfg = p.cfg
         reach = np.full(len(p.tracks), cfg.safety_margin)
+        if 'proximity' in cfg.cost_terms:
+            reach = np.maximum(reach, cfg.proximity_distance)
         if 'repulsion' in cfg.cost_terms:
             base, slope = p.influence
             top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
@@ -234,8 +237,16 @@ def barrier(p, b):
     return np.where(first < k, 1.0 + (k - first) / k, 0.0) + viol.mean(axis=1) / max(margin, 0.01)
 
 
+def proximity(p, b):
+    """Obstacle cost of the dynamic window approach: (1 - c / D)^2 for the smallest
+    clearance c in [0, D] along the rollout, D = ``proximity_distance``."""
+    d = p.cfg.proximity_distance
+    c = np.minimum(np.maximum(b.min_clearance.min(axis=1), 0.0), d)
+    return (1.0 - c / d) ** 2
+
+
 TERMS = {f.__name__: f for f in (attraction, goal_distance, repulsion, kinematic, speed,
-                                 smoothness, heading, barrier)}
+                                 smoothness, heading, barrier, proximity)}
 
 
 def evaluate(problem, targets):

@@ -9,6 +9,7 @@ import numpy as np
 
 from .costs import Problem, evaluate
 from .kinematics import ramp, wrap_angle
+from .potentials import attractive_force, repulsive_force
 from .swarm import (
     Swarm,
     adaptive_inertia,
@@ -40,6 +41,11 @@ class StepResult:
     cost: float
     terms: dict
     info: dict = field(default_factory=dict)
+
+
+TURN_GAIN = 2.0
+"""Proportional gain [1/s] from heading error [rad] to turn rate of the pursuit candidate and
+of the gradient optimiser."""
 
 
 def goal_reached(state, goal, tolerance):
@@ -92,7 +98,7 @@ def candidates(state, target, previous, cfg):
     d = target - state.position
     bearing = float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw))
     pursuit = [preferred_speed(state, target, cfg) * max(0.0, math.cos(bearing)),
-               2.0 * bearing]
+               TURN_GAIN * bearing]
     fixed = np.array([[0, 0], [0, w], [0, -w], [v, 0], [v, w], [v, -w], [v / 2, w / 2],
                       [v / 2, -w / 2], previous, pursuit], dtype=float)
     return lim.clamp(fixed)
@@ -184,4 +190,28 @@ def _grid(problem, fixed, swarm, rng):
     return pool[i], None, dict(samples=len(pool)), (*scored, i)
 
 
-OPTIMISERS = {'swarm': _swarm, 'grid': _grid}
+def _gradient(problem, fixed, swarm, rng):
+    """The mere potential field: head along the total force at the robot, the attraction
+    (eq. 3) towards the target plus the repulsion (eq. 5-7, d0 of eq. 8 at the current
+    speed); speed v_des, scaled by the alignment and by |F| relative to the attraction's
+    far-field magnitude eps * d_goal (so the robot stalls where the forces cancel)."""
+    cfg, q = problem.cfg, problem.pose[:2]
+    force = attractive_force(q, problem.target, cfg.attraction_gain,
+                             cfg.attraction_switch_distance)
+    tracks = problem.tracks
+    if len(tracks):
+        base, slope = problem.influence
+        force = force + repulsive_force(
+            q, tracks.centers, tracks.radii, cfg.robot_radius, problem.goal,
+            cfg.repulsion_gain, base + slope * abs(problem.command[0]),
+            cfg.repulsion_goal_power, cfg.repulsion_goal_cap, cfg.min_clearance).sum(axis=0)
+    magnitude = float(np.hypot(*force))
+    err = float(wrap_angle(math.atan2(force[1], force[0]) - problem.pose[2]))
+    scale = min(1.0, magnitude / (cfg.attraction_gain * cfg.attraction_switch_distance))
+    best = cfg.limits.clamp(np.array([problem.preferred_speed * max(0.0, math.cos(err)) * scale,
+                                      TURN_GAIN * err]))
+    scored = evaluate(problem, best[None])
+    return best, None, dict(force=magnitude), (*scored, 0)
+
+
+OPTIMISERS = {'swarm': _swarm, 'grid': _grid, 'gradient': _gradient}

@@ -14,6 +14,8 @@ import time
 import rclpy
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -73,6 +75,13 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         client.create_subscription(
             String, 'fake_world/outcome', lambda m: outcome.update(json.loads(m.data)),
             QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+        # The planner publishes one zero once it stops (blocked, reached): the robot then
+        # stands still. Stand in for its brake so the lockstep world goes on at full speed
+        # rather than waiting out lockstep_timeout for every tick to the time limit.
+        brake = client.create_publisher(Twist, 'cmd_vel', 10)
+        client.create_subscription(
+            Odometry, 'odom', lambda _: planner.status in ('blocked', 'reached')
+            and brake.publish(Twist()), 10)
         sender = GoalSender(client)
         deadline = time.monotonic() + wall_timeout
         while planner.state is None and time.monotonic() < deadline:   # odometry first

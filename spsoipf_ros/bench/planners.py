@@ -1,0 +1,26 @@
+"""The benchmark's planners: each a parameter file config/planners/<name>.yaml for the one
+planner node (overrides of config/planner.yaml), so plumbing, limits and timing are shared."""
+import pathlib
+
+import yaml
+
+from spsoipf_ros.ros.parameters import default_params_file
+
+PLANNERS = ('spsoipf', 'pso', 'ipf', 'pso_pf', 'apf', 'dwa')
+
+
+def planner_file(name):
+    """Path of the parameter file of planner ``name``; ValueError naming the known ones."""
+    path = default_params_file(f'planners/{name}.yaml')
+    if path is None:
+        known = sorted(p.stem for p in pathlib.Path(
+            default_params_file('planners/spsoipf.yaml')).parent.glob('*.yaml'))
+        raise ValueError(f'planner {name!r}: no config/planners/{name}.yaml; known: '
+                         f'{", ".join(known)}')
+    return path
+
+
+def planner_overrides(name):
+    """{parameter: value} the planner ``name`` sets on the planner node."""
+    data = yaml.safe_load(pathlib.Path(planner_file(name)).read_text()) or {}
+    return dict(data.get('spsoipf_planner', {}).get('ros__parameters') or {})

@@ -1,0 +1,157 @@
+"""The benchmark's outputs: results.csv, summary.md and the figures, from the runs."""
+import csv
+import math
+import pathlib
+import re
+from collections import defaultdict
+
+import numpy as np
+
+from spsoipf_ros.bench.metrics import trajectory_metrics
+from spsoipf_ros.bench.plot import plot_runs, read_trajectory
+from spsoipf_ros.core.static_world import StaticWorld, shortest_path
+
+COLUMNS = ('scenario', 'family', 'planner', 'seed', 'status', 'success', 'collision',
+           'timeout', 'time_s', 'path_length_m', 'optimal_length_m', 'min_clearance_m',
+           'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50', 'tick_ms_p99')
+
+
+def family(name):
+    """A scenario's family: its name without a trailing ``_<number>`` (clutter_07 ->
+    clutter)."""
+    return re.sub(r'_\d+$', '', name)
+
+
+def optimal_length(scn):
+    """Shortest collision-free path length [m] from the start to the goal tolerance circle
+    among the static obstacles and map cells, inflated by the robot radius (inf if none).
+    The last leg of a shortest path runs straight into the goal, so reaching the circle
+    saves exactly the tolerance."""
+    _, length = shortest_path(StaticWorld.from_scenario(scn), scn.start[:2], scn.goal,
+                              scn.robot_radius)
+    return max(0.0, length - scn.goal_tolerance) if math.isfinite(length) else math.inf
+
+
+def percentile(values, q):
+    return float(np.percentile(values, q)) if len(values) else math.nan
+
+
+def result_rows(results, trajectory_dir):
+    """One dict per run with :data:`COLUMNS`."""
+    optimal = {}
+    rows = []
+    for scn, planner, seed, out in results:
+        if scn.name not in optimal:
+            optimal[scn.name] = optimal_length(scn)
+        status = out.get('status', 'error')
+        path = pathlib.Path(trajectory_dir) / f'{scn.name}__{planner}__s{seed}.csv'
+        metrics = trajectory_metrics(read_trajectory(path)) if path.exists() else {}
+        ticks = out.get('tick_ms', [])
+        rows.append(dict(
+            scenario=scn.name, family=family(scn.name), planner=planner, seed=seed,
+            status=status, success=status == 'success', collision=status == 'collision',
+            timeout=status == 'timeout', time_s=out.get('time', math.nan),
+            path_length_m=metrics.get('path_length_m', math.nan),
+            optimal_length_m=optimal[scn.name],
+            min_clearance_m=out.get('min_clearance') if out.get('min_clearance') is not None
+            else math.inf,
+            mean_abs_w=metrics.get('mean_abs_w', math.nan), tv_w=metrics.get('tv_w', math.nan),
+            jerk=metrics.get('jerk', math.nan), ticks=out.get('ticks', 0),
+            tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99)))
+    return rows
+
+
+def write_csv(rows, path):
+    with open(path, 'w', newline='') as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f'{v:.4f}' if isinstance(v, float) else v) for k, v in r.items()
+                        if k in COLUMNS})
+
+
+def read_csv(path):
+    """results.csv -> list of dicts with numbers and booleans parsed."""
+    def parse(k, v):
+        if k in ('success', 'collision', 'timeout'):
+            return v == 'True'
+        if k in ('seed', 'ticks'):
+            return int(v)
+        if k in ('scenario', 'family', 'planner', 'status'):
+            return v
+        return float(v)
+    with open(path) as f:
+        return [{k: parse(k, v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def _fmt(x, digits=2):
+    return '-' if x is None or (isinstance(x, float) and not math.isfinite(x)) \
+        else f'{x:.{digits}f}'
+
+
+def summary_table(rows):
+    """Markdown table per planner and family: runs, success, collisions, timeouts, path over
+    optimal and time (medians over successful runs), smoothness and tick time."""
+    groups = defaultdict(list)
+    for r in rows:
+        groups[(r['planner'], r['family'])].append(r)
+        groups[(r['planner'], 'all')].append(r)
+    lines = ['| planner | family | runs | success | collisions | timeouts | '
+             'length / optimal | time [s] | tv_w [rad/s] | jerk [m/s^3] | tick p50 [ms] |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|']
+    planners = list(dict.fromkeys(r['planner'] for r in rows))
+    families = sorted({r['family'] for r in rows}) + ['all']
+    for p in planners:
+        for fam in families:
+            rs = groups.get((p, fam))
+            if not rs:
+                continue
+            ok = [r for r in rs if r['success']]
+            ratio = [r['path_length_m'] / r['optimal_length_m'] for r in ok
+                     if 0 < r['optimal_length_m'] < math.inf]
+            name = f'**{fam}**' if fam == 'all' else fam
+            lines.append(
+                f'| {p} | {name} | {len(rs)} | {len(ok) / len(rs):.0%} | '
+                f'{sum(r["collision"] for r in rs)} | {sum(r["timeout"] for r in rs)} | '
+                f'{_fmt(np.median(ratio) if ratio else None, 3)} | '
+                f'{_fmt(np.median([r["time_s"] for r in ok]) if ok else None)} | '
+                f'{_fmt(np.mean([r["tv_w"] for r in rs]))} | '
+                f'{_fmt(np.mean([r["jerk"] for r in rs]))} | '
+                f'{_fmt(np.nanmedian([r["tick_ms_p50"] for r in rs]))} |')
+    return '\n'.join(lines)
+
+
+def write_figures(results, out):
+    """One figure per scenario: every planner's path of seed 0 over the obstacles."""
+    by_scenario = defaultdict(dict)
+    scenarios = {}
+    for scn, planner, seed, _ in results:
+        path = pathlib.Path(out) / 'trajectories' / f'{scn.name}__{planner}__s{seed}.csv'
+        if seed == 0 and path.exists():
+            by_scenario[scn.name][planner] = read_trajectory(path)
+            scenarios[scn.name] = scn
+    for name, trajs in by_scenario.items():
+        plot_runs(scenarios[name], trajs, pathlib.Path(out) / f'{name}.png')
+
+
+def write_report(results, skipped, out, wall_s, jobs):
+    """Write results.csv, summary.md and the figures into ``out``; returns the summary."""
+    out = pathlib.Path(out)
+    rows = result_rows(results, out / 'trajectories')
+    write_csv(rows, out / 'results.csv')
+    write_figures(results, out)
+    errors = [f'- {scn.name} / {planner} / s{seed}: {o.get("status")} {o.get("reason", "")}'
+              for scn, planner, seed, o in results
+              if o.get('status') not in ('success', 'collision', 'timeout')]
+    text = [f'# Benchmark summary\n\n{len(rows)} runs in {wall_s:.0f} s wall with {jobs} '
+            'jobs. Length / optimal and time are medians over the successful runs; '
+            'optimal is the shortest path among the static obstacles to the goal '
+            'tolerance.\n', summary_table(rows)]
+    if errors:
+        text.append('\n## Runs that did not finish\n' + '\n'.join(errors))
+    if skipped:
+        text.append('\n## Skipped scenario files\n' + '\n'.join(
+            f'- {p}: {why}' for p, why in skipped.items()))
+    summary = '\n'.join(text) + '\n'
+    (out / 'summary.md').write_text(summary)
+    return summary

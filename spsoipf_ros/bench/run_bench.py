@@ -1,0 +1,155 @@
+"""The benchmark: planners x scenarios x seeds, each run the planner node driving the fake
+world in lockstep, J processes side by side, each in its own ROS domain.
+
+``spsoipf-bench SCENARIO_OR_DIR... [--planner NAME]... [--seeds N] [--jobs J] --out DIR``
+writes DIR/results.csv (one row per run), DIR/trajectories/<scenario>__<planner>__s<seed>.csv,
+DIR/summary.md and one figure per scenario, DIR/<scenario>.png.
+"""
+import argparse
+import multiprocessing
+import os
+import pathlib
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+
+from spsoipf_ros.bench.planners import PLANNERS, planner_overrides
+from spsoipf_ros.core.scenario import load_scenario
+
+_DOMAIN = {}
+
+
+def collect(paths):
+    """Scenario files named or inside the folders named (``*.yaml``, sorted), parsed.
+    Returns ({path: Scenario}, {path: reason it was skipped})."""
+    files = []
+    for p in map(pathlib.Path, paths):
+        files += sorted(p.glob('*.yaml')) if p.is_dir() else [p]
+    good, bad = {}, {}
+    for f in files:
+        try:
+            good[f] = load_scenario(f)
+        except (ValueError, OSError) as exc:
+            bad[f] = str(exc)
+    names = {}
+    for f, scn in list(good.items()):
+        if scn.name in names:
+            bad[f] = f'scenario name {scn.name!r} already used by {names[scn.name]}'
+            del good[f]
+        names.setdefault(scn.name, f)
+    return good, bad
+
+
+def _init_worker(domains):
+    _DOMAIN['id'] = domains.get()
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+
+
+def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout):
+    from spsoipf_ros.ros.run_scenario import run
+    t0 = time.monotonic()
+    out = run(scenario_path, planner_overrides(planner), seed, trajectory_file,
+              wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'))
+    out['wall_s'] = time.monotonic() - t0
+    return out
+
+
+class Progress:
+    """A one-line progress bar on a terminal stream: runs done, running, left."""
+
+    def __init__(self, total, jobs, stream=sys.stderr):
+        self.total, self.jobs, self.stream, self.t0 = total, jobs, stream, time.monotonic()
+        self.done = 0
+
+    def update(self, done, note=''):
+        self.done = done
+        running = min(self.jobs, self.total - done)
+        width = 30
+        fill = int(width * done / max(1, self.total))
+        secs = int(time.monotonic() - self.t0)
+        self.stream.write(f'\r[{"#" * fill}{"." * (width - fill)}] {done}/{self.total} done, '
+                          f'{running} running, {self.total - done - running} left, '
+                          f'{secs // 60}m{secs % 60:02d}s {note[:40]:<40}')
+        self.stream.flush()
+
+    def close(self):
+        self.stream.write('\n')
+
+
+def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600.0,
+            progress=True):
+    """Run every (scenario, planner, seed); returns [(Scenario, planner, seed, outcome)].
+
+    scenarios: {path: Scenario}; the trajectories go to out/trajectories/. A run that
+    raises is recorded with status 'error' and the reason."""
+    traj_dir = pathlib.Path(out) / 'trajectories'
+    traj_dir.mkdir(parents=True, exist_ok=True)
+    tasks = [(path, scn, planner, seed) for path, scn in scenarios.items()
+             for planner in planners for seed in range(seeds)]
+    ctx = multiprocessing.get_context('spawn')
+    domains = ctx.Queue()
+    for i in range(jobs):
+        domains.put(domain_base + i)
+    bar = Progress(len(tasks), jobs) if progress else None
+    results = []
+    with ProcessPoolExecutor(jobs, mp_context=ctx, initializer=_init_worker,
+                             initargs=(domains,)) as pool:
+        futures = {pool.submit(_run_one, str(path), planner, seed,
+                               str(traj_dir / f'{scn.name}__{planner}__s{seed}.csv'),
+                               wall_timeout): (scn, planner, seed)
+                   for path, scn, planner, seed in tasks}
+        for n, fut in enumerate(as_completed(futures), 1):
+            scn, planner, seed = futures[fut]
+            try:
+                outcome = fut.result()
+            except Exception as exc:          # a crashed run is a result, not the end
+                outcome = {'status': 'error', 'reason': f'{type(exc).__name__}: {exc}'}
+            results.append((scn, planner, seed, outcome))
+            if bar:
+                bar.update(n, f'{scn.name} {planner} s{seed}: {outcome["status"]}')
+    if bar:
+        bar.close()
+    order = {(s.name, p, k): i for i, (_, s, p, k) in enumerate(tasks)}
+    return sorted(results, key=lambda r: order[(r[0].name, r[1], r[2])])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog='spsoipf-bench', description=__doc__.splitlines()[0])
+    ap.add_argument('scenarios', nargs='+', metavar='SCENARIO_OR_DIR')
+    ap.add_argument('--planner', action='append', dest='planners',
+                    help=f'planner to run (repeatable; default all: {", ".join(PLANNERS)})')
+    ap.add_argument('--seeds', type=int, default=1, help='seeds 0..N-1 (default 1)')
+    ap.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
+    ap.add_argument('--out', required=True, help='output folder')
+    ap.add_argument('--domain-base', type=int, default=int(os.environ.get(
+        'SPSOIPF_BENCH_DOMAIN', '120')), help='ROS domain of the first job; job i uses base+i')
+    ap.add_argument('--no-progress', action='store_true')
+    a = ap.parse_args(argv)
+    planners = a.planners or list(PLANNERS)
+    try:
+        for p in planners:
+            planner_overrides(p)
+    except ValueError as exc:
+        ap.error(str(exc))
+    if a.seeds < 1 or a.jobs < 1:
+        ap.error('--seeds and --jobs must be at least 1')
+    if not (0 <= a.domain_base and a.domain_base + a.jobs - 1 <= 232):
+        ap.error('--domain-base: domains must lie in 0..232')
+    scenarios, skipped = collect(a.scenarios)
+    for path, reason in skipped.items():
+        print(f'skipped {path}: {reason}', file=sys.stderr)
+    if not scenarios:
+        print('error: no scenario to run', file=sys.stderr)
+        return 2
+    from spsoipf_ros.bench.report import write_report
+    t0 = time.monotonic()
+    results = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
+                      progress=not a.no_progress)
+    summary = write_report(results, skipped, a.out, wall_s=time.monotonic() - t0,
+                           jobs=a.jobs)
+    print(summary)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
