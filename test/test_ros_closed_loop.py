@@ -1,17 +1,11 @@
 """Planner and fake world in one executor, lockstep simulated time, judged by the referee."""
-import json
 import math
-import pathlib
-import shutil
-import subprocess
-import sys
 
 import pytest
+from referee import referee
 from ros_fixtures import next_domain
 
 from spsoipf_ros.ros.run_scenario import run
-
-REFEREE = pathlib.Path(__file__).resolve().parents[2] / 'shared' / 'tools' / 'check_runs.py'
 
 
 @pytest.mark.parametrize('name', ['static_circles', 'crossing_walker', 'headon_walker'])
@@ -26,13 +20,8 @@ def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
     w = [float(r[5]) for r in rows]
     assert all(0.0 <= x <= 0.8 + 1e-9 for x in v)
     assert all(abs(x) <= math.pi / 6 + 1e-9 for x in w)
-    if REFEREE.exists():     # the shared referee recomputes the outcome from the CSV alone
-        scn = tmp_path / 'scn'
-        scn.mkdir()
-        shutil.copy(scenario_dir / f'{name}.yaml', scn)
-        res = json.loads(subprocess.run([sys.executable, str(REFEREE), str(scn),
-                                         str(tmp_path), '--json'], capture_output=True,
-                                        text=True, check=True).stdout)
+    res = referee([scenario_dir / f'{name}.yaml'], tmp_path, tmp_path)
+    if res is not None:     # the shared referee recomputes the outcome from the CSV alone
         assert len(res) == 1 and res[0]['success'] and not res[0]['collision']
         assert res[0]['time'] == pytest.approx(out['time'], abs=0.021)
         assert res[0]['path_length'] == pytest.approx(out['path_length'], rel=1e-3)

@@ -1,0 +1,22 @@
+"""The shared referee (../shared/tools/check_runs.py), run on copies of scenario files."""
+import json
+import pathlib
+import shutil
+import subprocess
+import sys
+
+REFEREE = pathlib.Path(__file__).resolve().parents[2] / 'shared' / 'tools' / 'check_runs.py'
+
+
+def referee(scenario_files, trajectory_dir, work_dir):
+    """The referee's JSON rows for the trajectories in ``trajectory_dir``, or None when the
+    referee is not on this machine."""
+    if not REFEREE.exists():
+        return None
+    scn = pathlib.Path(work_dir) / 'referee_scenarios'
+    scn.mkdir(exist_ok=True)
+    for f in scenario_files:
+        shutil.copy(f, scn)
+    return json.loads(subprocess.run([sys.executable, str(REFEREE), str(scn),
+                                      str(trajectory_dir), '--json'], capture_output=True,
+                                     text=True, check=True).stdout)

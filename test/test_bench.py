@@ -1,0 +1,48 @@
+"""spsoipf-bench end to end: runs through the nodes in two processes, outputs, skipped files,
+and its numbers against the shared referee."""
+import csv
+import os
+
+import pytest
+from referee import referee
+
+from spsoipf_ros.bench.report import read_csv
+from spsoipf_ros.bench.run_bench import main
+
+
+def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_path, capsys):
+    bad = tmp_path / 'broken.yaml'
+    bad.write_text('name: broken\nrobot: {start: [0, 0, 0], radius: 0.2}\ngoal: [1, 0]\n'
+                   'colour: red\n')
+    worker = os.environ.get('PYTEST_XDIST_WORKER', 'gw0')[2:] or '0'
+    out = tmp_path / 'out'
+    files = [scenario_dir / 'gnron.yaml', scenario_dir / 'crossing_walker.yaml']
+    assert main([*map(str, files), str(bad), '--planner', 'spsoipf', '--planner', 'pso',
+                 '--jobs', '2', '--out', str(out), '--no-progress',
+                 '--domain-base', str(201 + 2 * int(worker))]) == 0
+    err = capsys.readouterr().err
+    assert 'broken.yaml' in err and 'colour' in err        # skipped, with the reason
+    rows = read_csv(out / 'results.csv')
+    assert {(r['scenario'], r['planner']) for r in rows} == {
+        (s, p) for s in ('gnron', 'crossing_walker') for p in ('spsoipf', 'pso')}
+    with open(out / 'results.csv') as f:
+        assert csv.DictReader(f).fieldnames[:4] == ['scenario', 'family', 'planner', 'seed']
+    for r in rows:
+        assert r['success'], r
+        assert 1.0 <= r['path_length_m'] / r['optimal_length_m'] < 1.2
+        assert r['ticks'] > 10 and r['tick_ms_p50'] > 0
+    assert (out / 'gnron.png').stat().st_size > 10000
+    summary = (out / 'summary.md').read_text()
+    assert 'broken.yaml' in summary and '| spsoipf | **all** | 2 | 100% |' in summary
+    judged = referee(files, out / 'trajectories', tmp_path)
+    if judged is None:
+        pytest.skip('the shared referee is not on this machine')
+    assert len(judged) == len(rows)
+    ours = {(r['scenario'], r['planner']): r for r in rows}
+    for j in judged:
+        r = ours[(j['scenario'], j['planner'])]
+        assert j['success'] == r['success'] and j['collision'] == r['collision']
+        assert j['time'] == pytest.approx(r['time_s'], abs=0.021)
+        assert j['path_length'] == pytest.approx(r['path_length_m'], rel=1e-3)
+        assert j['tv_w'] == pytest.approx(r['tv_w'], rel=1e-3, abs=1e-4)
+        assert j['mean_abs_w'] == pytest.approx(r['mean_abs_w'], rel=1e-3, abs=1e-4)
