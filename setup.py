@@ -32,6 +32,8 @@ setup(
             'spsoipf-step-bench = spsoipf_ros.bench.step_timing:main',
             'bench = spsoipf_ros.bench.run_bench:main',
             'spsoipf-bench = spsoipf_ros.bench.run_bench:main',
+            'bench_vs_oracle = spsoipf_ros.bench.report:main',
+            'spsoipf-bench-vs-oracle = spsoipf_ros.bench.report:main',
             'make_suite = spsoipf_ros.bench.make_suite:main',
             'spsoipf-make-suite = spsoipf_ros.bench.make_suite:main',
         ],

@@ -46,3 +46,18 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
         assert j['path_length'] == pytest.approx(r['path_length_m'], rel=1e-3)
         assert j['tv_w'] == pytest.approx(r['tv_w'], rel=1e-3, abs=1e-4)
         assert j['mean_abs_w'] == pytest.approx(r['mean_abs_w'], rel=1e-3, abs=1e-4)
+
+
+def test_oracle_table_reads_arrival_times_and_ratios(scenario_dir, tmp_path):
+    from spsoipf_ros.bench.report import oracle_table
+    from spsoipf_ros.core.scenario import load_scenario
+    scn = load_scenario(scenario_dir / 'gnron.yaml')
+    t = [0.0, 5.0, 10.0]
+    xs = [scn.start[0], scn.goal[0] - 1.0, scn.goal[0]]
+    (tmp_path / 'gnron__oracleacc__s0.csv').write_text(
+        't,x,y,yaw,v,w\n' + ''.join(f'{a},{b},{scn.goal[1]},0,0.8,0\n' for a, b in zip(t, xs)))
+    rows = [dict(planner='mine', scenario='gnron', success=True, time_s=12.0),
+            dict(planner='mine', scenario='gnron', success=False, time_s=60.0)]
+    table = oracle_table(rows, {'gnron': scn, 'other': scn}, tmp_path)
+    assert 'Oracle solves 1 of 2' in table
+    assert '| mine | 2 | 50% | 1.20 | 1.20 | 1.20 | 1 |' in table

@@ -155,3 +155,50 @@ def write_report(results, skipped, out, wall_s, jobs):
     summary = '\n'.join(text) + '\n'
     (out / 'summary.md').write_text(summary)
     return summary
+
+
+def arrival_time(scn, traj):
+    """Time [s] of the first trajectory row (T, 6) within the goal tolerance, or None."""
+    near = np.hypot(traj[:, 1] - scn.goal[0], traj[:, 2] - scn.goal[1]) \
+        <= scn.goal_tolerance + 1e-6
+    return float(traj[np.argmax(near), 0]) if near.any() else None
+
+
+def oracle_table(rows, scenarios, oracle_dir):
+    """Markdown table per planner against the oracle's runs (``oracle_dir``/<scenario>__*.csv,
+    the reference planner of ../shared/tools/oracle): success on the scenarios the oracle
+    solves, and arrival time over the oracle's (median, 90th percentile, worst)."""
+    best = {}
+    for name, scn in scenarios.items():
+        times = [t for f in pathlib.Path(oracle_dir).glob(f'{name}__*.csv')
+                 if (t := arrival_time(scn, read_trajectory(f))) is not None
+                 and t <= scn.time_limit]
+        if times:
+            best[name] = min(times)
+    lines = [f'Oracle solves {len(best)} of {len(scenarios)} scenarios.\n',
+             '| planner | runs on oracle-solved | success | time / oracle median | p90 | worst '
+             '| runs within 1.25x |', '|---|---:|---:|---:|---:|---:|---:|']
+    for p in dict.fromkeys(r['planner'] for r in rows):
+        rs = [r for r in rows if r['planner'] == p and r['scenario'] in best]
+        ratio = [r['time_s'] / best[r['scenario']] for r in rs if r['success']]
+        q = (lambda x: _fmt(percentile(ratio, x))) if ratio else (lambda x: '-')
+        lines.append(f'| {p} | {len(rs)} | {len(ratio) / max(1, len(rs)):.0%} | {q(50)} | '
+                     f'{q(90)} | {q(100)} | {sum(x <= 1.25 for x in ratio)} |')
+    return '\n'.join(lines)
+
+
+def main(argv=None):
+    """``spsoipf-bench-vs-oracle SCENARIO_DIR RESULTS_DIR ORACLE_DIR``: print the oracle
+    comparison of a benchmark's results.csv."""
+    import argparse
+
+    from spsoipf_ros.bench.run_bench import collect
+    ap = argparse.ArgumentParser(prog='spsoipf-bench-vs-oracle',
+                                 description=main.__doc__.split('\n')[0])
+    ap.add_argument('scenarios')
+    ap.add_argument('results', help='output folder of spsoipf-bench')
+    ap.add_argument('oracle', help='output folder of oracle.py')
+    a = ap.parse_args(argv)
+    scenarios = {s.name: s for s in collect([a.scenarios])[0].values()}
+    print(oracle_table(read_csv(pathlib.Path(a.results) / 'results.csv'), scenarios, a.oracle))
+    return 0
