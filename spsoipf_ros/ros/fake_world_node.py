@@ -61,6 +61,8 @@ class FakeWorldNode(Node):
             self.get_logger().warn(f'cmd_vel dropped: {exc}', throttle_duration_sec=2.0)
             return
         self.command, self.command_time, self.pending = (v, w), self.world.t, True
+        if self.values['lockstep'] and self.world.status == 'running':
+            self.step(self.values['lockstep_period'])     # at once: as fast as the planner
 
     def on_reset(self, request, response):
         self.world.reset()
@@ -80,6 +82,13 @@ class FakeWorldNode(Node):
             self.step(self.values['lockstep_period'])
         else:
             self.step(1.0 / self.values['publish_rate'])
+
+    def stand_still_to_the_end(self):
+        """Simulate the rest of the run at once with the robot stopped (moving obstacles may
+        still hit it): for an in-process harness that knows no command will come."""
+        if self.world.status == 'running':
+            self.world.advance(0.0, 0.0, self.scenario.time_limit - self.world.t)
+            self.publish_state()
 
     def step(self, duration):
         """Advance ``duration`` [s] of simulated time under the command in force; a command

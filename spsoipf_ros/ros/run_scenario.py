@@ -14,8 +14,6 @@ import time
 import rclpy
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Twist
-from nav_msgs.msg import Odometry
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -75,13 +73,6 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         client.create_subscription(
             String, 'fake_world/outcome', lambda m: outcome.update(json.loads(m.data)),
             QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
-        # The planner publishes one zero once it stops (blocked, reached): the robot then
-        # stands still. Stand in for its brake so the lockstep world goes on at full speed
-        # rather than waiting out lockstep_timeout for every tick to the time limit.
-        brake = client.create_publisher(Twist, 'cmd_vel', 10)
-        client.create_subscription(
-            Odometry, 'odom', lambda _: planner.status in ('blocked', 'reached')
-            and brake.publish(Twist()), 10)
         sender = GoalSender(client)
         deadline = time.monotonic() + wall_timeout
         while planner.state is None and time.monotonic() < deadline:   # odometry first
@@ -90,6 +81,8 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
             raise RuntimeError('the planner did not subscribe to goal_pose')
         while outcome.get('status', 'running') == 'running' and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
+            if planner.status == 'blocked':   # it gave up and stopped: no command will come
+                world.stand_still_to_the_end()
         if outcome.get('status', 'running') == 'running':
             outcome['status'] = 'wall_timeout'
         outcome.update(ticks=len(ticks), tick_ms=ticks)
