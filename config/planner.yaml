@@ -25,7 +25,7 @@ spsoipf_planner:
     max_obstacles: 0
     attraction_gain: 1.0
     attraction_switch_distance: 2.0
-    repulsion_gain: 0.05
+    repulsion_gain: 0.02
     repulsion_goal_power: 2.0
     repulsion_goal_cap: 2.0
     min_clearance: 0.01
@@ -35,6 +35,14 @@ spsoipf_planner:
     fixed_influence_distance: 0.0
     proximity_distance: 1.0
     line_of_sight_epsilon: 0.01
+    guidance: true
+    guidance_lookahead: 1.5
+    guidance_resolution: 0.1
+    guidance_margin: 0.1
+    guidance_replan_period: 1.0
+    guidance_deviation: 1.0
+    static_speed: 0.05
+    static_time: 0.3
     cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier]
     attraction_weight: 1.0
     repulsion_weight: 1.0

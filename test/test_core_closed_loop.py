@@ -30,9 +30,9 @@ def test_gradient_steering_shows_gnron_only_with_the_classic_field(scenario_dir)
     """The mere potential fields of the benchmark: the improved one (Ge & Cui factor)
     reaches a goal next to an obstacle, the classic one stalls short of it."""
     scn = load_scenario(scenario_dir / 'gnron.yaml')
-    improved, _ = run(scn, PlannerConfig(optimizer='gradient'))
-    classic, _ = run(scn, PlannerConfig(optimizer='gradient', repulsion_goal_power=0.0,
-                                        fixed_influence_distance=1.0))
+    improved, _ = run(scn, PlannerConfig(optimizer='gradient', guidance=False))
+    classic, _ = run(scn, PlannerConfig(optimizer='gradient', guidance=False,
+                                        repulsion_goal_power=0.0, fixed_influence_distance=1.0))
     assert improved.status == 'success'
     assert classic.status == 'timeout'
-    assert np.hypot(*(np.array([classic.x, classic.y]) - scn.goal)) > 0.3
+    assert np.hypot(*(np.array([classic.x, classic.y]) - scn.goal)) > scn.goal_tolerance

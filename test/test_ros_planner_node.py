@@ -89,7 +89,7 @@ def test_goal_in_another_frame_is_refused(rig):
     probe.send_odom()
     probe.send_goal(5.0, 0.0, frame='map')
     drive(executor, probe, lambda: False, 1.0)
-    assert planner.goal is None and planner.status == 'idle'
+    assert planner.nav.goal is None and planner.status == 'idle'
     assert all(c == (0.0, 0.0) for c in probe.cmds)
 
 

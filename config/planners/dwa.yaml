@@ -4,6 +4,7 @@
 spsoipf_planner:
   ros__parameters:
     optimizer: grid
+    guidance: false
     grid_v: 11
     grid_w: 21
     cost_terms: [heading, goal_distance, proximity, speed, barrier]

@@ -2,4 +2,5 @@
 # predictive d0), no swarm, no search.
 spsoipf_planner:
   ros__parameters:
+    guidance: false
     optimizer: gradient

@@ -2,4 +2,5 @@
 # potential field, no kinematic, speed, smoothness or heading terms.
 spsoipf_planner:
   ros__parameters:
+    guidance: false
     cost_terms: [goal_distance, barrier]

@@ -6,7 +6,7 @@ import yaml
 
 from spsoipf_ros.ros.parameters import default_params_file
 
-PLANNERS = ('spsoipf', 'pso', 'ipf', 'pso_pf', 'apf', 'dwa')
+PLANNERS = ('spsoipf', 'spsoipf_local', 'pso', 'ipf', 'pso_pf', 'apf', 'dwa', 'dwa_guided')
 
 
 def planner_file(name):

@@ -60,7 +60,7 @@ PARAMETERS = {
     'attraction_gain': Spec(1.0, 'eps of eq. 2 [1/m^2]', 1e-6, 1e6),
     'attraction_switch_distance': Spec(2.0, 'd_goal of eq. 2: quadratic inside, conic '
                                        'outside [m]', 1e-3, 1e3),
-    'repulsion_gain': Spec(0.05, 'eta of eq. 4 [m^2]', 0.0, 1e6),
+    'repulsion_gain': Spec(0.02, 'eta of eq. 4 [m^2]', 0.0, 1e6),
     'repulsion_goal_power': Spec(2.0, 'n of eq. 4 (0 = classic potential without the goal '
                                  'factor)', 0.0, 10.0),
     'repulsion_goal_cap': Spec(2.0, 'The goal factor is min(rho_g, cap)^n [m]', 1e-3, 1e3),
@@ -74,6 +74,27 @@ PARAMETERS = {
     'proximity_distance': Spec(1.0, 'Clearance beyond which the proximity term is 0 [m]',
                                1e-3, 100.0),
     'line_of_sight_epsilon': Spec(0.01, 'eps0 of eq. 10 [m^2]', 1e-9, 10.0),
+    # global guidance, progress and recovery
+    'guidance': Spec(True, 'Attract along a shortest path through the static world instead '
+                     'of straight at the goal'),
+    'guidance_lookahead': Spec(1.5, 'Distance along the guidance path to the point the '
+                               'attraction pulls to [m]', 0.1, 20.0),
+    'guidance_resolution': Spec(0.1, 'Cell size of the guidance path search [m]', 0.02, 1.0),
+    'guidance_margin': Spec(0.1, 'Clearance the guidance path keeps beyond the robot radius '
+                            'where it can [m]', 0.0, 5.0),
+    'guidance_replan_period': Spec(1.0, 'Replan the guidance path at least this often [s]',
+                                   0.05, 600.0),
+    'guidance_deviation': Spec(1.0, 'Replan when the robot is this far off the path [m]',
+                               0.05, 100.0),
+    'static_speed': Spec(0.05, 'A track slower than this counts as standing still [m/s]',
+                         0.0, 10.0),
+    'static_time': Spec(0.3, 'A track still for this long joins the static world [s]',
+                        0.0, 600.0),
+    'blocked_timeout': Spec(20.0, 'No progress for this long gives status blocked and stops; '
+                            'a third of it replans, two thirds rotate towards the path [s]',
+                            0.5, 3600.0),
+    'progress_distance': Spec(0.3, 'Getting this much closer to the goal (along the guidance '
+                              'path) counts as progress [m]', 0.01, 10.0),
     # cost terms
     'cost_terms': Spec(['attraction', 'repulsion', 'kinematic', 'speed', 'smoothness',
                         'heading', 'barrier'],

@@ -11,7 +11,7 @@ import numpy as np
 
 from .influence import influence_affine
 from .kinematics import ramp, rollout, wrap_angle
-from .potentials import attractive_potential, goal_factor, influence_gap
+from .potentials import attractive_from_distance, goal_factor, influence_gap
 
 
 @dataclass(frozen=True)
@@ -20,7 +20,8 @@ class Problem:
 
     pose: (3,) [m, m, rad]; command: (2,) (v, w) in force (the previous tick's output);
     goal: (2,) [m]; target: (2,) the point the attraction pulls to (the goal, or a
-    guidance point) [m]; tracks: the obstacles considered (core.types.Tracks);
+    guidance point) [m]; target_offset: path length from the target on to the goal (0 for
+    the goal itself) [m]; tracks: the obstacles considered (core.types.Tracks);
     times: (K,) end time of each rollout step [s]; preferred_speed: v_des [m/s].
     """
 
@@ -32,6 +33,7 @@ class Problem:
     tracks: object
     times: np.ndarray
     preferred_speed: float
+    target_offset: float = 0.0
 
     @cached_property
     def influence(self):
@@ -154,15 +156,22 @@ class Batch:
         return np.where(self.active, c, np.inf)
 
 
+def to_goal(p, b):
+    """(N,) distance from each rollout end to the goal through the target: straight to the
+    target, then along the guidance path [m]."""
+    return np.hypot(*(b.end[:, :2] - p.target).T) + p.target_offset
+
+
 def attraction(p, b):
-    """Attractive potential (eq. 2) at the rollout's end step, towards the target."""
-    return attractive_potential(b.end[:, :2], p.target, p.cfg.attraction_gain,
-                                p.cfg.attraction_switch_distance)
+    """Attractive potential (eq. 2) at the rollout's end step, of the distance to the goal
+    through the target (:func:`to_goal`)."""
+    return attractive_from_distance(to_goal(p, b), p.cfg.attraction_gain,
+                                    p.cfg.attraction_switch_distance)
 
 
 def goal_distance(p, b):
-    """Plain Euclidean distance from the rollout end to the target [m] (mere PSO)."""
-    return np.linalg.norm(b.end[:, :2] - p.target, axis=-1)
+    """Plain distance from the rollout end to the goal through the target [m] (mere PSO)."""
+    return to_goal(p, b)
 
 
 def repulsion(p, b):

@@ -75,21 +75,22 @@ def select_tracks(tracks, position, cfg):
     return tracks.subset(keep), keep.size
 
 
-def preferred_speed(state, target, cfg):
+def preferred_speed(state, target, cfg, target_offset=0.0):
     """v_des [m/s]: v_max, lowered so the robot can still brake (at its acceleration limit,
-    1 m/s^2 if unbounded) and turn into a target off its heading (turning radius v / w_max
-    no larger than the circle through robot and target tangent to the heading)."""
+    1 m/s^2 if unbounded) before the goal, ``target_offset`` [m] of path beyond the target,
+    and turn into a target off its heading (turning radius v / w_max no larger than the
+    circle through robot and target tangent to the heading)."""
     d = target - state.position
     dist = float(np.hypot(*d))
     bearing = abs(float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw)))
     brake = cfg.limits.acc_v if math.isfinite(cfg.limits.acc_v) else 1.0
     sin_b = math.sin(bearing) if bearing < math.pi / 2 else 1.0
     turn = cfg.max_angular_velocity * dist / (2.0 * sin_b) if sin_b > 1e-9 else math.inf
-    return float(np.clip(min(math.sqrt(2.0 * brake * dist), turn), 0.0,
+    return float(np.clip(min(math.sqrt(2.0 * brake * (dist + target_offset)), turn), 0.0,
                          cfg.max_linear_velocity))
 
 
-def candidates(state, target, previous, cfg):
+def candidates(state, target, previous, cfg, v_des):
     """Fixed commands scored every tick beside the swarm (method.md section 8): stop,
     rotate either way, straight, full arcs, half arcs, the previous command, and a
     proportional turn towards the target. Returns (C, 2), clamped."""
@@ -97,7 +98,7 @@ def candidates(state, target, previous, cfg):
     v, w = lim.v_max, lim.w_max
     d = target - state.position
     bearing = float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw))
-    pursuit = [preferred_speed(state, target, cfg) * max(0.0, math.cos(bearing)),
+    pursuit = [v_des * max(0.0, math.cos(bearing)),
                TURN_GAIN * bearing]
     fixed = np.array([[0, 0], [0, w], [0, -w], [v, 0], [v, w], [v, -w], [v / 2, w / 2],
                       [v / 2, -w / 2], previous, pursuit], dtype=float)
@@ -112,17 +113,22 @@ def _validate(state, goal, tracks, cfg):
     return finite_array('goal', goal, (2,))
 
 
-def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None):
+def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None,
+         target_offset=0.0):
     """Run one control tick.
 
     state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
     rng: numpy.random.Generator; swarm: the previous tick's Swarm, or None to start anew;
     previous_command: (2,) command in force (defaults to (state.v, state.w));
-    target: (2,) point to attract to instead of the goal (global guidance) [m].
+    target: (2,) point to attract to instead of the goal (global guidance) [m];
+    target_offset: path length from the target on to the goal [m].
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
     target = goal if target is None else finite_array('target', target, (2,))
+    target_offset = float(finite_array('target_offset', target_offset, ()))
+    if target_offset < 0:
+        raise ValueError(f'target_offset: must be >= 0, got {target_offset}')
     limits = cfg.limits
     prev = limits.clamp(np.array([state.v, state.w]) if previous_command is None
                         else finite_array('previous_command', previous_command, (2,)))
@@ -131,8 +137,9 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     problem = Problem(cfg=cfg, pose=np.array([state.x, state.y, state.yaw]), command=prev,
                       goal=goal, target=target, tracks=considered,
                       times=cfg.rollout_dt * np.arange(1, steps + 1),
-                      preferred_speed=preferred_speed(state, target, cfg))
-    fixed = candidates(state, target, prev, cfg)
+                      preferred_speed=preferred_speed(state, target, cfg, target_offset),
+                      target_offset=float(target_offset))
+    fixed = candidates(state, target, prev, cfg, problem.preferred_speed)
     best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
         problem, fixed, swarm, rng)
     command = limits.clamp(ramp(prev, best, limits, [cfg.rollout_dt])[0])

@@ -12,7 +12,12 @@ def attractive_potential(q, goal, eps, d_goal):
     q: (..., 2) [m]; goal: (2,) [m]; eps: gain [1/m^2 per unit cost]; d_goal [m].
     Returns (...,).
     """
-    rho = np.linalg.norm(q - goal, axis=-1)
+    return attractive_from_distance(np.linalg.norm(q - goal, axis=-1), eps, d_goal)
+
+
+def attractive_from_distance(rho, eps, d_goal):
+    """Eq. 2 as a function of the distance rho (...,) [m] to the goal (Euclidean, or along a
+    guidance path)."""
     return np.where(rho <= d_goal, 0.5 * eps * rho ** 2,
                     d_goal * eps * rho - 0.5 * eps * d_goal ** 2)
 

@@ -9,17 +9,20 @@ class TrackTable:
 
     A track's velocity is observed once it has been seen twice: the finite difference of
     its last two positions, low-pass filtered with ``smoothing`` in (0, 1] (1 = no filter).
-    Tracks not refreshed within ``timeout`` [s] expire.
+    Tracks not refreshed within ``timeout`` [s] expire. A track whose estimated speed stays
+    below ``still_speed`` [m/s] is standing still since the first such observation.
     """
 
-    def __init__(self, timeout=1.0, smoothing=0.5):
+    def __init__(self, timeout=1.0, smoothing=0.5, still_speed=0.05):
         if not timeout > 0:
             raise ValueError(f'track timeout: must be > 0, got {timeout}')
         if not 0 < smoothing <= 1:
             raise ValueError(f'track smoothing: must be in (0, 1], got {smoothing}')
         self.timeout = float(timeout)
         self.smoothing = float(smoothing)
-        self._tracks = {}   # key -> [position (2,), radius, stamp, velocity (2,) or None]
+        self.still_speed = float(still_speed)
+        # key -> [position (2,), radius, stamp, velocity (2,) or None, still since [s] or None]
+        self._tracks = {}
 
     def __len__(self):
         return len(self._tracks)
@@ -47,7 +50,10 @@ class TrackTable:
                 raw = (position - old[0]) / dt
                 velocity = raw if old[3] is None else \
                     self.smoothing * raw + (1.0 - self.smoothing) * old[3]
-        self._tracks[key] = [position, float(radius), float(stamp), velocity]
+        still = velocity is not None and float(np.hypot(*velocity)) < self.still_speed
+        since = (old[4] if old is not None and old[4] is not None and old[4] <= stamp
+                 else float(stamp)) if still else None
+        self._tracks[key] = [position, float(radius), float(stamp), velocity, since]
 
     def expire(self, now):
         """Drop tracks last seen more than ``timeout`` before ``now`` [s] (or in its future
@@ -57,11 +63,14 @@ class TrackTable:
             del self._tracks[k]
         return len(stale)
 
-    def tracks(self, now):
-        """Tracks predicted to time ``now`` [s] at their estimated velocity."""
-        if not self._tracks:
-            return Tracks()
+    def tracks(self, now, still_for=None):
+        """Tracks predicted to time ``now`` [s] at their estimated velocity; with
+        ``still_for`` [s], only those standing still for at least that long."""
         rows = list(self._tracks.values())
+        if still_for is not None:
+            rows = [r for r in rows if r[4] is not None and now - r[4] >= still_for]
+        if not rows:
+            return Tracks()
         pos = np.array([r[0] for r in rows])
         stamps = np.array([r[2] for r in rows])
         observed = np.array([r[3] is not None for r in rows])

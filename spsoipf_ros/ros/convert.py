@@ -116,7 +116,12 @@ def twist_command(msg):
 
 
 def path(poses, frame_id, stamp):
-    """(K, 3) poses -> nav_msgs/Path."""
+    """(K, 3) poses, or (K, 2) points (each then facing the next), -> nav_msgs/Path."""
+    poses = np.asarray(poses, dtype=float)
+    if poses.shape[1] == 2:
+        step = np.diff(poses, axis=0, append=poses[-1:] + (poses[-1:] - poses[-2:-1]
+                                                          if len(poses) > 1 else 0))
+        poses = np.column_stack([poses, np.arctan2(step[:, 1], step[:, 0])])
     msg = Path()
     msg.header.frame_id, msg.header.stamp = frame_id, stamp
     for x, y, yaw in poses:

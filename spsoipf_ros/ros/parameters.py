@@ -21,10 +21,6 @@ PLANNER_NODE = {
     'track_timeout': Spec(1.0, 'A track not refreshed for this long expires [s]', 0.01, 60.0),
     'track_velocity_smoothing': Spec(0.5, 'Low-pass factor of the track velocity estimate '
                                      '(1 = raw finite difference)', 0.01, 1.0),
-    'blocked_timeout': Spec(20.0, 'No progress towards the goal for this long gives status '
-                            'blocked and stops [s]', 0.5, 3600.0),
-    'progress_distance': Spec(0.3, 'Getting this much closer to the goal counts as progress '
-                              '[m]', 0.01, 10.0),
     'stamped': Spec(False, 'Publish cmd_vel as TwistStamped (ros2_control diff drive)'),
     'publish_swarm': Spec(True, 'Publish the swarm and the plan for RViz'),
 }

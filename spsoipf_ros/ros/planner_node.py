@@ -1,6 +1,5 @@
 """The ``spsoipf_planner`` node: odometry, goal and obstacle tracks in; one SPSO-IPF epoch
 per control tick; a clamped ``cmd_vel`` out. Plumbing only: convert, cache, call, publish."""
-import math
 import time
 
 import numpy as np
@@ -14,7 +13,7 @@ from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
-from spsoipf_ros.core.planner import goal_reached, plan
+from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.tracking import TrackTable
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
@@ -38,18 +37,16 @@ class PlannerNode(Node):
         self.state = None            # RobotState from the newest good odometry
         self.odom_frame = None
         self.odom_received = None    # node-clock time [s] of that odometry
-        self.goal = self.goal_frame = None
-        self.swarm = None
-        self.command = np.zeros(2)
+        self.goal_frame = None
         self.status = None
         self.stopped = False         # a zero command has been sent since the last motion
         self.last_tick = None
-        self.progress = None         # (best distance to goal [m], time of that [s])
 
         self.cmd_pub = self.create_publisher(
             TwistStamped if self.values['stamped'] else Twist, 'cmd_vel', 10)
         self.plan_pub = self.create_publisher(Path, '~/plan', 1)
         self.swarm_pub = self.create_publisher(MarkerArray, '~/swarm', 1)
+        self.guide_pub = self.create_publisher(Path, '~/guidance', 1)
         self.status_pub = self.create_publisher(String, '~/status', LATCHED)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.create_subscription(Odometry, 'odom', self.on_odometry, qos_profile_sensor_data)
@@ -69,10 +66,14 @@ class PlannerNode(Node):
         def touched(*names):
             return changed is None or not changed.isdisjoint(names)
         self.cfg = PlannerConfig(**{k: v[k] for k in PARAMETERS})
-        if touched('track_timeout', 'track_velocity_smoothing'):
-            self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'])
+        if touched('track_timeout', 'track_velocity_smoothing', 'static_speed'):
+            self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'],
+                                     v['static_speed'])
         if touched('seed'):
-            self.rng = np.random.default_rng(v['seed'])
+            goal = getattr(self, 'nav', None) and self.nav.goal
+            self.nav = Navigator(self.cfg, np.random.default_rng(v['seed']))
+            self.nav.goal = goal
+        self.nav.reconfigure(self.cfg)
         if touched('control_frequency'):
             if getattr(self, 'timer', None) is not None:
                 self.destroy_timer(self.timer)
@@ -108,8 +109,8 @@ class PlannerNode(Node):
         if not frame:
             self.get_logger().error('goal refused: it has no header.frame_id')
             return
-        self.goal, self.goal_frame = goal, frame
-        self.progress = None
+        self.nav.set_goal(goal)
+        self.goal_frame = frame
         self.stopped = False
         self.get_logger().info(f'new goal ({goal[0]:.2f}, {goal[1]:.2f}) in {frame}')
 
@@ -137,9 +138,10 @@ class PlannerNode(Node):
             self.get_logger().warn(f'time jumped back ({self.last_tick:.2f} -> {now:.2f} s): '
                                    'resetting timers and track estimates')
             self.tracks.clear()
-            self.swarm, self.progress, self.odom_received = None, None, None
+            self.nav.reset()
+            self.odom_received = None
         self.last_tick = now
-        if self.goal is None:
+        if self.nav.goal is None:
             return self.halt('idle' if self.status not in ('reached', 'blocked')
                              else self.status)
         if self.state is None or now - self.odom_received > self.values['odom_timeout']:
@@ -147,30 +149,19 @@ class PlannerNode(Node):
         if self.goal_frame != self.odom_frame:
             self.get_logger().error(f'goal refused: its frame "{self.goal_frame}" is not the '
                                     f'odometry frame "{self.odom_frame}" (no tf here)')
-            self.goal = None
+            self.nav.goal = None
             return self.halt('idle')
-        if goal_reached(self.state, self.goal, self.cfg.goal_tolerance):
-            self.goal = None
-            return self.halt('reached')
-        if self.no_progress(now):
-            self.get_logger().error(
-                f'blocked: no progress of {self.values["progress_distance"]} m towards the '
-                f'goal in {self.values["blocked_timeout"]} s; goal dropped')
-            self.goal = None
-            return self.halt('blocked')
         self.tracks.expire(now)
-        step = plan(self.state, self.goal, self.tracks.tracks(now), self.cfg, self.rng,
-                    self.swarm, self.command)
-        self.swarm = step.swarm
-        self.publish_command(step.command)
+        decision = self.nav.tick(now, self.state, self.tracks.tracks(now),
+                                 self.tracks.tracks(now, self.cfg.static_time))
+        if decision.status != 'navigating':
+            if decision.reason:
+                self.get_logger().error(f'{decision.status}: {decision.reason}; goal dropped')
+            self.nav.goal = None
+            return self.halt(decision.status)
+        self.publish_command(decision.command)
         self.set_status('navigating')
-        self.publish_views(step, now, (time.perf_counter() - t0) * 1e3)
-
-    def no_progress(self, now):
-        dist = math.hypot(*(self.goal - self.state.position))
-        if self.progress is None or dist < self.progress[0] - self.values['progress_distance']:
-            self.progress = (dist, now)
-        return now - self.progress[1] > self.values['blocked_timeout']
+        self.publish_views(decision, now, (time.perf_counter() - t0) * 1e3)
 
     def halt(self, status, reason=None):
         if not self.stopped:
@@ -184,7 +175,6 @@ class PlannerNode(Node):
         command = self.cfg.limits.clamp(np.asarray(command, dtype=float))
         if np.any(command != 0):
             self.stopped = False
-        self.command = command
         self.cmd_pub.publish(convert.twist(command, self.values['stamped'],
                                            self.get_clock().now().to_msg(),
                                            'base_link'))
@@ -194,15 +184,21 @@ class PlannerNode(Node):
             self.status = status
             self.status_pub.publish(String(data=status))
 
-    def publish_views(self, step, now, tick_ms):
+    def publish_views(self, decision, now, tick_ms):
         stamp = convert.sec_to_stamp(now)
-        if self.values['publish_swarm']:
+        step = decision.step
+        if self.values['publish_swarm'] and step is not None:
             self.plan_pub.publish(convert.path(step.path, self.odom_frame, stamp))
             self.swarm_pub.publish(convert.point_markers('swarm', step.ends, self.odom_frame,
                                                          stamp))
-        info = {'tick_ms': f'{tick_ms:.3f}', 'cost': f'{step.cost:.4g}',
-                'v': f'{step.command[0]:.3f}', 'w': f'{step.command[1]:.3f}'}
-        info.update({k: str(v) for k, v in step.info.items()})
+        if self.values['publish_swarm'] and self.nav.guidance.path is not None:
+            self.guide_pub.publish(convert.path(self.nav.guidance.path, self.odom_frame,
+                                                stamp))
+        info = {'tick_ms': f'{tick_ms:.3f}', 'mode': decision.mode,
+                'v': f'{decision.command[0]:.3f}', 'w': f'{decision.command[1]:.3f}'}
+        if step is not None:
+            info.update(cost=f'{step.cost:.4g}', **{k: str(v) for k, v in step.info.items()})
+        info.update({k: str(v) for k, v in decision.info.items()})
         st = DiagnosticStatus(level=DiagnosticStatus.OK, name='spsoipf_planner: control loop',
                               message=self.status, hardware_id='spsoipf_planner',
                               values=[KeyValue(key=k, value=v) for k, v in info.items()])

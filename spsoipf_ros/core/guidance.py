@@ -1,0 +1,89 @@
+"""Global guidance: a shortest path to the goal through the static world, and the point on
+it the swarm's attraction pulls to (method.md's hypotheses: a global method for the static
+world, the reactive SPSO-IPF for what moves)."""
+import math
+
+import numpy as np
+
+from .static_world import StaticWorld, shortest_path
+
+
+def world_from(still, boxes=None):
+    """The static world of tracks that stand still (core.types.Tracks) and map cells
+    (B, 4) x0, y0, x1, y1 [m]."""
+    return StaticWorld(still.centers, still.radii,
+                       np.zeros((0, 4)) if boxes is None else np.asarray(boxes, float))
+
+
+def _signature(world):
+    """What a replan depends on, rounded to 5 cm."""
+    return (np.round(world.centers / 0.05).astype(int).tobytes(),
+            np.round(world.radii / 0.05).astype(int).tobytes(), len(world.boxes))
+
+
+class Guidance:
+    """The path (P, 2) [m] from where the robot was when it was planned to the goal, kept
+    until the goal or the static world changes, the robot strays ``guidance_deviation``
+    from it, ``guidance_replan_period`` passes, or a replan is asked for."""
+
+    def __init__(self, cfg):
+        self.cfg = cfg
+        self.reset()
+
+    def reset(self):
+        self.path, self.arc, self.key, self.planned_at = None, None, None, -math.inf
+        self.world = None
+
+    def update(self, now, position, goal, world, force=False):
+        """Replan if needed; returns True if it replanned. now [s]; position, goal (2,)."""
+        cfg = self.cfg
+        key = (tuple(np.round(goal, 3)), _signature(world))
+        due = force or self.path is None or key != self.key \
+            or now - self.planned_at >= cfg.guidance_replan_period \
+            or self.deviation(position) > cfg.guidance_deviation
+        if not due:
+            return False
+        path = None
+        for inflate in (cfg.robot_radius + cfg.guidance_margin, cfg.robot_radius):
+            path, _ = shortest_path(world, position, goal, inflate, cfg.guidance_resolution)
+            if path is not None:
+                break
+        self.path, self.key, self.planned_at, self.world = path, key, now, world
+        self.arc = None if path is None else np.concatenate(
+            [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+        return True
+
+    def _project(self, position):
+        """(arc length of the nearest path point [m], distance to it [m])."""
+        a, b = self.path[:-1], self.path[1:]
+        d = b - a
+        length2 = np.maximum((d * d).sum(axis=1), 1e-12)
+        t = np.clip(((position - a) * d).sum(axis=1) / length2, 0.0, 1.0)
+        near = a + t[:, None] * d
+        dist = np.hypot(*(near - position).T)
+        i = int(np.argmin(dist))
+        return self.arc[i] + t[i] * math.sqrt(length2[i]), float(dist[i])
+
+    def deviation(self, position):
+        """Distance [m] from the path (inf without one)."""
+        if self.path is None or len(self.path) < 2:
+            return math.inf
+        return self._project(position)[1]
+
+    def target(self, position, goal):
+        """(point (2,), path length left beyond it [m]): the farthest point of the path in
+        sight of the robot (straight segment keeping the guidance margin from the static world),
+        at least ``guidance_lookahead`` ahead of its projection on the path, so in open space
+        it is the goal itself; (goal, 0) without a path."""
+        if self.path is None or len(self.path) < 2:
+            return np.asarray(goal, dtype=float), 0.0
+        length = self.arc[-1]
+        s0 = min(self._project(position)[0] + self.cfg.guidance_lookahead, length)
+        s = np.append(np.arange(s0, length, 2 * self.cfg.guidance_resolution), length)
+        pts = np.column_stack([np.interp(s, self.arc, self.path[:, 0]),
+                               np.interp(s, self.arc, self.path[:, 1])])
+        seen = self.world.visible(np.repeat(np.asarray(position, float)[None], len(s), 0),
+                                  pts, self.cfg.robot_radius + self.cfg.guidance_margin,
+                                  self.cfg.guidance_resolution / 2)
+        i = int(np.flatnonzero(seen)[-1]) if seen.any() else 0
+        return pts[i], float(length - s[i])

@@ -1,0 +1,99 @@
+"""The navigator's state across ticks, shared by the planner node and the pure closed loop:
+goal, swarm, command in force, global guidance, progress checking and recovery.
+
+Per tick: reached? -> guidance (replanned when due) -> progress check (no progress for a
+third of ``blocked_timeout``: replan; for two thirds: rotate in place towards the path;
+for all of it: blocked) -> one SPSO-IPF step (core.planner.plan) towards the guidance point.
+"""
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .guidance import Guidance, world_from
+from .kinematics import ramp, wrap_angle
+from .planner import StepResult, goal_reached, plan
+
+ALIGNED = 0.2
+"""Heading error [rad] at which an in-place recovery rotation ends."""
+
+
+@dataclass
+class Decision:
+    """What a tick decided. command: (2,) (v, w); status: navigating / reached / blocked;
+    mode: plan / rotate / stop; reason: why it stopped (blocked); step: the planner's
+    StepResult when it planned; info: scalars for diagnostics."""
+
+    command: np.ndarray
+    status: str
+    mode: str
+    reason: str = ''
+    step: StepResult = None
+    info: dict = field(default_factory=dict)
+
+
+class Navigator:
+    def __init__(self, cfg, rng):
+        self.cfg, self.rng = cfg, rng
+        self.guidance = Guidance(cfg)
+        self.goal = None
+        self.reset()
+
+    def reset(self):
+        """Forget what depends on time (after a backward jump of the clock) and motion."""
+        self.swarm, self.command = None, np.zeros(2)
+        self.progress = None            # (best measure [m], time [s], replanned, rotating)
+        self.guidance.reset()
+
+    def reconfigure(self, cfg):
+        self.cfg = cfg
+        self.guidance.cfg = cfg
+
+    def set_goal(self, goal):
+        self.goal = np.asarray(goal, dtype=float)
+        self.progress = None
+        self.guidance.reset()
+
+    def _stop(self, status, mode, reason=''):
+        self.command = np.zeros(2)
+        self.swarm = None
+        return Decision(np.zeros(2), status, mode, reason)
+
+    def tick(self, now, state, tracks, still, boxes=None):
+        """One control tick at time now [s]: state (RobotState); tracks (Tracks) all
+        obstacles; still (Tracks) those that stand still; boxes (B, 4) occupied map cells."""
+        cfg, goal = self.cfg, self.goal
+        if goal_reached(state, goal, cfg.goal_tolerance):
+            return self._stop('reached', 'stop')
+        target, left = goal, 0.0
+        replanned = False
+        if cfg.guidance:
+            replanned = self.guidance.update(now, state.position, goal, world_from(still, boxes))
+            target, left = self.guidance.target(state.position, goal)
+        measure = left + float(np.hypot(*(target - state.position)))
+        if self.progress is None or measure < self.progress[0] - cfg.progress_distance:
+            self.progress = [measure, now, False, False]
+        stalled = now - self.progress[1]
+        info = dict(guided=bool(cfg.guidance and self.guidance.path is not None),
+                    replanned=replanned, stalled_s=stalled, path_left_m=measure)
+        if stalled > cfg.blocked_timeout:
+            return self._stop('blocked', 'stop', f'no progress of {cfg.progress_distance} m '
+                              f'towards the goal in {cfg.blocked_timeout} s')
+        if cfg.guidance and stalled > cfg.blocked_timeout / 3 and not self.progress[2]:
+            self.progress[2] = True
+            self.guidance.update(now, state.position, goal, world_from(still, boxes), True)
+            target, left = self.guidance.target(state.position, goal)
+            info['replanned'] = True
+        bearing = float(wrap_angle(math.atan2(*(target - state.position)[::-1]) - state.yaw))
+        if stalled > 2 * cfg.blocked_timeout / 3 and not self.progress[3]:
+            if abs(bearing) > ALIGNED:
+                turn = np.array([0.0, math.copysign(cfg.max_angular_velocity, bearing)])
+                self.command = cfg.limits.clamp(
+                    ramp(self.command, turn, cfg.limits, [cfg.rollout_dt])[0])
+                self.swarm = None
+                return Decision(self.command, 'navigating', 'rotate', info=info)
+            self.progress[3] = True           # aligned: one rotation per stall
+        step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
+                    left)
+        self.swarm, self.command = step.swarm, step.command
+        return Decision(step.command, 'navigating', 'plan', step=step, info=info)

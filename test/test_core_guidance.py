@@ -1,0 +1,76 @@
+"""Global guidance, static tracks, progress checking and recovery (no ROS)."""
+import math
+
+import numpy as np
+import pytest
+
+from spsoipf_ros.core.closed_loop import run
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.guidance import Guidance, world_from
+from spsoipf_ros.core.navigator import Navigator
+from spsoipf_ros.core.scenario import load_scenario, parse_scenario
+from spsoipf_ros.core.tracking import TrackTable
+from spsoipf_ros.core.types import RobotState, Tracks
+
+CFG = PlannerConfig()
+
+
+def wall(x=2.0, half=1.5, step=0.3, r=0.2):
+    ys = np.arange(-half, half + 1e-9, step)
+    return Tracks(np.column_stack([np.full(len(ys), x), ys]), np.full(len(ys), r))
+
+
+def test_target_is_the_goal_in_open_space_and_in_sight_behind_a_wall():
+    g = Guidance(CFG)
+    goal = np.array([5.0, 0.0])
+    g.update(0.0, np.zeros(2), goal, world_from(Tracks()))
+    assert g.target(np.zeros(2), goal)[0] == pytest.approx(goal)
+    assert g.target(np.zeros(2), goal)[1] == pytest.approx(0.0)
+    world = world_from(wall())
+    assert g.update(0.1, np.zeros(2), goal, world)          # the static world changed
+    point, left = g.target(np.zeros(2), goal)
+    assert world.visible(np.zeros(2), point, CFG.robot_radius + CFG.guidance_margin, 0.02)[0]
+    assert abs(point[1]) > 1.5                              # it leads round the wall's end
+    assert left > 0 and not g.update(0.2, np.zeros(2), goal, world)   # kept while valid
+
+
+def test_tracks_join_the_static_world_after_standing_still():
+    table = TrackTable(timeout=5.0, still_speed=0.05)
+    for k in range(6):
+        t = 0.1 * k
+        table.update('rock', (1.0, 1.0), 0.3, t)
+        table.update('walker', (0.5 * t, 0.0), 0.3, t)
+    still = table.tracks(0.5, still_for=0.3)
+    assert len(still) == 1 and still.centers[0] == pytest.approx([1.0, 1.0])
+    assert len(table.tracks(0.5, still_for=1.0)) == 0     # not still for that long yet
+
+
+@pytest.mark.parametrize('name', ['u_trap', 'narrow_gap'])
+def test_guidance_escapes_what_traps_the_reactive_planner(scenario_dir, name):
+    scn = load_scenario(scenario_dir / f'{name}.yaml')
+    guided, _ = run(scn, CFG)
+    assert guided.status == 'success', guided.status
+    if name == 'u_trap':
+        local, _ = run(scn, CFG.with_values(guidance=False))
+        assert local.status != 'success'
+
+
+def test_boxed_in_robot_replans_rotates_then_stops_blocked():
+    ring = [{'id': f'r{i}', 'center': [1.2 * math.cos(a), 1.2 * math.sin(a)], 'radius': 0.3}
+            for i, a in enumerate(np.linspace(0, 2 * math.pi, 16, endpoint=False))]
+    scn = parse_scenario({'name': 'boxed', 'robot': {'start': [0, 0, 1.0], 'radius': 0.2},
+                          'goal': [4.0, 0.0], 'time_limit': 20.0, 'obstacles': ring})
+    world, decisions = run(scn, CFG.with_values(blocked_timeout=3.0))
+    modes = [d.mode for d in decisions]
+    assert world.status != 'collision'
+    assert decisions[-1].status == 'blocked' and 'no progress' in decisions[-1].reason
+    assert 'rotate' in modes
+    assert all(abs(d.command[0]) <= 0.3 for d in decisions)   # no dithering at full speed
+
+
+def test_navigator_measures_progress_along_the_path():
+    nav = Navigator(CFG, np.random.default_rng(0))
+    nav.set_goal([5.0, 0.0])
+    d = nav.tick(0.0, RobotState(0.0, 0.0, 0.0), wall(), wall())
+    assert d.status == 'navigating' and d.info['guided']
+    assert d.info['path_left_m'] > 5.5          # round the wall, longer than straight
