@@ -41,6 +41,7 @@ spsoipf_planner:
     guidance_margin: 0.1
     guidance_replan_period: 1.0
     guidance_deviation: 1.0
+    external_plan_timeout: 2.0
     static_speed: 0.05
     static_time: 0.3
     cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier]

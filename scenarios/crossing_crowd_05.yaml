@@ -1,4 +1,4 @@
-# generated: spsoipf-make-suite --seed 0
+# generated: spsoipf-make-suite --family crossing_crowd --seed 0
 name: crossing_crowd_05
 description: 7 walkers crossing the line to the goal
 robot:

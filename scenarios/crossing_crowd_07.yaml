@@ -1,4 +1,4 @@
-# generated: spsoipf-make-suite --seed 0
+# generated: spsoipf-make-suite --family crossing_crowd --seed 0
 name: crossing_crowd_07
 description: 6 walkers crossing the line to the goal
 robot:

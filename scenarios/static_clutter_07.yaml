@@ -1,4 +1,4 @@
-# generated: spsoipf-make-suite --seed 0
+# generated: spsoipf-make-suite --family static_clutter --seed 0
 name: static_clutter_07
 description: 15 static discs between start and goal
 robot:

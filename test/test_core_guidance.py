@@ -74,3 +74,26 @@ def test_navigator_measures_progress_along_the_path():
     d = nav.tick(0.0, RobotState(0.0, 0.0, 0.0), wall(), wall())
     assert d.status == 'navigating' and d.info['guided']
     assert d.info['path_left_m'] > 5.5          # round the wall, longer than straight
+
+
+def test_external_plan_guides_while_fresh_then_our_own_takes_over():
+    cfg = CFG.with_values(external_plan_timeout=1.0)
+    nav = Navigator(cfg, np.random.default_rng(0))
+    detour = np.array([[0.0, 0.0], [0.0, 3.0], [5.0, 3.0], [5.0, 0.0]])
+    nav.set_external_path(detour, 0.0)
+    assert nav.goal == pytest.approx([5.0, 0.0])
+    d = nav.tick(0.1, RobotState(0.0, 0.0, 0.0), Tracks(), Tracks())
+    assert d.info['external_plan'] and d.info['path_left_m'] > 10.0   # along the detour
+    d = nav.tick(1.5, RobotState(0.0, 0.0, 0.0), Tracks(), Tracks())
+    assert not d.info['external_plan'] and d.info['path_left_m'] == pytest.approx(5.0)
+    with pytest.raises(ValueError, match='plan'):
+        nav.set_external_path([[0.0, np.nan], [1.0, 1.0]], 2.0)
+
+
+def test_map_walls_are_seen_by_barrier_and_guidance(scenario_dir):
+    scn = load_scenario(scenario_dir / 'map_door.yaml')
+    world, decisions = run(scn, CFG)
+    assert world.status == 'success' and world.min_clearance > 0
+    assert any(d.info.get('guided') for d in decisions)
+    local, _ = run(scn, CFG.with_values(guidance=False))
+    assert local.status != 'collision'           # the barrier sees the wall even unguided

@@ -8,7 +8,8 @@ from ros_fixtures import next_domain
 from spsoipf_ros.ros.run_scenario import run
 
 
-@pytest.mark.parametrize('name', ['static_circles', 'crossing_walker', 'headon_walker'])
+@pytest.mark.parametrize('name', ['static_circles', 'crossing_walker', 'headon_walker',
+                                  'map_door'])
 def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
     csv = tmp_path / f'{name}__spsoipf__s0.csv'
     out = run(scenario_dir / f'{name}.yaml', seed=0, trajectory_file=csv,

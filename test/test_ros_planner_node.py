@@ -7,7 +7,7 @@ import threading
 import pytest
 import yaml
 from geometry_msgs.msg import PoseStamped, Twist
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile
@@ -162,3 +162,25 @@ def test_send_goal_wait_returns_zero_on_reachable_goal(tmp_path):
             planner.destroy_node()
         assert done.returncode == 0, done.stderr
         assert 'reached' in done.stderr
+
+
+def test_external_plan_and_map_are_taken_bad_ones_dropped(rig):
+    planner, probe, executor = rig
+    plan_pub = probe.node.create_publisher(Path, 'plan', 10)
+    map_pub = probe.node.create_publisher(
+        OccupancyGrid, 'map', QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+    assert spin_until(executor, lambda: plan_pub.get_subscription_count() > 0
+                      and map_pub.get_subscription_count() > 0)
+    stamp = probe.node.get_clock().now().to_msg()
+    bad = convert.occupancy_grid([[True]], 0.1, (0, 0), 'odom', stamp)
+    bad.data = [100, 100]
+    map_pub.publish(bad)
+    drive(executor, probe, lambda: False, 0.3)
+    assert planner.map_field is None                          # dropped, with a warning
+    map_pub.publish(convert.occupancy_grid([[True, True]], 0.1, (2.0, 2.0), 'odom', stamp))
+    assert drive(executor, probe, lambda: planner.map_field is not None)
+    probe.send_odom()
+    plan_pub.publish(convert.path([[0.0, 0.0], [1.0, 1.0], [3.0, 0.0]], 'odom', stamp))
+    assert drive(executor, probe, lambda: len(probe.cmds) > 3)
+    assert planner.nav.goal.tolist() == [3.0, 0.0] and planner.status == 'navigating'
+    assert planner.nav.external is not None

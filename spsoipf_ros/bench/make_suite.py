@@ -1,9 +1,10 @@
 """Generate the seeded scenario families of the public suite.
 
-``spsoipf-make-suite --out scenarios [--count 10] [--seed 0]`` writes
-``static_clutter_NN.yaml`` (static discs between start and goal, every field solvable for
-the robot disc) and ``crossing_crowd_NN.yaml`` (walkers crossing the straight line to the
-goal at staggered times). The same seed gives the same files.
+``spsoipf-make-suite --out DIR [--family NAME]... [--count 10] [--seed 0]`` writes
+``<family>_NN.yaml``: ``static_clutter`` (static discs between start and goal, every
+field solvable for the robot disc), ``crossing_crowd`` (walkers crossing the straight line
+to the goal at staggered times) and ``barn`` (BARN-like cluttered maps). The default is
+the first two; the same seed gives the same files.
 """
 import argparse
 import pathlib
@@ -37,8 +38,8 @@ def static_clutter(rng, name):
             & (np.hypot(*(centers - GOAL).T) - radii > 1.0)
         centers, radii = centers[far], radii[far]
         world = StaticWorld(centers, radii, np.zeros((0, 4)))
-        if shortest_path(world, START[:2], GOAL, ROBOT_RADIUS + 0.02, resolution=0.1)[0] \
-                is not None:
+        if shortest_path(world, START[:2], GOAL, ROBOT_RADIUS + 0.02, resolution=0.1,
+                         iterations=0)[0] is not None:
             break
     obstacles = [dict(id=f'rock{i}', center=_r(c), radius=_r(r))
                  for i, (c, r) in enumerate(zip(centers, radii))]
@@ -59,7 +60,43 @@ def crossing_crowd(rng, name):
     return _scenario(name, f'{n} walkers crossing the line to the goal', obstacles, 60.0)
 
 
-FAMILIES = {'static_clutter': static_clutter, 'crossing_crowd': crossing_crowd}
+def barn(rng, name):
+    """A BARN-like field (Perille et al. 2020): 4.5 m x 4.5 m of 0.15 m cells, 5-25 % of them
+    occupied at random, entered through a 1.05 m corridor in a wall across its front, inside
+    a closed lane from 2.5 m before it to 4 m after it; start 2 m before the field, goal
+    3.5 m after it; redrawn until the robot has a path (10 failed draws thin the fill by a
+    tenth)."""
+    res, n, before, after = 0.15, 30, 17, 27             # cells
+    origin = (-before * res, -2.25 - res)
+    fill = rng.uniform(0.05, 0.25)
+    for attempt in range(10 ** 6):
+        if attempt and attempt % 10 == 0:       # too dense to pass: a little sparser
+            fill *= 0.9
+        occ = np.zeros((n + 2, before + n + after), dtype=bool)   # row 0 at the bottom
+        occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True     # a closed lane
+        occ[1:-1, before:before + n] = rng.uniform(size=(n, n)) < fill
+        occ[1:-1, before] = True                                   # the entry wall ...
+        occ[n // 2 - 2:n // 2 + 5, before:before + 3] = False      # ... and its corridor
+        world = StaticWorld(np.zeros((0, 2)), np.zeros(0), _boxes(occ, res, origin))
+        if shortest_path(world, (-2.0, 0.0), (8.0, 0.0), ROBOT_RADIUS + 0.02,
+                         resolution=0.05, iterations=0)[0] is not None:
+            break
+    field = occ[1:-1, before:before + n]
+    rows = [''.join('#' if c else '.' for c in row) for row in occ[::-1]]
+    return dict(name=name, description=f'BARN-like field, {field.mean():.0%} of its cells '
+                'occupied', robot=dict(start=[-2.0, 0.0, 0.0], radius=ROBOT_RADIUS),
+                goal=[8.0, 0.0], goal_tolerance=0.2, time_limit=60.0,
+                map=dict(resolution=res, origin=[round(v, 3) for v in origin], rows=rows))
+
+
+def _boxes(occ, res, origin):
+    r, c = np.nonzero(occ)
+    x0, y0 = origin[0] + c * res, origin[1] + r * res
+    return np.stack([x0, y0, x0 + res, y0 + res], axis=1)
+
+
+FAMILIES = {'static_clutter': static_clutter, 'crossing_crowd': crossing_crowd, 'barn': barn}
+DEFAULT_FAMILIES = ('static_clutter', 'crossing_crowd')
 
 
 def main(argv=None):
@@ -67,16 +104,20 @@ def main(argv=None):
     ap.add_argument('--out', required=True, help='folder to write the scenario files into')
     ap.add_argument('--count', type=int, default=10, help='scenarios per family')
     ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument('--family', action='append', choices=sorted(FAMILIES),
+                    help='family to write (repeatable; default: ' + ', '.join(DEFAULT_FAMILIES)
+                    + ')')
     a = ap.parse_args(argv)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    for k, (family, make) in enumerate(FAMILIES.items()):
+    for family in a.family or DEFAULT_FAMILIES:
+        k, make = list(FAMILIES).index(family), FAMILIES[family]
         rng = np.random.default_rng([a.seed, k])
         for i in range(a.count):
             name = f'{family}_{i:02d}'
             text = yaml.safe_dump(make(rng, name), sort_keys=False, default_flow_style=None)
-            (out / f'{name}.yaml').write_text(f'# generated: spsoipf-make-suite --seed '
-                                              f'{a.seed}\n{text}')
+            (out / f'{name}.yaml').write_text(
+                f'# generated: spsoipf-make-suite --family {family} --seed {a.seed}\n{text}')
             print(out / f'{name}.yaml')
     return 0
 

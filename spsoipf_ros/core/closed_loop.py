@@ -5,6 +5,7 @@ sampled each control tick, velocities estimated by a TrackTable, the map's cells
 """
 import numpy as np
 
+from .map_field import MapField
 from .navigator import Navigator
 from .tracking import TrackTable
 from .types import RobotState
@@ -19,7 +20,7 @@ def run(scenario, cfg, seed=0, control_period=0.1):
     table = TrackTable(timeout=1.0, still_speed=cfg.static_speed)
     nav = Navigator(cfg, np.random.default_rng(seed))
     nav.set_goal(scenario.goal)
-    boxes = np.array(scenario.map.cell_boxes()).reshape(-1, 4) if scenario.map else None
+    walls = MapField.from_grid_map(scenario.map)
     command, decisions = np.zeros(2), []
     while world.status == 'running':
         for i, (c, o) in enumerate(zip(world.obstacles_at(), scenario.obstacles)):
@@ -27,7 +28,7 @@ def run(scenario, cfg, seed=0, control_period=0.1):
         state = RobotState(world.x, world.y, world.yaw, world.v, world.w)
         if nav.goal is not None:
             d = nav.tick(world.t, state, table.tracks(world.t),
-                         table.tracks(world.t, cfg.static_time), boxes)
+                         table.tracks(world.t, cfg.static_time), walls)
             decisions.append(d)
             command = d.command
             if d.status != 'navigating':

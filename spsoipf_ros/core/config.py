@@ -86,6 +86,8 @@ PARAMETERS = {
                                    0.05, 600.0),
     'guidance_deviation': Spec(1.0, 'Replan when the robot is this far off the path [m]',
                                0.05, 100.0),
+    'external_plan_timeout': Spec(2.0, 'A path received on plan guides instead of our own '
+                                  'for this long [s]', 0.01, 3600.0),
     'static_speed': Spec(0.05, 'A track slower than this counts as standing still [m/s]',
                          0.0, 10.0),
     'static_time': Spec(0.3, 'A track still for this long joins the static world [s]',

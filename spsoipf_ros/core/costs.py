@@ -22,7 +22,8 @@ class Problem:
     goal: (2,) [m]; target: (2,) the point the attraction pulls to (the goal, or a
     guidance point) [m]; target_offset: path length from the target on to the goal (0 for
     the goal itself) [m]; tracks: the obstacles considered (core.types.Tracks);
-    times: (K,) end time of each rollout step [s]; preferred_speed: v_des [m/s].
+    times: (K,) end time of each rollout step [s]; preferred_speed: v_des [m/s];
+    map_field: static map walls (core.map_field.MapField) or None.
     """
 
     cfg: object
@@ -34,17 +35,27 @@ class Problem:
     times: np.ndarray
     preferred_speed: float
     target_offset: float = 0.0
+    map_field: object = None
+
+    def _influence(self, velocities, observed):
+        cfg = self.cfg
+        if cfg.fixed_influence_distance > 0:
+            m = len(velocities)
+            return np.full(m, cfg.fixed_influence_distance), np.zeros(m)
+        return influence_affine(velocities, observed, cfg.influence_lookahead,
+                                cfg.influence_margin, cfg.max_linear_velocity,
+                                cfg.max_obstacle_speed or None)
 
     @cached_property
     def influence(self):
         """Eq. 8 per obstacle as (base (M,), slope (M,)): d0 = base + slope * |v|."""
-        cfg = self.cfg
-        if cfg.fixed_influence_distance > 0:
-            m = len(self.tracks)
-            return np.full(m, cfg.fixed_influence_distance), np.zeros(m)
-        return influence_affine(self.tracks.velocities, self.tracks.observed,
-                                cfg.influence_lookahead, cfg.influence_margin,
-                                cfg.max_linear_velocity, cfg.max_obstacle_speed or None)
+        return self._influence(self.tracks.velocities, self.tracks.observed)
+
+    @cached_property
+    def wall_influence(self):
+        """Eq. 8 for a map wall, an obstacle observed standing still: (base, slope)."""
+        base, slope = self._influence(np.zeros((1, 2)), np.ones(1, dtype=bool))
+        return float(base[0]), float(slope[0])
 
     @cached_property
     def obstacle_positions(self):
@@ -148,11 +159,21 @@ class Batch:
         return dx
 
     @cached_property
+    def wall_clearance(self):
+        """(N, K) clearance to the map's occupied cells [m]; None without a map."""
+        field = self.problem.map_field
+        if field is None:
+            return None
+        return field.clearance(self.poses[..., :2]) - self.problem.cfg.robot_radius
+
+    @cached_property
     def min_clearance(self):
-        """(N, K) clearance to the nearest near obstacle; inf with none within reach or after
-        the end step [m]."""
+        """(N, K) clearance to the nearest near obstacle or map wall; inf with none within
+        reach or after the end step [m]."""
         c = self.clearances
         c = c.min(axis=0) if len(c) else np.full(self.x.shape, np.inf)
+        if self.wall_clearance is not None:
+            c = np.minimum(c, self.wall_clearance)
         return np.where(self.active, c, np.inf)
 
 
@@ -175,20 +196,30 @@ def goal_distance(p, b):
 
 
 def repulsion(p, b):
-    """Repulsive potential (eq. 4) summed over obstacles, averaged over the rollout's steps.
+    """Repulsive potential (eq. 4) summed over obstacles and the map's walls (the nearest
+    occupied cell, as an obstacle standing still), averaged over the rollout's steps.
 
     d0 (eq. 8) per obstacle uses the rollout's own speed at each step, so a faster
     candidate feels obstacles from farther away.
     """
     cfg = p.cfg
-    if len(b.near) == 0:
+    speed = np.abs(b.commands[..., 0])                                    # (N, K)
+    squares = np.zeros(speed.shape)
+    if len(b.near):
+        base, slope = (a[b.near, None, None] for a in p.influence)
+        d0 = base + slope * speed                                         # (M', N, K)
+        gap = influence_gap(np.maximum(b.clearances, cfg.min_clearance), d0, out=d0)
+        gap *= gap
+        squares += gap.sum(axis=0)
+    if b.wall_clearance is not None:
+        base, slope = p.wall_influence
+        gap = influence_gap(np.maximum(b.wall_clearance, cfg.min_clearance),
+                            base + slope * speed)
+        squares += gap * gap
+    if not len(b.near) and b.wall_clearance is None:
         return np.zeros(len(b.targets))
-    base, slope = (a[b.near, None, None] for a in p.influence)
-    d0 = base + slope * np.abs(b.commands[..., 0])                       # (M', N, K)
-    gap = influence_gap(np.maximum(b.clearances, cfg.min_clearance), d0, out=d0)
-    gap *= gap
     factor = goal_factor(b.goal_distance, cfg.repulsion_goal_power, cfg.repulsion_goal_cap)[0]
-    u = (0.5 * cfg.repulsion_gain) * gap.sum(axis=0) * factor            # (N, K)
+    u = (0.5 * cfg.repulsion_gain) * squares * factor                    # (N, K)
     return np.where(b.active, u, 0.0).sum(axis=-1) / b.active.sum(axis=-1)
 
 

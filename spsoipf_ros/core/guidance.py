@@ -43,15 +43,22 @@ class Guidance:
             or self.deviation(position) > cfg.guidance_deviation
         if not due:
             return False
-        path = None
-        for inflate in (cfg.robot_radius + cfg.guidance_margin, cfg.robot_radius):
-            path, _ = shortest_path(world, position, goal, inflate, cfg.guidance_resolution)
-            if path is not None:
+        path, res = None, cfg.guidance_resolution
+        for inflate, cell in ((cfg.robot_radius + cfg.guidance_margin, res),
+                              (cfg.robot_radius, res), (cfg.robot_radius, res / 2)):
+            path, _ = shortest_path(world, position, goal, inflate, cell, iterations=30)
+            if path is not None:     # with the margin if it can; a finer search for gaps
                 break
         self.path, self.key, self.planned_at, self.world = path, key, now, world
         self.arc = None if path is None else np.concatenate(
             [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
         return True
+
+    def adopt(self, now, path, world):
+        """Follow an external path (P, 2) [m] (a global planner's) instead of planning."""
+        path = np.asarray(path, dtype=float)
+        self.path, self.key, self.planned_at, self.world = path, None, now, world
+        self.arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
 
     def _project(self, position):
         """(arc length of the nearest path point [m], distance to it [m])."""
@@ -70,16 +77,19 @@ class Guidance:
             return math.inf
         return self._project(position)[1]
 
-    def target(self, position, goal):
-        """(point (2,), path length left beyond it [m]): the farthest point of the path in
-        sight of the robot (straight segment keeping the guidance margin from the static world),
-        at least ``guidance_lookahead`` ahead of its projection on the path, so in open space
-        it is the goal itself; (goal, 0) without a path."""
+    def target(self, position, goal, shortcut=True):
+        """(point (2,), path length left beyond it [m]): the point ``guidance_lookahead``
+        ahead of the robot's projection on the path or, with ``shortcut``, the farthest
+        point of the path beyond it in sight of the robot (straight segment keeping the
+        guidance margin from the static world), so in open space the goal itself;
+        (goal, 0) without a path."""
         if self.path is None or len(self.path) < 2:
             return np.asarray(goal, dtype=float), 0.0
         length = self.arc[-1]
         s0 = min(self._project(position)[0] + self.cfg.guidance_lookahead, length)
         s = np.append(np.arange(s0, length, 2 * self.cfg.guidance_resolution), length)
+        if not shortcut:
+            s = s[:1]
         pts = np.column_stack([np.interp(s, self.arc, self.path[:, 0]),
                                np.interp(s, self.arc, self.path[:, 1])])
         seen = self.world.visible(np.repeat(np.asarray(position, float)[None], len(s), 0),

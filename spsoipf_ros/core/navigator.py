@@ -37,6 +37,7 @@ class Navigator:
         self.cfg, self.rng = cfg, rng
         self.guidance = Guidance(cfg)
         self.goal = None
+        self.external = None            # (path (P, 2), time received [s]) from outside
         self.reset()
 
     def reset(self):
@@ -49,8 +50,21 @@ class Navigator:
         self.cfg = cfg
         self.guidance.cfg = cfg
 
+    def set_external_path(self, path, now):
+        """A global planner's path (P, 2) [m] to follow while it is fresh
+        (``external_plan_timeout``); its last point becomes the goal."""
+        path = np.asarray(path, dtype=float)
+        if path.ndim != 2 or path.shape[1] != 2 or len(path) < 2:
+            raise ValueError(f'plan: expected at least 2 points, got shape {path.shape}')
+        if not np.all(np.isfinite(path)):
+            raise ValueError('plan: non-finite points')
+        if self.goal is None or np.hypot(*(path[-1] - self.goal)) > 1e-6:
+            self.set_goal(path[-1])
+        self.external = (path, now)
+
     def set_goal(self, goal):
         self.goal = np.asarray(goal, dtype=float)
+        self.external = None
         self.progress = None
         self.guidance.reset()
 
@@ -59,29 +73,42 @@ class Navigator:
         self.swarm = None
         return Decision(np.zeros(2), status, mode, reason)
 
-    def tick(self, now, state, tracks, still, boxes=None):
+    def tick(self, now, state, tracks, still, map_field=None):
         """One control tick at time now [s]: state (RobotState); tracks (Tracks) all
-        obstacles; still (Tracks) those that stand still; boxes (B, 4) occupied map cells."""
+        obstacles; still (Tracks) those that stand still; map_field: the static map
+        (core.map_field.MapField) or None."""
         cfg, goal = self.cfg, self.goal
+        boxes = None if map_field is None else map_field.boxes
         if goal_reached(state, goal, cfg.goal_tolerance):
             return self._stop('reached', 'stop')
         target, left = goal, 0.0
         replanned = False
-        if cfg.guidance:
-            replanned = self.guidance.update(now, state.position, goal, world_from(still, boxes))
+        world = world_from(still, boxes)
+        external = self.external is not None and \
+            0 <= now - self.external[1] <= cfg.external_plan_timeout
+        if external:
+            self.guidance.adopt(now, self.external[0], world)
+            target, left = self.guidance.target(state.position, goal, shortcut=False)
+        elif cfg.guidance:
+            if self.external is not None:         # gone stale: plan our own again
+                self.external = None
+                self.guidance.reset()
+            replanned = self.guidance.update(now, state.position, goal, world)
             target, left = self.guidance.target(state.position, goal)
         measure = left + float(np.hypot(*(target - state.position)))
         if self.progress is None or measure < self.progress[0] - cfg.progress_distance:
             self.progress = [measure, now, False, False]
         stalled = now - self.progress[1]
-        info = dict(guided=bool(cfg.guidance and self.guidance.path is not None),
-                    replanned=replanned, stalled_s=stalled, path_left_m=measure)
+        info = dict(guided=bool((cfg.guidance or external) and self.guidance.path is not None),
+                    external_plan=external, replanned=replanned, stalled_s=stalled,
+                    path_left_m=measure)
         if stalled > cfg.blocked_timeout:
             return self._stop('blocked', 'stop', f'no progress of {cfg.progress_distance} m '
                               f'towards the goal in {cfg.blocked_timeout} s')
-        if cfg.guidance and stalled > cfg.blocked_timeout / 3 and not self.progress[2]:
+        if cfg.guidance and not external and stalled > cfg.blocked_timeout / 3 \
+                and not self.progress[2]:
             self.progress[2] = True
-            self.guidance.update(now, state.position, goal, world_from(still, boxes), True)
+            self.guidance.update(now, state.position, goal, world, True)
             target, left = self.guidance.target(state.position, goal)
             info['replanned'] = True
         bearing = float(wrap_angle(math.atan2(*(target - state.position)[::-1]) - state.yaw))
@@ -94,6 +121,6 @@ class Navigator:
                 return Decision(self.command, 'navigating', 'rotate', info=info)
             self.progress[3] = True           # aligned: one rotation per stall
         step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
-                    left)
+                    left, map_field)
         self.swarm, self.command = step.swarm, step.command
         return Decision(step.command, 'navigating', 'plan', step=step, info=info)

@@ -9,7 +9,7 @@ import numpy as np
 
 from .costs import Problem, evaluate
 from .kinematics import ramp, wrap_angle
-from .potentials import attractive_force, repulsive_force
+from .potentials import attractive_force, repulsive_force, repulsive_force_from_clearance
 from .swarm import (
     Swarm,
     adaptive_inertia,
@@ -114,14 +114,15 @@ def _validate(state, goal, tracks, cfg):
 
 
 def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None,
-         target_offset=0.0):
+         target_offset=0.0, map_field=None):
     """Run one control tick.
 
     state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
     rng: numpy.random.Generator; swarm: the previous tick's Swarm, or None to start anew;
     previous_command: (2,) command in force (defaults to (state.v, state.w));
     target: (2,) point to attract to instead of the goal (global guidance) [m];
-    target_offset: path length from the target on to the goal [m].
+    target_offset: path length from the target on to the goal [m];
+    map_field: the static map's walls (core.map_field.MapField), or None.
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
@@ -138,7 +139,7 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                       goal=goal, target=target, tracks=considered,
                       times=cfg.rollout_dt * np.arange(1, steps + 1),
                       preferred_speed=preferred_speed(state, target, cfg, target_offset),
-                      target_offset=float(target_offset))
+                      target_offset=target_offset, map_field=map_field)
     fixed = candidates(state, target, prev, cfg, problem.preferred_speed)
     best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
         problem, fixed, swarm, rng)
@@ -200,8 +201,9 @@ def _grid(problem, fixed, swarm, rng):
 def _gradient(problem, fixed, swarm, rng):
     """The mere potential field: head along the total force at the robot, the attraction
     (eq. 3) towards the target plus the repulsion (eq. 5-7, d0 of eq. 8 at the current
-    speed); speed v_des, scaled by the alignment and by |F| relative to the attraction's
-    far-field magnitude eps * d_goal (so the robot stalls where the forces cancel)."""
+    speed) of the obstacles and the map's nearest wall; speed v_des, scaled by the alignment
+    and by |F| relative to the attraction's far-field magnitude eps * d_goal (so the robot
+    stalls where the forces cancel)."""
     cfg, q = problem.cfg, problem.pose[:2]
     force = attractive_force(q, problem.target, cfg.attraction_gain,
                              cfg.attraction_switch_distance)
@@ -212,6 +214,14 @@ def _gradient(problem, fixed, swarm, rng):
             q, tracks.centers, tracks.radii, cfg.robot_radius, problem.goal,
             cfg.repulsion_gain, base + slope * abs(problem.command[0]),
             cfg.repulsion_goal_power, cfg.repulsion_goal_cap, cfg.min_clearance).sum(axis=0)
+    if problem.map_field is not None and problem.map_field.any:
+        grad = problem.map_field.gradient(q)
+        normal = grad / max(float(np.hypot(*grad)), 1e-12)
+        force = force + repulsive_force_from_clearance(
+            problem.map_field.clearance(q)[None] - cfg.robot_radius, normal[None],
+            problem.goal - q, cfg.repulsion_gain,
+            problem.wall_influence[0] + problem.wall_influence[1] * abs(problem.command[0]),
+            cfg.repulsion_goal_power, cfg.repulsion_goal_cap, cfg.min_clearance)[0]
     magnitude = float(np.hypot(*force))
     err = float(wrap_angle(math.atan2(force[1], force[0]) - problem.pose[2]))
     scale = min(1.0, magnitude / (cfg.attraction_gain * cfg.attraction_switch_distance))

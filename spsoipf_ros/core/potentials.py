@@ -94,21 +94,32 @@ def repulsive_force(q, centers, radii, robot_radius, goal, eta, d0, power=2.0,
                     cap=np.inf, rho_min=1e-3):
     """-grad of :func:`repulsive_potential` per obstacle (eq. 5-7). Returns (..., M, 2).
 
-    F1 (away from the obstacle) = eta (1/rho - 1/d0) f(rho_g) / rho^2 along n_obstacle;
+    See :func:`repulsive_force_from_clearance`; here the clearance is to discs and its
+    gradient the unit vector from the obstacle centre to q.
+    """
+    diff = q[..., None, :] - centers                                # (..., M, 2)
+    dist = np.linalg.norm(diff, axis=-1)                            # (..., M)
+    normal = diff / np.maximum(dist, 1e-12)[..., None]
+    return repulsive_force_from_clearance(dist - radii - robot_radius, normal, goal - q, eta,
+                                          d0, power, cap, rho_min)
+
+
+def repulsive_force_from_clearance(raw, normal, to_goal, eta, d0, power=2.0, cap=np.inf,
+                                   rho_min=1e-3):
+    """-grad of the repulsive potential of eq. 4, from clearances raw (..., M) [m], their
+    gradients ``normal`` (..., M, 2) (unit, pointing away from the obstacle) and the vector
+    to the goal ``to_goal`` (..., 2) [m]. Returns (..., M, 2).
+
+    F1 (away from the obstacle) = eta (1/rho - 1/d0) f(rho_g) / rho^2 along the normal;
     F2 (towards the goal) = 1/2 eta (1/rho - 1/d0)^2 f'(rho_g) along n_goal, where
     f'(rho_g) = power rho_g^(power-1) below the cap. Where the clearance is floored at
     rho_min the potential is flat in rho, so F1 is zero there.
     """
-    diff = q[..., None, :] - centers                                # (..., M, 2)
-    dist = np.linalg.norm(diff, axis=-1)                            # (..., M)
-    raw = dist - radii - robot_radius
     rho = np.maximum(raw, rho_min)
-    gap = np.maximum(1.0 / rho - 1.0 / d0, 0.0)
-    to_goal = goal - q
+    gap = influence_gap(rho, d0)
     rho_g = np.linalg.norm(to_goal, axis=-1, keepdims=True)         # (..., 1)
     fac, dfac = goal_factor(rho_g, power, cap)
     f1 = np.where(raw < rho_min, 0.0, eta * gap * fac / rho ** 2)
-    n_obs = diff / np.maximum(dist, 1e-12)[..., None]
     n_goal = to_goal / np.maximum(rho_g, 1e-12)
     f2 = 0.5 * eta * gap ** 2 * dfac
-    return f1[..., None] * n_obs + f2[..., None] * n_goal[..., None, :]
+    return f1[..., None] * normal + f2[..., None] * n_goal[..., None, :]

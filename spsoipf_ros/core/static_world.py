@@ -7,6 +7,7 @@ shortened by string pulling against the exact clearance, so its length comes wit
 one cell of the true shortest path.
 """
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.sparse import coo_matrix
@@ -59,11 +60,16 @@ class StaticWorld:
                 out[lo:lo + len(p)] = np.minimum(out[lo:lo + len(p)], self._box_clearance(p))
         return out.reshape(pts.shape[:-1])
 
+    @cached_property
+    def _box_tree(self):
+        return cKDTree(0.5 * (self.boxes[:, :2] + self.boxes[:, 2:]))
+
     def _box_clearance(self, p):
         half = 0.5 * (self.boxes[0, 2] - self.boxes[0, 0])
-        mid = 0.5 * (self.boxes[:, :2] + self.boxes[:, 2:])
+        tree = self._box_tree
+        mid = tree.data
         k = min(9, len(mid))           # the nearest square is among the nearest few centres
-        _, idx = cKDTree(mid).query(p, k=k)
+        _, idx = tree.query(p, k=k)
         idx = idx.reshape(len(p), k)
         gap = np.maximum(np.abs(p[:, None, :] - mid[idx]) - half, 0.0)
         return np.hypot(gap[..., 0], gap[..., 1]).min(axis=1)
@@ -88,10 +94,11 @@ class StaticWorld:
         return (self.clearance(pts) >= inflate).all(axis=1)
 
 
-def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0):
+def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
     """Shortest collision-free path for a disc of radius ``inflate`` from start (2,) to goal
     (2,) [m]: (waypoints (P, 2) from start to goal, length [m]); (None, inf) if there is
-    none. The search box covers start, goal and the obstacles plus ``margin`` [m]."""
+    none. The search box covers start, goal and the obstacles plus ``margin`` [m];
+    ``iterations`` bounds the final tightening (:func:`_tighten`)."""
     start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
     if world.visible(start, goal, inflate, resolution / 2)[0]:
         return np.array([start, goal]), float(np.hypot(*(goal - start)))
@@ -129,10 +136,10 @@ def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0):
     i, j = np.divmod(np.array(chain[::-1]), nx)
     cells = np.stack([lo[0] + (j + 0.5) * resolution, lo[1] + (i + 0.5) * resolution], axis=1)
     cells[0], cells[-1] = start, goal
-    return _pull(world, cells, inflate, resolution)
+    return _pull(world, cells, inflate, resolution, iterations)
 
 
-def _pull(world, path, inflate, resolution):
+def _pull(world, path, inflate, resolution, iterations):
     """String pulling: from each waypoint jump to the farthest later one in sight; then
     tighten the string (:func:`_tighten`)."""
     out, i = [path[0]], 0
@@ -143,10 +150,10 @@ def _pull(world, path, inflate, resolution):
         seen[0] = True                           # the next cell is always reachable
         i += 1 + int(np.flatnonzero(seen)[-1])
         out.append(path[i])
-    return _tighten(world, np.array(out), inflate, resolution)
+    return _tighten(world, np.array(out), inflate, resolution, iterations)
 
 
-def _tighten(world, corners, inflate, resolution, iterations=300):
+def _tighten(world, corners, inflate, resolution, iterations):
     """Elastic band: resample the polyline every ~2 cells and move each inner point towards
     the midpoint of its neighbours as far as it keeps ``inflate`` of clearance (the largest
     of steps 1, 1/2, 1/4, 1/8), so polygon corners round off along the obstacles' surfaces.

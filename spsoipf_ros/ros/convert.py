@@ -7,7 +7,7 @@ import math
 import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
-from nav_msgs.msg import Odometry, Path
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from visualization_msgs.msg import Marker, MarkerArray
 
 from spsoipf_ros.core.types import RobotState
@@ -173,3 +173,53 @@ def point_markers(ns, points, frame_id, stamp, color=(0.1, 0.4, 1.0, 0.9), size=
         p.x, p.y = float(x), float(y)
         m.points.append(p)
     return MarkerArray(markers=[m])
+
+
+OCCUPIED = 50
+"""OccupancyGrid values at or above this are walls; below (and -1, unknown) are free."""
+
+
+def occupancy_grid(occupied, resolution, origin, frame_id, stamp):
+    """(R, C) bool grid (row 0 at the bottom), cell size [m], origin (2,) [m] ->
+    nav_msgs/OccupancyGrid (100 occupied, 0 free)."""
+    occupied = np.asarray(occupied, dtype=bool)
+    msg = OccupancyGrid()
+    msg.header.frame_id, msg.header.stamp = frame_id, stamp
+    msg.info.resolution = float(resolution)
+    msg.info.height, msg.info.width = occupied.shape
+    msg.info.origin.position.x, msg.info.origin.position.y = (float(v) for v in origin)
+    msg.info.origin.orientation.w = 1.0
+    msg.data = (occupied.astype(np.int8) * 100).ravel().tolist()
+    return msg
+
+
+def map_from_occupancy(msg):
+    """nav_msgs/OccupancyGrid -> (occupied (R, C) bool, row 0 at the bottom, resolution [m],
+    origin (2,) [m], frame_id). Refuses empty or inconsistent grids and rotated origins."""
+    info = msg.info
+    res = _finite('map.info.resolution', info.resolution, 1e3)
+    if res <= 0:
+        raise ValueError(f'map.info.resolution must be > 0, got {res}')
+    if info.width == 0 or info.height == 0:
+        raise ValueError('map.info.width/height: the grid is empty')
+    if len(msg.data) != info.width * info.height:
+        raise ValueError(f'map.data has {len(msg.data)} cells, width x height is '
+                         f'{info.width * info.height}')
+    yaw = yaw_from_quaternion(info.origin.orientation, 'map.info.origin.orientation')
+    if abs(yaw) > 1e-6:
+        raise ValueError('map.info.origin.orientation: rotated maps are not supported')
+    origin = np.array([_finite('map.info.origin.position.x', info.origin.position.x),
+                       _finite('map.info.origin.position.y', info.origin.position.y)])
+    data = np.asarray(msg.data, dtype=np.int16).reshape(info.height, info.width)
+    return data >= OCCUPIED, res, origin, msg.header.frame_id
+
+
+def path_points(msg):
+    """nav_msgs/Path -> ((P, 2) positions [m], frame_id); refuses fewer than 2 poses and
+    non-finite or out-of-range coordinates, naming the pose."""
+    if len(msg.poses) < 2:
+        raise ValueError(f'plan: needs at least 2 poses, got {len(msg.poses)}')
+    pts = np.array([[_finite(f'plan.poses[{i}].pose.position.x', p.pose.position.x),
+                     _finite(f'plan.poses[{i}].pose.position.y', p.pose.position.y)]
+                    for i, p in enumerate(msg.poses)])
+    return pts, msg.header.frame_id

@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 from geometry_msgs.msg import Twist
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile
 from rosgraph_msgs.msg import Clock
@@ -47,6 +47,12 @@ class FakeWorldNode(Node):
         self.obstacle_pub = self.create_publisher(MarkerArray, 'obstacles', 10)
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)
         self.outcome_pub = self.create_publisher(String, '~/outcome', LATCHED)
+        if self.scenario.map is not None:       # latched, as map_server publishes it
+            m = self.scenario.map
+            self.map_pub = self.create_publisher(OccupancyGrid, 'map', LATCHED)
+            self.map_pub.publish(convert.occupancy_grid(
+                m.occupied, m.resolution, m.origin, self.values['frame_id'],
+                convert.sec_to_stamp(0.0)))
         self.create_subscription(Twist, 'cmd_vel', self.on_cmd_vel, 10)
         self.create_service(Trigger, '~/reset', self.on_reset)
         period = 1.0 / self.values['publish_rate']

@@ -6,13 +6,14 @@ import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
-from nav_msgs.msg import Odometry, Path
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, qos_profile_sensor_data
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
+from spsoipf_ros.core.map_field import MapField
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.tracking import TrackTable
 from spsoipf_ros.ros import convert
@@ -53,6 +54,9 @@ class PlannerNode(Node):
         self.create_subscription(PoseStamped, 'goal_pose', self.on_goal, 10)
         self.create_subscription(MarkerArray, 'obstacles', self.on_obstacles,
                                  qos_profile_sensor_data)
+        self.create_subscription(OccupancyGrid, 'map', self.on_map, LATCHED)
+        self.create_subscription(Path, 'plan', self.on_plan, 10)
+        self.map_field = self.map_frame = None
         self.configure()
         self.set_status('idle')
 
@@ -130,6 +134,45 @@ class PlannerNode(Node):
                     stamp = now
                 self.tracks.update(key, pos, radius, stamp)
 
+    def on_plan(self, msg):
+        try:
+            points, frame = convert.path_points(msg)
+        except ValueError as exc:
+            self.get_logger().warn(f'plan dropped: {exc}', throttle_duration_sec=2.0)
+            return
+        if not frame:
+            self.get_logger().error('plan refused: it has no header.frame_id')
+            return
+        new_goal = self.nav.goal is None or np.hypot(*(points[-1] - self.nav.goal)) > 1e-6
+        self.nav.set_external_path(points, self.now())
+        self.goal_frame = frame
+        self.stopped = False
+        if new_goal:
+            self.get_logger().info(f'following an external plan of {len(points)} poses to '
+                                   f'({points[-1][0]:.2f}, {points[-1][1]:.2f}) in {frame}')
+
+    def on_map(self, msg):
+        try:
+            occupied, res, origin, frame = convert.map_from_occupancy(msg)
+            field = MapField(occupied, res, origin)
+        except ValueError as exc:
+            self.get_logger().warn(f'map dropped: {exc}')
+            return
+        self.map_field, self.map_frame = field, frame
+        self.get_logger().info(f'map {occupied.shape[1]} x {occupied.shape[0]} cells of '
+                               f'{res} m in {frame}, {int(occupied.sum())} occupied')
+
+    def walls(self):
+        """The map, if it is in the odometry frame (there is no tf here)."""
+        if self.map_field is None:
+            return None
+        if self.map_frame != self.odom_frame:
+            self.get_logger().warn(f'map ignored: its frame "{self.map_frame}" is not the '
+                                   f'odometry frame "{self.odom_frame}"',
+                                   throttle_duration_sec=10.0)
+            return None
+        return self.map_field
+
     # -- control loop ----------------------------------------------------------------
     def on_tick(self):
         t0 = time.perf_counter()
@@ -153,7 +196,7 @@ class PlannerNode(Node):
             return self.halt('idle')
         self.tracks.expire(now)
         decision = self.nav.tick(now, self.state, self.tracks.tracks(now),
-                                 self.tracks.tracks(now, self.cfg.static_time))
+                                 self.tracks.tracks(now, self.cfg.static_time), self.walls())
         if decision.status != 'navigating':
             if decision.reason:
                 self.get_logger().error(f'{decision.status}: {decision.reason}; goal dropped')

@@ -1,0 +1,86 @@
+"""Clearance to the occupied cells of a static map, from a Euclidean distance transform, for
+the per-tick costs (potential, barrier) and the gradient steering: O(1) per point."""
+from functools import cached_property
+
+import numpy as np
+from scipy.ndimage import distance_transform_edt
+
+PAD = 2.5
+"""Free border [m] added round the map, so clearance grows correctly just outside it (beyond
+that it is clamped, far past any influence distance)."""
+
+
+class MapField:
+    """occupied: (R, C) bool, row 0 at the bottom (lowest y); resolution [m]; origin (2,)
+    world position of the grid's lower-left corner [m].
+
+    The clearance at a cell centre is its distance to the nearest occupied cell centre minus
+    half a cell (the distance to that cell's square, within about a third of a cell on the
+    diagonal), interpolated bilinearly between cell centres; negative inside occupied cells.
+    """
+
+    def __init__(self, occupied, resolution, origin):
+        occupied = np.asarray(occupied, dtype=bool)
+        if occupied.ndim != 2 or not occupied.size:
+            raise ValueError(f'map: expected a non-empty 2-D grid, got shape {occupied.shape}')
+        if not (np.isfinite(resolution) and resolution > 0):
+            raise ValueError(f'map.resolution: must be finite and > 0, got {resolution}')
+        origin = np.asarray(origin, dtype=float)
+        if origin.shape != (2,) or not np.all(np.isfinite(origin)):
+            raise ValueError(f'map.origin: expected 2 finite numbers, got {origin}')
+        pad = int(np.ceil(PAD / resolution))
+        grid = np.pad(occupied, pad)
+        self.resolution = float(resolution)
+        self.origin = origin - pad * self.resolution          # lower-left of the padded grid
+        self.occupied = occupied
+        self.any = bool(occupied.any())
+        dist = distance_transform_edt(~grid) if self.any else np.full(grid.shape, np.inf)
+        self.field = dist * self.resolution - 0.5 * self.resolution     # (R', C') [m]
+
+    @classmethod
+    def from_grid_map(cls, grid_map):
+        """From a scenario's core.scenario.GridMap (None gives None)."""
+        return None if grid_map is None else cls(grid_map.occupied, grid_map.resolution,
+                                                 grid_map.origin)
+
+    @cached_property
+    def boxes(self):
+        """(B, 4) occupied squares x0, y0, x1, y1 [m] (for the guidance's static world)."""
+        r, c = np.nonzero(self.occupied)
+        res = self.resolution
+        pad = int(np.ceil(PAD / res))
+        x0 = self.origin[0] + (c + pad) * res
+        y0 = self.origin[1] + (r + pad) * res
+        return np.stack([x0, y0, x0 + res, y0 + res], axis=1)
+
+    def _cells(self, points):
+        """Fractional (row, col) of points (..., 2) in cell-centre coordinates, clamped."""
+        p = np.asarray(points, dtype=float)
+        col = (p[..., 0] - self.origin[0]) / self.resolution - 0.5
+        row = (p[..., 1] - self.origin[1]) / self.resolution - 0.5
+        rows, cols = self.field.shape
+        return np.clip(row, 0, rows - 1.000001), np.clip(col, 0, cols - 1.000001)
+
+    def clearance(self, points):
+        """(..., 2) points -> (...,) distance to the nearest occupied cell [m]."""
+        if not self.any:
+            return np.full(np.shape(points)[:-1], np.inf)
+        row, col = self._cells(points)
+        r0, c0 = row.astype(int), col.astype(int)
+        fr, fc = row - r0, col - c0
+        f = self.field
+        return ((1 - fr) * ((1 - fc) * f[r0, c0] + fc * f[r0, c0 + 1])
+                + fr * ((1 - fc) * f[r0 + 1, c0] + fc * f[r0 + 1, c0 + 1]))
+
+    def gradient(self, points):
+        """(..., 2) points -> (..., 2) gradient of :meth:`clearance` (of the bilinear
+        interpolant, exact inside a cell) [m/m]."""
+        if not self.any:
+            return np.zeros(np.shape(points))
+        row, col = self._cells(points)
+        r0, c0 = row.astype(int), col.astype(int)
+        fr, fc = row - r0, col - c0
+        f = self.field
+        dx = (1 - fr) * (f[r0, c0 + 1] - f[r0, c0]) + fr * (f[r0 + 1, c0 + 1] - f[r0 + 1, c0])
+        dy = (1 - fc) * (f[r0 + 1, c0] - f[r0, c0]) + fc * (f[r0 + 1, c0 + 1] - f[r0, c0 + 1])
+        return np.stack([dx, dy], axis=-1) / self.resolution

@@ -1,0 +1,41 @@
+"""Clearance to static map cells from the distance transform, and its gradient."""
+import numpy as np
+import pytest
+
+from spsoipf_ros.core.map_field import MapField
+from spsoipf_ros.core.static_world import StaticWorld
+
+
+def field(seed=0, res=0.15):
+    occ = np.random.default_rng(seed).uniform(size=(20, 30)) < 0.1
+    return MapField(occ, res, (1.0, -2.0)), occ
+
+
+def test_clearance_matches_the_exact_distance_to_the_cell_squares():
+    f, _ = field()
+    exact = StaticWorld(np.zeros((0, 2)), np.zeros(0), f.boxes)
+    pts = np.random.default_rng(1).uniform([0.0, -3.0], [6.5, 2.0], (2000, 2))
+    truth = exact.clearance(pts)
+    err = f.clearance(pts) - truth
+    free = truth > 0.0
+    assert np.abs(err[free]).max() <= 0.5 * f.resolution      # within half a cell
+    assert np.median(np.abs(err[free])) < 0.2 * f.resolution
+    assert np.all(f.clearance(pts[truth > 0.5]) > 0.3)
+
+
+def test_gradient_is_the_slope_of_the_clearance():
+    f, _ = field(2)
+    pts = np.random.default_rng(3).uniform([1.5, -1.5], [5.0, 0.5], (300, 2))
+    h = 1e-5
+    fd = np.stack([(f.clearance(pts + [h, 0]) - f.clearance(pts - [h, 0])) / (2 * h),
+                   (f.clearance(pts + [0, h]) - f.clearance(pts - [0, h])) / (2 * h)], -1)
+    np.testing.assert_allclose(f.gradient(pts), fd, atol=1e-4)
+
+
+def test_empty_map_is_infinitely_far_and_bad_maps_are_refused():
+    f = MapField(np.zeros((3, 3), dtype=bool), 0.1, (0, 0))
+    assert np.isinf(f.clearance(np.zeros((4, 2)))).all()
+    with pytest.raises(ValueError, match='resolution'):
+        MapField(np.ones((2, 2), dtype=bool), 0.0, (0, 0))
+    with pytest.raises(ValueError, match='origin'):
+        MapField(np.ones((2, 2), dtype=bool), 0.1, (np.nan, 0))
