@@ -58,6 +58,7 @@ spsoipf_planner:
     odom_timeout: 0.5
     track_timeout: 1.0
     track_velocity_smoothing: 0.5
+    track_velocity_window: 0.5
     blocked_timeout: 20.0
     progress_distance: 0.3
     stamped: false

@@ -26,3 +26,15 @@ def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
         assert len(res) == 1 and res[0]['success'] and not res[0]['collision']
         assert res[0]['time'] == pytest.approx(out['time'], abs=0.021)
         assert res[0]['path_length'] == pytest.approx(out['path_length'], rel=1e-3)
+
+
+def test_faults_injected_by_the_fake_world_leave_commands_safe(scenario_dir, tmp_path):
+    csv = tmp_path / 'crossing_walker__spsoipf__s0.csv'
+    faults = dict(odom_noise=0.02, track_noise=0.05, track_dropout=0.3, message_delay=0.1,
+                  cmd_loss=0.2, fault_seed=3)
+    out = run(scenario_dir / 'crossing_walker.yaml', seed=0, trajectory_file=csv,
+              domain_id=next_domain(), wall_timeout=240, world_params=faults)
+    assert out['status'] in ('success', 'timeout'), out       # never a collision
+    rows = [list(map(float, line.split(','))) for line in csv.read_text().splitlines()[1:]]
+    assert all(0.0 <= r[4] <= 0.8 + 1e-9 and abs(r[5]) <= math.pi / 6 + 1e-9 for r in rows)
+    assert all(math.isfinite(x) for r in rows for x in r)

@@ -121,11 +121,31 @@ def summary_table(rows):
     return '\n'.join(lines)
 
 
+def fault_table(rows):
+    """Markdown fault matrix: per planner, fault and level (labels ``planner+fault=level``;
+    plain labels are the fault-free baseline), runs, success, collisions, timeouts."""
+    groups = defaultdict(list)
+    for r in rows:
+        planner, _, fault = r['planner'].partition('+')
+        groups[(planner, fault or 'none')].append(r)
+    lines = ['| planner | fault | runs | success | collisions | timeouts | time [s] |',
+             '|---|---|---:|---:|---:|---:|---:|']
+    for (planner, fault), rs in groups.items():
+        ok = [r['time_s'] for r in rs if r['success']]
+        lines.append(f'| {planner} | {fault} | {len(rs)} | {len(ok) / len(rs):.0%} | '
+                     f'{sum(r["collision"] for r in rs)} | {sum(r["timeout"] for r in rs)} | '
+                     f'{_fmt(np.median(ok) if ok else None)} |')
+    return '\n'.join(lines)
+
+
 def write_figures(results, out):
-    """One figure per scenario: every planner's path of seed 0 over the obstacles."""
+    """One figure per scenario: every planner's path of seed 0 (without faults) over the
+    obstacles."""
     by_scenario = defaultdict(dict)
     scenarios = {}
     for scn, planner, seed, _ in results:
+        if '+' in planner:
+            continue
         path = pathlib.Path(out) / 'trajectories' / f'{scn.name}__{planner}__s{seed}.csv'
         if seed == 0 and path.exists():
             by_scenario[scn.name][planner] = read_trajectory(path)
@@ -147,6 +167,8 @@ def write_report(results, skipped, out, wall_s, jobs):
             'jobs. Length / optimal and time are medians over the successful runs; '
             'optimal is the shortest path among the static obstacles to the goal '
             'tolerance.\n', summary_table(rows)]
+    if any('+' in r['planner'] for r in rows):
+        text.append('\n## Fault matrix\n' + fault_table(rows))
     if errors:
         text.append('\n## Runs that did not finish\n' + '\n'.join(errors))
     if skipped:

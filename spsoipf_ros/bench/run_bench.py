@@ -17,6 +17,7 @@ from spsoipf_ros.bench.planners import PLANNERS, planner_overrides
 from spsoipf_ros.core.scenario import load_scenario
 
 _DOMAIN = {}
+FAULTS = ('odom_noise', 'track_noise', 'track_dropout', 'message_delay', 'cmd_loss')
 
 
 def collect(paths):
@@ -45,11 +46,12 @@ def _init_worker(domains):
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 
-def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout):
+def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault):
     from spsoipf_ros.ros.run_scenario import run
     t0 = time.monotonic()
+    world = {} if fault is None else {fault[0]: fault[1], 'fault_seed': seed}
     out = run(scenario_path, planner_overrides(planner), seed, trajectory_file,
-              wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'))
+              wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'), world_params=world)
     out['wall_s'] = time.monotonic() - t0
     return out
 
@@ -76,16 +78,24 @@ class Progress:
         self.stream.write('\n')
 
 
-def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600.0,
-            progress=True):
-    """Run every (scenario, planner, seed); returns [(Scenario, planner, seed, outcome)].
+def label(planner, fault):
+    """The run's planner column: the planner, with the fault injected if any
+    (``spsoipf+cmd_loss=0.2``)."""
+    return planner if fault is None else f'{planner}+{fault[0]}={fault[1]:g}'
 
-    scenarios: {path: Scenario}; the trajectories go to out/trajectories/. A run that
-    raises is recorded with status 'error' and the reason."""
+
+def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600.0,
+            progress=True, faults=(None,)):
+    """Run every (scenario, planner, fault, seed); returns [(Scenario, label, seed,
+    outcome)] with :func:`label`.
+
+    scenarios: {path: Scenario}; faults: None (no fault) or (fake-world parameter, level);
+    the trajectories go to out/trajectories/. A run that raises is recorded with status
+    'error' and the reason."""
     traj_dir = pathlib.Path(out) / 'trajectories'
     traj_dir.mkdir(parents=True, exist_ok=True)
-    tasks = [(path, scn, planner, seed) for path, scn in scenarios.items()
-             for planner in planners for seed in range(seeds)]
+    tasks = [(path, scn, planner, fault, seed) for path, scn in scenarios.items()
+             for planner in planners for fault in faults for seed in range(seeds)]
     ctx = multiprocessing.get_context('spawn')
     domains = ctx.Queue()
     for i in range(jobs):
@@ -94,10 +104,10 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
     results = []
     with ProcessPoolExecutor(jobs, mp_context=ctx, initializer=_init_worker,
                              initargs=(domains,)) as pool:
-        futures = {pool.submit(_run_one, str(path), planner, seed,
-                               str(traj_dir / f'{scn.name}__{planner}__s{seed}.csv'),
-                               wall_timeout): (scn, planner, seed)
-                   for path, scn, planner, seed in tasks}
+        futures = {pool.submit(_run_one, str(path), planner, seed, str(
+            traj_dir / f'{scn.name}__{label(planner, fault)}__s{seed}.csv'), wall_timeout,
+            fault): (scn, label(planner, fault), seed)
+            for path, scn, planner, fault, seed in tasks}
         for n, fut in enumerate(as_completed(futures), 1):
             scn, planner, seed = futures[fut]
             try:
@@ -109,7 +119,7 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
                 bar.update(n, f'{scn.name} {planner} s{seed}: {outcome["status"]}')
     if bar:
         bar.close()
-    order = {(s.name, p, k): i for i, (_, s, p, k) in enumerate(tasks)}
+    order = {(s.name, label(p, f), k): i for i, (_, s, p, f, k) in enumerate(tasks)}
     return sorted(results, key=lambda r: order[(r[0].name, r[1], r[2])])
 
 
@@ -124,7 +134,20 @@ def main(argv=None):
     ap.add_argument('--domain-base', type=int, default=int(os.environ.get(
         'SPSOIPF_BENCH_DOMAIN', '120')), help='ROS domain of the first job; job i uses base+i')
     ap.add_argument('--no-progress', action='store_true')
+    ap.add_argument('--fault', action='append', default=[], metavar='NAME=L1,L2',
+                    help='also run with a fake-world fault at these levels (repeatable): '
+                    + ', '.join(FAULTS))
     a = ap.parse_args(argv)
+    faults = [None]
+    for spec in a.fault:
+        name, _, levels = spec.partition('=')
+        try:
+            if name not in FAULTS:
+                raise ValueError(f'unknown fault {name!r}')
+            faults += [(name, float(v)) for v in levels.split(',')]
+        except ValueError as exc:
+            ap.error(f'--fault {spec}: {exc} (expected NAME=L1,L2 with NAME one of '
+                     f'{", ".join(FAULTS)})')
     planners = a.planners or list(PLANNERS)
     try:
         for p in planners:
@@ -144,7 +167,7 @@ def main(argv=None):
     from spsoipf_ros.bench.report import write_report
     t0 = time.monotonic()
     results = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
-                      progress=not a.no_progress)
+                      progress=not a.no_progress, faults=faults)
     summary = write_report(results, skipped, a.out, wall_s=time.monotonic() - t0,
                            jobs=a.jobs)
     print(summary)

@@ -7,13 +7,16 @@ from .types import Tracks
 class TrackTable:
     """Tracks keyed by any hashable id, each a circle seen at stamped positions.
 
-    A track's velocity is observed once it has been seen twice: the finite difference of
-    its last two positions, low-pass filtered with ``smoothing`` in (0, 1] (1 = no filter).
+    A track's velocity is observed once it has been seen twice: the least-squares slope of
+    its positions over the last ``window`` [s] (the finite difference of the last two when
+    the window holds no more), low-pass filtered with ``smoothing`` in (0, 1] (1 = no
+    filter); its position is that line at the newest stamp, so position noise is
+    averaged out of both.
     Tracks not refreshed within ``timeout`` [s] expire. A track whose estimated speed stays
     below ``still_speed`` [m/s] is standing still since the first such observation.
     """
 
-    def __init__(self, timeout=1.0, smoothing=0.5, still_speed=0.05):
+    def __init__(self, timeout=1.0, smoothing=0.5, still_speed=0.05, window=0.5):
         if not timeout > 0:
             raise ValueError(f'track timeout: must be > 0, got {timeout}')
         if not 0 < smoothing <= 1:
@@ -21,7 +24,9 @@ class TrackTable:
         self.timeout = float(timeout)
         self.smoothing = float(smoothing)
         self.still_speed = float(still_speed)
-        # key -> [position (2,), radius, stamp, velocity (2,) or None, still since [s] or None]
+        self.window = float(window)
+        # key -> [position (2,), radius, stamp, velocity (2,) or None, still since [s] or
+        #         None, history [(stamp, position)] within the window]
         self._tracks = {}
 
     def __len__(self):
@@ -42,18 +47,28 @@ class TrackTable:
         position = np.asarray(position, dtype=float)
         old = self._tracks.get(key)
         velocity = None
+        history = [(float(stamp), position)]
         if old is not None:
             dt = stamp - old[2]
-            if dt <= 0:
-                velocity = old[3] if dt == 0 else None
+            if dt < 0:                        # time went back: start the track afresh
+                old = None
+            elif dt == 0:
+                velocity, history = old[3], old[5]
             else:
-                raw = (position - old[0]) / dt
+                history = [h for h in old[5] if h[0] >= stamp - self.window] + history
+                if len(history) < 2:
+                    history = [old[5][-1]] + history
+                t = np.array([h[0] for h in history]) - stamp
+                p = np.array([h[1] for h in history])
+                tc = t - t.mean()
+                raw = (tc[:, None] * (p - p.mean(axis=0))).sum(axis=0) / (tc * tc).sum()
+                position = p.mean(axis=0) - raw * t.mean()          # the fit at this stamp
                 velocity = raw if old[3] is None else \
                     self.smoothing * raw + (1.0 - self.smoothing) * old[3]
         still = velocity is not None and float(np.hypot(*velocity)) < self.still_speed
         since = (old[4] if old is not None and old[4] is not None and old[4] <= stamp
                  else float(stamp)) if still else None
-        self._tracks[key] = [position, float(radius), float(stamp), velocity, since]
+        self._tracks[key] = [position, float(radius), float(stamp), velocity, since, history]
 
     def expire(self, now):
         """Drop tracks last seen more than ``timeout`` before ``now`` [s] (or in its future

@@ -19,6 +19,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
+from spsoipf_ros.core.faults import Faults
 from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.core.world import World
 from spsoipf_ros.ros import convert
@@ -38,6 +39,10 @@ class FakeWorldNode(Node):
             raise ValueError('parameter scenario: a scenario file is required')
         self.scenario = load_scenario(self.values['scenario'])
         self.world = World(self.scenario, self.values['physics_step'])
+        v = self.values
+        self.faults = Faults(np.random.default_rng(v['fault_seed']), v['odom_noise'],
+                             v['track_noise'], v['track_dropout'], v['message_delay'],
+                             v['cmd_loss'])
         self.command = (0.0, 0.0)
         self.command_time = None       # simulated time [s] the newest cmd_vel arrived at
         self.pending = False           # lockstep: a cmd_vel arrived since the last advance
@@ -66,12 +71,15 @@ class FakeWorldNode(Node):
         except ValueError as exc:
             self.get_logger().warn(f'cmd_vel dropped: {exc}', throttle_duration_sec=2.0)
             return
-        self.command, self.command_time, self.pending = (v, w), self.world.t, True
+        if not self.faults.command_lost():
+            self.command, self.command_time = (v, w), self.world.t
+        self.pending = True
         if self.values['lockstep'] and self.world.status == 'running':
             self.step(self.values['lockstep_period'])     # at once: as fast as the planner
 
     def on_reset(self, request, response):
         self.world.reset()
+        self.faults.clear()
         self.command, self.command_time, self.pending, self.written = (0.0, 0.0), None, \
             False, False
         self.publish_state()
@@ -107,14 +115,21 @@ class FakeWorldNode(Node):
         self.publish_state()
 
     def publish_state(self):
+        """Odometry and obstacles (through the injected faults), clock and outcome."""
         w, v = self.world, self.values
         stamp = convert.sec_to_stamp(w.t)
-        self.odom_pub.publish(convert.odometry(w.x, w.y, w.yaw, w.v, w.w, v['frame_id'],
-                                               v['child_frame_id'], stamp))
+        x, y, yaw = self.faults.odometry(w.x, w.y, w.yaw)
         obs = self.scenario.obstacles
-        self.obstacle_pub.publish(convert.circle_markers(
-            'obstacles', range(len(obs)), w.obstacles_at(), [o.radius for o in obs],
-            v['frame_id'], stamp))
+        centers, kept = self.faults.tracks(w.obstacles_at())
+        ids = np.flatnonzero(kept)
+        messages = [(self.odom_pub, convert.odometry(x, y, yaw, w.v, w.w, v['frame_id'],
+                                                     v['child_frame_id'], stamp)),
+                    (self.obstacle_pub, convert.circle_markers(
+                        'obstacles', ids, centers[ids], [obs[i].radius for i in ids],
+                        v['frame_id'], stamp))]
+        for batch in self.faults.send(w.t, messages):      # at once, or once delayed
+            for pub, msg in batch:
+                pub.publish(msg)
         self.clock_pub.publish(Clock(clock=stamp))
         self.publish_outcome()
 

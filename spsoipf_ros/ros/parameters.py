@@ -21,6 +21,8 @@ PLANNER_NODE = {
     'track_timeout': Spec(1.0, 'A track not refreshed for this long expires [s]', 0.01, 60.0),
     'track_velocity_smoothing': Spec(0.5, 'Low-pass factor of the track velocity estimate '
                                      '(1 = raw finite difference)', 0.01, 1.0),
+    'track_velocity_window': Spec(0.5, 'Track velocities are fitted over this much history '
+                                  '[s]', 0.0, 10.0),
     'stamped': Spec(False, 'Publish cmd_vel as TwistStamped (ros2_control diff drive)'),
     'publish_swarm': Spec(True, 'Publish the swarm and the plan for RViz'),
 }
@@ -38,6 +40,15 @@ FAKE_WORLD_NODE = {
     'frame_id': Spec('odom', 'Frame of odometry and obstacles'),
     'child_frame_id': Spec('base_link', 'Child frame of odometry'),
     'trajectory_file': Spec('', 'Write the trajectory CSV here when a run ends ("" = no)'),
+    'odom_noise': Spec(0.0, 'Fault: std of the noise on odometry position [m] and yaw [rad]',
+                       0.0, 10.0),
+    'track_noise': Spec(0.0, 'Fault: std of the noise on obstacle centres [m]', 0.0, 10.0),
+    'track_dropout': Spec(0.0, 'Fault: probability a track is left out of a publication',
+                          0.0, 1.0),
+    'message_delay': Spec(0.0, 'Fault: delay of odometry and obstacle messages [s of '
+                          'simulated time]', 0.0, 10.0),
+    'cmd_loss': Spec(0.0, 'Fault: probability a cmd_vel is lost', 0.0, 1.0),
+    'fault_seed': Spec(0, 'Seed of the injected faults', 0, 2 ** 31 - 1),
 }
 
 

@@ -70,9 +70,10 @@ class PlannerNode(Node):
         def touched(*names):
             return changed is None or not changed.isdisjoint(names)
         self.cfg = PlannerConfig(**{k: v[k] for k in PARAMETERS})
-        if touched('track_timeout', 'track_velocity_smoothing', 'static_speed'):
+        if touched('track_timeout', 'track_velocity_smoothing', 'static_speed',
+                   'track_velocity_window'):
             self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'],
-                                     v['static_speed'])
+                                     v['static_speed'], v['track_velocity_window'])
         if touched('seed'):
             goal = getattr(self, 'nav', None) and self.nav.goal
             self.nav = Navigator(self.cfg, np.random.default_rng(v['seed']))

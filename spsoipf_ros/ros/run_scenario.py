@@ -42,9 +42,10 @@ def overrides(values):
 
 
 def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
-        domain_id=None):
+        domain_id=None, world_params=None):
     """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
-    tick statistics (``ticks``, ``tick_ms``: list of per-tick milliseconds)."""
+    tick statistics (``ticks``, ``tick_ms``: list of per-tick milliseconds).
+    world_params: fake-world parameter overrides (e.g. the injected faults)."""
     scn = load_scenario(scenario_path)
     context = Context()
     rclpy.init(context=context, domain_id=domain_id)
@@ -54,10 +55,11 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         params.update(goal_tolerance=scn.goal_tolerance, robot_radius=scn.robot_radius,
                       seed=seed, use_sim_time=True)
         params.update(planner_params or {})
-        world_params = node_file_parameters('fake_world.yaml', 'fake_world')
-        world_params.update(scenario=str(scenario_path), lockstep=True,
+        world_values = node_file_parameters('fake_world.yaml', 'fake_world')
+        world_values.update(world_params or {})
+        world_values.update(scenario=str(scenario_path), lockstep=True,
                             trajectory_file=str(trajectory_file))
-        world = FakeWorldNode(context=context, parameter_overrides=overrides(world_params))
+        world = FakeWorldNode(context=context, parameter_overrides=overrides(world_values))
         planner = PlannerNode(context=context, parameter_overrides=overrides(params))
         client = Node('spsoipf_run', context=context)
         nodes = [world, planner, client]
