@@ -61,3 +61,20 @@ def test_oracle_table_reads_arrival_times_and_ratios(scenario_dir, tmp_path):
     table = oracle_table(rows, {'gnron': scn, 'other': scn}, tmp_path)
     assert 'Oracle solves 1 of 2' in table
     assert '| mine | 2 | 50% | 1.20 | 1.20 | 1.20 | 1 |' in table
+
+
+def test_an_oracle_run_through_an_obstacle_does_not_count():
+    import numpy as np
+
+    from spsoipf_ros.bench.report import arrival_time
+    from spsoipf_ros.core.scenario import parse_scenario
+    scn = parse_scenario({'name': 'rock', 'robot': {'start': [0, 0, 0], 'radius': 0.2},
+                          'goal': [4.0, 0.0],
+                          'obstacles': [{'id': 'r', 'center': [2.0, 0.0], 'radius': 0.5}]})
+    t = np.arange(0, 5.02, 0.02)
+    straight = np.column_stack([t, 0.8 * t, np.zeros_like(t), np.zeros((len(t), 3))])
+    assert arrival_time(scn, straight) is None
+    around = straight.copy()
+    around[:, 2] = 1.0                       # 1 m to the side: clear
+    around[-1, 1:3] = scn.goal
+    assert arrival_time(scn, around) == pytest.approx(t[-1])

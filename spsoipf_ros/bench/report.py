@@ -9,6 +9,7 @@ import numpy as np
 
 from spsoipf_ros.bench.metrics import trajectory_metrics
 from spsoipf_ros.bench.plot import plot_runs, read_trajectory
+from spsoipf_ros.core.scenario import obstacle_positions
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
 COLUMNS = ('scenario', 'family', 'planner', 'seed', 'status', 'success', 'collision',
@@ -180,16 +181,31 @@ def write_report(results, skipped, out, wall_s, jobs):
 
 
 def arrival_time(scn, traj):
-    """Time [s] of the first trajectory row (T, 6) within the goal tolerance, or None."""
+    """Time [s] of the first trajectory row (T, 6) within the goal tolerance, or None if
+    there is none or the robot's disc overlaps an obstacle or a map cell before it (rows
+    no more than 0.02 s apart, as the oracle writes them)."""
     near = np.hypot(traj[:, 1] - scn.goal[0], traj[:, 2] - scn.goal[1]) \
         <= scn.goal_tolerance + 1e-6
-    return float(traj[np.argmax(near), 0]) if near.any() else None
+    if not near.any():
+        return None
+    rows = traj[:int(np.argmax(near)) + 1]
+    clear = StaticWorld.from_scenario(scn).clearance(rows[:, 1:3])
+    radii = np.array([o.radius for o in scn.obstacles])
+    for t, x, y in rows[:, :3]:
+        if scn.obstacles:
+            gap = np.hypot(*(obstacle_positions(scn.obstacles, t) - (x, y)).T) - radii
+            clear = np.minimum(clear, gap.min())
+    if np.min(clear) < scn.robot_radius - 1e-3:
+        return None
+    return float(rows[-1, 0])
 
 
 def oracle_table(rows, scenarios, oracle_dir):
     """Markdown table per planner against the oracle's runs (``oracle_dir``/<scenario>__*.csv,
     the reference planner of ../shared/tools/oracle): success on the scenarios the oracle
-    solves, and arrival time over the oracle's (median, 90th percentile, worst)."""
+    solves (a collision-free arrival in time: runs that cross a map cell, which the oracle
+    does not model, do not count), and arrival time over the oracle's (median, 90th
+    percentile, worst)."""
     best = {}
     for name, scn in scenarios.items():
         times = [t for f in pathlib.Path(oracle_dir).glob(f'{name}__*.csv')
