@@ -15,6 +15,9 @@ import yaml
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
 START, GOAL, ROBOT_RADIUS = (0.0, 0.0, 0.0), (10.0, 0.0), 0.2
+PASSAGE_MARGIN = 0.1
+"""Clearance [m] a BARN field keeps for the robot disc along some path: twice the planner's
+default safety margin, so a field is passable without grazing."""
 
 
 def _r(x):
@@ -64,8 +67,8 @@ def barn(rng, name):
     """A BARN-like field (Perille et al. 2020): 4.5 m x 4.5 m of 0.15 m cells, 5-25 % of them
     occupied at random, entered through a 1.05 m corridor in a wall across its front, inside
     a closed lane from 2.5 m before it to 4 m after it; start 2 m before the field, goal
-    3.5 m after it; redrawn until the robot has a path (10 failed draws thin the fill by a
-    tenth)."""
+    3.5 m after it; redrawn until the robot has a path keeping ``PASSAGE_MARGIN`` (10
+    failed draws thin the fill by a tenth)."""
     res, n, before, after = 0.15, 30, 17, 27             # cells
     origin = (-before * res, -2.25 - res)
     fill = rng.uniform(0.05, 0.25)
@@ -78,7 +81,7 @@ def barn(rng, name):
         occ[1:-1, before] = True                                   # the entry wall ...
         occ[n // 2 - 2:n // 2 + 5, before:before + 3] = False      # ... and its corridor
         world = StaticWorld(np.zeros((0, 2)), np.zeros(0), _boxes(occ, res, origin))
-        if shortest_path(world, (-2.0, 0.0), (8.0, 0.0), ROBOT_RADIUS + 0.02,
+        if shortest_path(world, (-2.0, 0.0), (8.0, 0.0), ROBOT_RADIUS + PASSAGE_MARGIN,
                          resolution=0.05, iterations=0)[0] is not None:
             break
     field = occ[1:-1, before:before + n]

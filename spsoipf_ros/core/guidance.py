@@ -8,11 +8,11 @@ import numpy as np
 from .static_world import StaticWorld, shortest_path
 
 
-def world_from(still, boxes=None):
-    """The static world of tracks that stand still (core.types.Tracks) and map cells
-    (B, 4) x0, y0, x1, y1 [m]."""
+def world_from(still, walls=None):
+    """The static world of tracks that stand still (core.types.Tracks) and the walls of a
+    map (core.map_field.MapField, or None)."""
     return StaticWorld(still.centers, still.radii,
-                       np.zeros((0, 4)) if boxes is None else np.asarray(boxes, float))
+                       np.zeros((0, 4)) if walls is None else walls.boxes, walls)
 
 
 def _signature(world):

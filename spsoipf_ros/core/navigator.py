@@ -78,12 +78,11 @@ class Navigator:
         obstacles; still (Tracks) those that stand still; map_field: the static map
         (core.map_field.MapField) or None."""
         cfg, goal = self.cfg, self.goal
-        boxes = None if map_field is None else map_field.boxes
         if goal_reached(state, goal, cfg.goal_tolerance):
             return self._stop('reached', 'stop')
         target, left = goal, 0.0
         replanned = False
-        world = world_from(still, boxes)
+        world = world_from(still, map_field)
         external = self.external is not None and \
             0 <= now - self.external[1] <= cfg.external_plan_timeout
         if external:

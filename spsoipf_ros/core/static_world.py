@@ -20,11 +20,15 @@ _NEIGHBOURS = [(1, 0), (0, 1), (1, 1), (1, -1)]   # the other four are their rev
 @dataclass(frozen=True)
 class StaticWorld:
     """Static obstacles. centers: (M, 2) [m]; radii: (M,) [m]; boxes: (B, 4) squares
-    x0, y0, x1, y1 [m] of equal size (occupied map cells)."""
+    x0, y0, x1, y1 [m] of equal size (occupied map cells); walls: optionally the same cells
+    as a core.map_field.MapField, whose distance transform then gives their clearance
+    (within half a cell, in O(1) per point: for planning on line) instead of the exact
+    distance to the squares."""
 
     centers: np.ndarray
     radii: np.ndarray
     boxes: np.ndarray
+    walls: object = None
 
     @classmethod
     def from_scenario(cls, scn):
@@ -57,7 +61,9 @@ class StaticWorld:
                              p[:, None, 1] - self.centers[:, 1])
                 out[lo:lo + len(p)] = (d - self.radii).min(axis=1)
             if len(self.boxes):
-                out[lo:lo + len(p)] = np.minimum(out[lo:lo + len(p)], self._box_clearance(p))
+                boxes = self.walls.clearance(p) if self.walls is not None \
+                    else self._box_clearance(p)
+                out[lo:lo + len(p)] = np.minimum(out[lo:lo + len(p)], boxes)
         return out.reshape(pts.shape[:-1])
 
     @cached_property
