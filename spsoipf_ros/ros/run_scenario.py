@@ -83,8 +83,8 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
             raise RuntimeError('the planner did not subscribe to goal_pose')
         while outcome.get('status', 'running') == 'running' and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
-            if planner.status == 'blocked':   # it gave up and stopped: no command will come
-                world.stand_still_to_the_end()
+            if planner.status in ('blocked', 'reached'):   # it stopped: no command will come
+                world.stand_still_to_the_end()     # (reached on noisy odometry may be short)
         if outcome.get('status', 'running') == 'running':
             outcome['status'] = 'wall_timeout'
         outcome.update(ticks=len(ticks), tick_ms=ticks)
