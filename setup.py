@@ -14,6 +14,7 @@ setup(
         (f'share/{PACKAGE}/config', glob('config/*.yaml')),
         (f'share/{PACKAGE}/config/planners', glob('config/planners/*.yaml')),
         (f'share/{PACKAGE}/scenarios', glob('scenarios/*.yaml')),
+        (f'share/{PACKAGE}/scenarios/barn', glob('scenarios/barn/*.yaml')),
     ],
     install_requires=['setuptools', 'numpy', 'pyyaml'],
     zip_safe=True,
