@@ -35,6 +35,8 @@ setup(
             'spsoipf-bench = spsoipf_ros.bench.run_bench:main',
             'bench_vs_oracle = spsoipf_ros.bench.report:main',
             'spsoipf-bench-vs-oracle = spsoipf_ros.bench.report:main',
+            'load_bench = spsoipf_ros.bench.load:main',
+            'spsoipf-load-bench = spsoipf_ros.bench.load:main',
             'make_suite = spsoipf_ros.bench.make_suite:main',
             'spsoipf-make-suite = spsoipf_ros.bench.make_suite:main',
         ],

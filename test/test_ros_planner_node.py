@@ -13,6 +13,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile
 from ros_fixtures import ros_context, spin_until
 from std_msgs.msg import String
+from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.config import PARAMETERS
 from spsoipf_ros.ros import convert
@@ -184,3 +185,17 @@ def test_external_plan_and_map_are_taken_bad_ones_dropped(rig):
     assert drive(executor, probe, lambda: len(probe.cmds) > 3)
     assert planner.nav.goal.tolist() == [3.0, 0.0] and planner.status == 'navigating'
     assert planner.nav.external is not None
+
+
+def test_under_load_only_the_nearest_tracks_are_updated(rig):
+    planner, probe, executor = rig
+    planner.set_parameters([Parameter('max_tracks', value=10)])
+    pub = probe.node.create_publisher(MarkerArray, 'obstacles', 10)
+    assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    centers = [(3.0 + i, 0.0) for i in range(50)]        # 3 m .. 52 m from the robot
+    assert drive(executor, probe, lambda: planner.state is not None)
+    pub.publish(convert.circle_markers('load', range(50), centers, [0.2] * 50, 'odom',
+                                       probe.node.get_clock().now().to_msg()))
+    assert drive(executor, probe, lambda: len(planner.tracks) > 0)
+    held = planner.tracks.tracks(planner.now())
+    assert len(held) == 10 and held.centers[:, 0].max() == pytest.approx(12.0)

@@ -7,6 +7,9 @@ import numpy as np
 
 from .static_world import StaticWorld, shortest_path
 
+SIGHT = 8.0
+"""How far along the path [m] the target may be chosen in sight of the robot."""
+
 
 def world_from(still, walls=None):
     """The static world of tracks that stand still (core.types.Tracks) and the walls of a
@@ -80,14 +83,16 @@ class Guidance:
     def target(self, position, goal, shortcut=True):
         """(point (2,), path length left beyond it [m]): the point ``guidance_lookahead``
         ahead of the robot's projection on the path or, with ``shortcut``, the farthest
-        point of the path beyond it in sight of the robot (straight segment keeping the
-        guidance margin from the static world), so in open space the goal itself;
-        (goal, 0) without a path."""
+        point of the path beyond it, up to ``SIGHT``, in sight of the robot (straight
+        segment keeping the guidance margin from the static world), so in open space the
+        goal itself; (goal, 0) without a path."""
         if self.path is None or len(self.path) < 2:
             return np.asarray(goal, dtype=float), 0.0
         length = self.arc[-1]
-        s0 = min(self._project(position)[0] + self.cfg.guidance_lookahead, length)
-        s = np.append(np.arange(s0, length, 2 * self.cfg.guidance_resolution), length)
+        here = self._project(position)[0]
+        s0 = min(here + self.cfg.guidance_lookahead, length)
+        far = min(max(s0, here + SIGHT), length)       # bounded work on long paths
+        s = np.append(np.arange(s0, far, 2 * self.cfg.guidance_resolution), far)
         if not shortcut:
             s = s[:1]
         pts = np.column_stack([np.interp(s, self.arc, self.path[:, 0]),

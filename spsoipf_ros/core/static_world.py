@@ -15,6 +15,10 @@ from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
 _NEIGHBOURS = [(1, 0), (0, 1), (1, 1), (1, -1)]   # the other four are their reverses
+DETOUR = 0.5
+"""How far beyond start and goal the search box reaches, as a fraction of their distance."""
+MAX_CELLS = 200_000
+"""Largest search grid; beyond it the cells grow."""
 
 
 @dataclass(frozen=True)
@@ -103,14 +107,20 @@ class StaticWorld:
 def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
     """Shortest collision-free path for a disc of radius ``inflate`` from start (2,) to goal
     (2,) [m]: (waypoints (P, 2) from start to goal, length [m]); (None, inf) if there is
-    none. The search box covers start, goal and the obstacles plus ``margin`` [m];
+    none. The search box covers start, goal and the obstacles plus ``margin`` [m], but
+    reaches no farther than ``DETOUR`` times the start-goal distance beyond the two, and
+    its cells grow where it would hold more than ``MAX_CELLS`` (so a far goal or a wide
+    world cost bounded time);
     ``iterations`` bounds the final tightening (:func:`_tighten`)."""
     start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
     if world.visible(start, goal, inflate, resolution / 2)[0]:
         return np.array([start, goal]), float(np.hypot(*(goal - start)))
     box = world.bounds()
-    lo = np.minimum(np.minimum(start, goal), box[:2]) - margin
-    hi = np.maximum(np.maximum(start, goal), box[2:]) + margin
+    ends_lo, ends_hi = np.minimum(start, goal), np.maximum(start, goal)
+    pad = max(margin, DETOUR * float(np.hypot(*(goal - start))))
+    lo = np.maximum(np.minimum(ends_lo, box[:2]) - margin, ends_lo - pad)
+    hi = np.minimum(np.maximum(ends_hi, box[2:]) + margin, ends_hi + pad)
+    resolution = max(resolution, float(np.sqrt(np.prod(hi - lo) / MAX_CELLS)))
     free = world.free_grid(lo, hi, resolution, inflate)
     ny, nx = free.shape
     cell = lambda p: (min(ny - 1, max(0, int((p[1] - lo[1]) / resolution))),   # noqa: E731

@@ -124,6 +124,7 @@ class PlannerNode(Node):
         updates, problems = convert.marker_updates(msg, now)
         for p in problems:
             self.get_logger().warn(f'track dropped: {p}', throttle_duration_sec=2.0)
+        updates = self.nearest(updates)
         for u in updates:
             if u[0] == 'deleteall':
                 self.tracks.clear()
@@ -151,6 +152,18 @@ class PlannerNode(Node):
         if new_goal:
             self.get_logger().info(f'following an external plan of {len(points)} poses to '
                                    f'({points[-1][0]:.2f}, {points[-1][1]:.2f}) in {frame}')
+
+    def nearest(self, updates):
+        """The updates with only the ``max_tracks`` new positions nearest the robot (the
+        load-shedding rule: the others are not refreshed and expire if they stay far)."""
+        cap = self.values['max_tracks']
+        adds = [i for i, u in enumerate(updates) if u[0] == 'add']
+        if not cap or len(adds) <= cap or self.state is None:
+            return updates
+        pos = np.array([updates[i][2] for i in adds], dtype=float)
+        dist = np.hypot(*(pos - self.state.position).T)
+        keep = {adds[i] for i in np.argpartition(dist, cap - 1)[:cap]}
+        return [u for i, u in enumerate(updates) if u[0] != 'add' or i in keep]
 
     def on_map(self, msg):
         try:
