@@ -12,6 +12,7 @@ import pathlib
 import numpy as np
 import yaml
 
+from spsoipf_ros.core.scenario import cell_boxes
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
 START, GOAL, ROBOT_RADIUS = (0.0, 0.0, 0.0), (10.0, 0.0), 0.2
@@ -80,7 +81,7 @@ def barn(rng, name):
         occ[1:-1, before:before + n] = rng.uniform(size=(n, n)) < fill
         occ[1:-1, before] = True                                   # the entry wall ...
         occ[n // 2 - 2:n // 2 + 5, before:before + 3] = False      # ... and its corridor
-        world = StaticWorld(np.zeros((0, 2)), np.zeros(0), _boxes(occ, res, origin))
+        world = StaticWorld(np.zeros((0, 2)), np.zeros(0), cell_boxes(occ, res, origin))
         if shortest_path(world, (-2.0, 0.0), (8.0, 0.0), ROBOT_RADIUS + PASSAGE_MARGIN,
                          resolution=0.05, iterations=0)[0] is not None:
             break
@@ -90,12 +91,6 @@ def barn(rng, name):
                 'occupied', robot=dict(start=[-2.0, 0.0, 0.0], radius=ROBOT_RADIUS),
                 goal=[8.0, 0.0], goal_tolerance=0.2, time_limit=60.0,
                 map=dict(resolution=res, origin=[round(v, 3) for v in origin], rows=rows))
-
-
-def _boxes(occ, res, origin):
-    r, c = np.nonzero(occ)
-    x0, y0 = origin[0] + c * res, origin[1] + r * res
-    return np.stack([x0, y0, x0 + res, y0 + res], axis=1)
 
 
 FAMILIES = {'static_clutter': static_clutter, 'crossing_crowd': crossing_crowd, 'barn': barn}

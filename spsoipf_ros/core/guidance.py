@@ -52,16 +52,16 @@ class Guidance:
             path, _ = shortest_path(world, position, goal, inflate, cell, iterations=30)
             if path is not None:     # with the margin if it can; a finer search for gaps
                 break
+        self.adopt(now, path, world, key)
+        return True
+
+    def adopt(self, now, path, world, key=None):
+        """Follow ``path`` (P, 2) [m] (ours, or an external global planner's; None: no path)
+        planned at now [s] in ``world``; ``key`` is what it was planned for."""
+        path = None if path is None else np.asarray(path, dtype=float)
         self.path, self.key, self.planned_at, self.world = path, key, now, world
         self.arc = None if path is None else np.concatenate(
             [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-        return True
-
-    def adopt(self, now, path, world):
-        """Follow an external path (P, 2) [m] (a global planner's) instead of planning."""
-        path = np.asarray(path, dtype=float)
-        self.path, self.key, self.planned_at, self.world = path, None, now, world
-        self.arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
 
     def _project(self, position):
         """(arc length of the nearest path point [m], distance to it [m])."""

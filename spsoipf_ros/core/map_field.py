@@ -5,6 +5,8 @@ from functools import cached_property
 import numpy as np
 from scipy.ndimage import distance_transform_edt
 
+from .scenario import cell_boxes
+
 PAD = 2.5
 """Free border [m] added round the map, so clearance grows correctly just outside it (beyond
 that it is clamped, far past any influence distance)."""
@@ -31,6 +33,7 @@ class MapField:
         pad = int(np.ceil(PAD / resolution))
         grid = np.pad(occupied, pad)
         self.resolution = float(resolution)
+        self.map_origin = origin                              # lower-left of the map
         self.origin = origin - pad * self.resolution          # lower-left of the padded grid
         self.occupied = occupied
         self.any = bool(occupied.any())
@@ -46,12 +49,7 @@ class MapField:
     @cached_property
     def boxes(self):
         """(B, 4) occupied squares x0, y0, x1, y1 [m] (for the guidance's static world)."""
-        r, c = np.nonzero(self.occupied)
-        res = self.resolution
-        pad = int(np.ceil(PAD / res))
-        x0 = self.origin[0] + (c + pad) * res
-        y0 = self.origin[1] + (r + pad) * res
-        return np.stack([x0, y0, x0 + res, y0 + res], axis=1)
+        return cell_boxes(self.occupied, self.resolution, self.map_origin)
 
     def _cells(self, points):
         """Fractional (row, col) of points (..., 2) in cell-centre coordinates, clamped."""

@@ -44,10 +44,16 @@ class GridMap:
 
     def cell_boxes(self):
         """(N, 4) occupied squares as x0, y0, x1, y1 [m]."""
-        r, c = np.nonzero(self.occupied)
-        x0 = self.origin[0] + c * self.resolution
-        y0 = self.origin[1] + r * self.resolution
-        return np.stack([x0, y0, x0 + self.resolution, y0 + self.resolution], axis=1)
+        return cell_boxes(self.occupied, self.resolution, self.origin)
+
+
+def cell_boxes(occupied, resolution, origin):
+    """Occupied cells of a grid (R, C) bool, row 0 at the bottom, cells of ``resolution`` [m]
+    from the lower-left corner ``origin`` (2,) [m] -> (N, 4) squares x0, y0, x1, y1 [m]."""
+    r, c = np.nonzero(occupied)
+    x0 = origin[0] + c * resolution
+    y0 = origin[1] + r * resolution
+    return np.stack([x0, y0, x0 + resolution, y0 + resolution], axis=1)
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,8 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
+from .world import box_clearance
+
 _NEIGHBOURS = [(1, 0), (0, 1), (1, 1), (1, -1)]   # the other four are their reverses
 DETOUR = 0.5
 """How far beyond start and goal the search box reaches, as a fraction of their distance."""
@@ -75,14 +77,9 @@ class StaticWorld:
         return cKDTree(0.5 * (self.boxes[:, :2] + self.boxes[:, 2:]))
 
     def _box_clearance(self, p):
-        half = 0.5 * (self.boxes[0, 2] - self.boxes[0, 0])
-        tree = self._box_tree
-        mid = tree.data
-        k = min(9, len(mid))           # the nearest square is among the nearest few centres
-        _, idx = tree.query(p, k=k)
-        idx = idx.reshape(len(p), k)
-        gap = np.maximum(np.abs(p[:, None, :] - mid[idx]) - half, 0.0)
-        return np.hypot(gap[..., 0], gap[..., 1]).min(axis=1)
+        k = min(9, len(self.boxes))   # the nearest square is among the nearest few centres
+        _, idx = self._box_tree.query(p, k=k)
+        return box_clearance(p[:, None, :], self.boxes[idx.reshape(len(p), k)]).min(axis=1)
 
     def free_grid(self, lo, hi, resolution, inflate):
         """Boolean grid (H, W) of cells whose centre keeps ``inflate`` [m] of clearance, over

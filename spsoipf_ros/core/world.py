@@ -10,10 +10,12 @@ from .scenario import obstacle_positions
 PHYSICS_STEP = 0.02   # [s], the format's coarsest collision-check interval
 
 
-def box_clearance(point, boxes):
-    """Distance from a point (2,) to axis-aligned boxes (N, 4) x0, y0, x1, y1 -> (N,) [m]."""
-    dx = np.maximum.reduce([boxes[:, 0] - point[0], np.zeros(len(boxes)), point[0] - boxes[:, 2]])
-    dy = np.maximum.reduce([boxes[:, 1] - point[1], np.zeros(len(boxes)), point[1] - boxes[:, 3]])
+def box_clearance(points, boxes):
+    """Distance from points (..., 2) to axis-aligned boxes (..., 4) x0, y0, x1, y1, the two
+    broadcast against each other (e.g. a point (2,) and boxes (N, 4) -> (N,)) [m]."""
+    p, b = np.asarray(points, dtype=float), np.asarray(boxes, dtype=float)
+    dx = np.maximum(np.maximum(b[..., 0] - p[..., 0], p[..., 0] - b[..., 2]), 0.0)
+    dy = np.maximum(np.maximum(b[..., 1] - p[..., 1], p[..., 1] - b[..., 3]), 0.0)
     return np.hypot(dx, dy)
 
 

@@ -13,7 +13,6 @@ import numpy as np
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
-from rclpy.qos import QoSDurabilityPolicy, QoSProfile
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
@@ -25,8 +24,7 @@ from spsoipf_ros.core.world import World
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator
-
-LATCHED = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+from spsoipf_ros.ros.qos import LATCHED
 
 
 class FakeWorldNode(Node):

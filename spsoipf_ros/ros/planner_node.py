@@ -8,7 +8,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
-from rclpy.qos import QoSDurabilityPolicy, QoSProfile, qos_profile_sensor_data
+from rclpy.qos import qos_profile_sensor_data
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
@@ -19,8 +19,8 @@ from spsoipf_ros.core.tracking import TrackTable
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
+from spsoipf_ros.ros.qos import LATCHED
 
-LATCHED = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
 STATUSES = ('idle', 'navigating', 'reached', 'stale_input', 'blocked')
 
 

@@ -18,13 +18,13 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import QoSDurabilityPolicy, QoSProfile
 from std_msgs.msg import String
 
 from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.parameters import default_params_file
 from spsoipf_ros.ros.planner_node import PlannerNode
+from spsoipf_ros.ros.qos import LATCHED
 from spsoipf_ros.ros.send_goal import GoalSender
 
 
@@ -74,7 +74,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         outcome = {}
         client.create_subscription(
             String, 'fake_world/outcome', lambda m: outcome.update(json.loads(m.data)),
-            QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+            LATCHED)
         sender = GoalSender(client)
         deadline = time.monotonic() + wall_timeout
         while planner.state is None and time.monotonic() < deadline:   # odometry first

@@ -13,10 +13,10 @@ import rclpy
 from geometry_msgs.msg import PoseStamped
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.qos import QoSDurabilityPolicy, QoSProfile
 from std_msgs.msg import String
 
 from spsoipf_ros.ros import convert
+from spsoipf_ros.ros.qos import LATCHED
 
 STATUS_TOPIC = 'spsoipf_planner/status'
 
@@ -36,7 +36,7 @@ class GoalSender:
         self.node = node
         self.pub = node.create_publisher(PoseStamped, 'goal_pose', 10)
         self.statuses = []
-        qos = QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+        qos = LATCHED
         node.create_subscription(String, status_topic,
                                  lambda m: self.statuses.append(m.data), qos)
 
