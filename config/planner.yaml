@@ -59,7 +59,7 @@ spsoipf_planner:
     track_timeout: 1.0
     track_velocity_smoothing: 0.5
     track_velocity_window: 0.5
-    max_tracks: 300
+    max_tracks: 2000
     blocked_timeout: 20.0
     progress_distance: 0.3
     stamped: false

@@ -1,7 +1,13 @@
-"""Obstacle tracks from stamped observations: velocity estimation, expiry and prediction."""
+"""Obstacle tracks from stamped observations: velocity estimation, expiry and prediction,
+held in arrays and updated a batch of observations at a time."""
 import numpy as np
 
 from .types import Tracks
+
+MIN_STEP = 1e-6
+"""Observations closer in time than this [s] count as the same stamp."""
+HISTORY = 16
+"""Observations kept per track [-]; a window holding more than this uses the newest ones."""
 
 
 class TrackTable:
@@ -25,70 +31,137 @@ class TrackTable:
         self.smoothing = float(smoothing)
         self.still_speed = float(still_speed)
         self.window = float(window)
-        # key -> [position (2,), radius, stamp, velocity (2,) or None, still since [s] or
-        #         None, history [(stamp, position)] within the window]
-        self._tracks = {}
+        self.clear()
 
     def __len__(self):
-        return len(self._tracks)
+        return len(self._keys)
 
     def clear(self):
-        self._tracks.clear()
+        self._keys = []              # row -> key
+        self._row = {}               # key -> row
+        self._pos = np.zeros((0, 2))        # fitted position at the newest stamp [m]
+        self._radius = np.zeros(0)          # [m]
+        self._stamp = np.zeros(0)           # newest stamp [s]
+        self._vel = np.zeros((0, 2))        # [m/s], valid where observed
+        self._observed = np.zeros(0, bool)
+        self._since = np.zeros(0)           # standing still since [s]; NaN if moving
+        self._hist_t = np.zeros((0, HISTORY))      # stamps [s], a ring; NaN = empty
+        self._hist_x = np.zeros((0, HISTORY))      # positions seen [m]
+        self._hist_y = np.zeros((0, HISTORY))
+        self._next = np.zeros(0, int)              # the ring's column written next
 
-    def remove(self, key):
-        self._tracks.pop(key, None)
+    def _keep(self, keep):
+        """Keep only the rows where the (rows,) bool ``keep`` holds."""
+        self._keys = [k for k, kept in zip(self._keys, keep) if kept]
+        self._row = {k: i for i, k in enumerate(self._keys)}
+        for name in ('_pos', '_radius', '_stamp', '_vel', '_observed', '_since', '_hist_t',
+                     '_hist_x', '_hist_y', '_next'):
+            setattr(self, name, getattr(self, name)[keep])
+
+    def remove(self, keys):
+        """Drop the tracks ``keys`` (a list; unknown ones are ignored)."""
+        rows = [self._row[k] for k in keys if k in self._row]
+        if rows:
+            keep = np.ones(len(self), bool)
+            keep[rows] = False
+            self._keep(keep)
+
+    def _rows(self, keys):
+        """Row of each key, new rows (empty, unobserved) for unknown ones: (K,) int."""
+        new = [k for k in dict.fromkeys(keys) if k not in self._row]
+        if new:
+            n, grow = len(self), len(new)
+            self._keys += new
+            self._row.update((k, n + i) for i, k in enumerate(new))
+            self._pos = np.concatenate([self._pos, np.zeros((grow, 2))])
+            self._radius = np.concatenate([self._radius, np.zeros(grow)])
+            self._stamp = np.concatenate([self._stamp, np.full(grow, -np.inf)])
+            self._vel = np.concatenate([self._vel, np.zeros((grow, 2))])
+            self._observed = np.concatenate([self._observed, np.zeros(grow, bool)])
+            self._since = np.concatenate([self._since, np.full(grow, np.nan)])
+            self._hist_t = np.concatenate([self._hist_t, np.full((grow, HISTORY), np.nan)])
+            self._hist_x = np.concatenate([self._hist_x, np.zeros((grow, HISTORY))])
+            self._hist_y = np.concatenate([self._hist_y, np.zeros((grow, HISTORY))])
+            self._next = np.concatenate([self._next, np.zeros(grow, int)])
+        row = self._row
+        return np.fromiter((row[k] for k in keys), dtype=int, count=len(keys))
 
     def update(self, key, position, radius, stamp):
-        """Record track ``key`` at ``position`` (2,) [m] with ``radius`` [m] at ``stamp`` [s].
+        """Record one track; see ``update_many``."""
+        self.update_many([key], np.reshape(position, (1, 2)), [radius], [stamp])
+
+    def update_many(self, keys, positions, radii, stamps):
+        """Record tracks ``keys`` (K hashables) at ``positions`` (K, 2) [m] with ``radii``
+        (K,) [m] at ``stamps`` (K,) [s]. A key given twice counts once, its last entry.
 
         An observation older than the one held (time went backwards, e.g. a simulator
-        reset) restarts the track's velocity estimate.
+        reset) restarts the track's estimate; one at the held stamp (within ``MIN_STEP``)
+        replaces the position and keeps the velocity.
         """
-        position = np.asarray(position, dtype=float)
-        old = self._tracks.get(key)
-        velocity = None
-        history = [(float(stamp), position)]
-        if old is not None:
-            dt = stamp - old[2]
-            if dt < 0:                        # time went back: start the track afresh
-                old = None
-            elif dt == 0:
-                velocity, history = old[3], old[5]
-            else:
-                history = [h for h in old[5] if h[0] >= stamp - self.window] + history
-                if len(history) < 2:
-                    history = [old[5][-1]] + history
-                t = np.array([h[0] for h in history]) - stamp
-                p = np.array([h[1] for h in history])
-                tc = t - t.mean()
-                raw = (tc[:, None] * (p - p.mean(axis=0))).sum(axis=0) / (tc * tc).sum()
-                position = p.mean(axis=0) - raw * t.mean()          # the fit at this stamp
-                velocity = raw if old[3] is None else \
-                    self.smoothing * raw + (1.0 - self.smoothing) * old[3]
-        still = velocity is not None and float(np.hypot(*velocity)) < self.still_speed
-        since = (old[4] if old is not None and old[4] is not None and old[4] <= stamp
-                 else float(stamp)) if still else None
-        self._tracks[key] = [position, float(radius), float(stamp), velocity, since, history]
+        if not len(keys):
+            return
+        positions = np.asarray(positions, dtype=float).reshape(-1, 2)
+        radii = np.asarray(radii, dtype=float).reshape(-1)
+        stamps = np.asarray(stamps, dtype=float).reshape(-1)
+        rows = self._rows(keys)
+        rows, last = np.unique(rows[::-1], return_index=True)    # each key's last entry
+        last = len(keys) - 1 - last
+        p, r, t = positions[last], radii[last], stamps[last]
+
+        dt = t - self._stamp[rows]
+        back = dt <= -MIN_STEP                        # time went back: start afresh
+        self._hist_t[rows[back]] = np.nan
+        self._observed[rows[back]] = False
+        self._since[rows[back]] = np.nan
+        same = np.abs(dt) < MIN_STEP
+        self._pos[rows[same]] = p[same]
+        self._radius[rows] = r
+
+        new = ~same
+        rows, p, t = rows[new], p[new], t[new]
+        col = self._next[rows]
+        self._hist_t[rows, col], self._stamp[rows] = t, t
+        self._hist_x[rows, col], self._hist_y[rows, col] = p[:, 0], p[:, 1]
+        self._next[rows] = (col + 1) % HISTORY
+        prev = (col - 1) % HISTORY
+        seen_before = np.isfinite(self._hist_t[rows, prev])
+        rel = self._hist_t[rows] - t[:, None]                     # (K, H) [s], <= 0
+        use = rel >= -self.window                                 # NaN compares False
+        use[np.arange(len(rows)), prev] |= seen_before            # at least the last two
+        n = use.sum(axis=1)
+        x, y = self._hist_x[rows], self._hist_y[rows]
+        t_mean = np.where(use, rel, 0.0).sum(axis=1) / n
+        x_mean, y_mean = (np.where(use, v, 0.0).sum(axis=1) / n for v in (x, y))
+        tc = np.where(use, rel - t_mean[:, None], 0.0)
+        var = np.einsum('ij,ij->i', tc, tc)
+        var[var == 0] = 1.0
+        slope = np.column_stack([np.einsum('ij,ij->i', tc, x), np.einsum('ij,ij->i', tc, y)]) \
+            / var[:, None]                                        # (K, 2) [m/s]
+        fit = np.column_stack([x_mean, y_mean]) - slope * t_mean[:, None]
+        fit = np.where(seen_before[:, None], fit, p)
+
+        was = self._observed[rows]
+        vel = np.where(was[:, None], self.smoothing * slope
+                       + (1.0 - self.smoothing) * self._vel[rows], slope)
+        self._vel[rows] = np.where(seen_before[:, None], vel, 0.0)
+        self._observed[rows] = seen_before
+        self._pos[rows] = fit
+        still = seen_before & (np.hypot(*self._vel[rows].T) < self.still_speed)
+        since = self._since[rows]
+        self._since[rows] = np.where(still, np.where(since <= t, since, t), np.nan)
 
     def expire(self, now):
         """Drop tracks last seen more than ``timeout`` before ``now`` [s] (or in its future
-        by more than that, which a clock reset leaves behind)."""
-        stale = [k for k, t in self._tracks.items() if abs(now - t[2]) > self.timeout]
-        for k in stale:
-            del self._tracks[k]
-        return len(stale)
+        by more than that, which a clock reset leaves behind); returns how many."""
+        stale = np.abs(now - self._stamp) > self.timeout
+        if stale.any():
+            self._keep(~stale)
+        return int(stale.sum())
 
     def tracks(self, now, still_for=None):
         """Tracks predicted to time ``now`` [s] at their estimated velocity; with
         ``still_for`` [s], only those standing still for at least that long."""
-        rows = list(self._tracks.values())
-        if still_for is not None:
-            rows = [r for r in rows if r[4] is not None and now - r[4] >= still_for]
-        if not rows:
-            return Tracks()
-        pos = np.array([r[0] for r in rows])
-        stamps = np.array([r[2] for r in rows])
-        observed = np.array([r[3] is not None for r in rows])
-        vel = np.array([r[3] if r[3] is not None else (0.0, 0.0) for r in rows])
-        ahead = np.clip(now - stamps, 0.0, self.timeout)[:, None]
-        return Tracks(pos + ahead * vel, np.array([r[1] for r in rows]), vel, observed)
+        rows = slice(None) if still_for is None else now - self._since >= still_for
+        ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)[:, None]
+        return Tracks(self._pos[rows] + ahead * self._vel[rows], self._radius[rows],
+                      self._vel[rows], self._observed[rows])

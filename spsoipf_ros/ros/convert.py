@@ -3,14 +3,17 @@
 Readers raise ``ValueError`` naming the offending field; writers take plain numbers.
 """
 import math
+from typing import NamedTuple
 
 import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from rclpy.serialization import serialize_message
 from visualization_msgs.msg import Marker, MarkerArray
 
 from spsoipf_ros.core.types import RobotState
+from spsoipf_ros.ros.marker_cdr import read_markers
 
 MAX_COORDINATE = 1e6     # [m]; anything larger is a corrupt message, not a place
 
@@ -67,36 +70,61 @@ def goal_from_pose(msg):
         msg.header.frame_id
 
 
-def marker_updates(msg, fallback_stamp):
-    """visualization_msgs/MarkerArray -> (updates, problems).
+class TrackUpdates(NamedTuple):
+    """What one obstacle message does to the tracks, in this order: ``clear`` all, drop
+    ``deleted`` (keys), then record ``keys`` (K keys (ns, id)) at ``positions`` (K, 2) [m]
+    with ``radii`` (K,) [m] at ``stamps`` (K,) [s]."""
 
-    updates: list of ('deleteall',), ('delete', key) or ('add', key, (x, y), radius, stamp)
-    in message order, key = (ns, id), centre = pose.position, radius = scale.x / 2;
-    problems: list of 'marker ns/id: reason' for markers dropped as invalid.
-    A marker with a zero stamp takes ``fallback_stamp`` [s].
+    clear: bool
+    deleted: list
+    keys: list
+    positions: np.ndarray
+    radii: np.ndarray
+    stamps: np.ndarray
+
+
+def marker_updates(msg, fallback_stamp):
+    """visualization_msgs/MarkerArray, as a message or serialized (bytes), -> (TrackUpdates,
+    problems).
+
+    Key = (ns, id), centre = pose.position, radius = scale.x / 2. Markers before the last
+    DELETEALL are void; after it, each key's last marker decides (ADD/MODIFY or DELETE).
+    A zero stamp takes ``fallback_stamp`` [s]. problems: 'marker ns/id: reason' for each
+    marker dropped as invalid (non-finite or out-of-range position or scale, negative
+    scale, unknown action).
     """
-    updates, problems = [], []
-    for m in msg.markers:
-        key = (m.ns, m.id)
-        if m.action == Marker.DELETEALL:
-            updates.append(('deleteall',))
-        elif m.action == Marker.DELETE:
-            updates.append(('delete', key))
-        elif m.action == Marker.ADD:      # ADD and MODIFY share the value 0
-            try:
-                x = _finite('pose.position.x', m.pose.position.x)
-                y = _finite('pose.position.y', m.pose.position.y)
-                radius = _finite('scale.x', m.scale.x) / 2.0
-                if radius < 0:
-                    raise ValueError(f'scale.x is negative ({m.scale.x})')
-            except ValueError as exc:
-                problems.append(f'marker {m.ns}/{m.id}: {exc}')
-                continue
-            stamp = stamp_to_sec(m.header.stamp) or fallback_stamp
-            updates.append(('add', key, (x, y), radius, stamp))
-        else:
-            problems.append(f'marker {m.ns}/{m.id}: unknown action {m.action}')
-    return updates, problems
+    raw = msg if isinstance(msg, (bytes, bytearray, memoryview)) else serialize_message(msg)
+    f = read_markers(raw)
+    keys = list(zip(f.ns.tolist(), f.id.tolist()))
+    valid = np.ones(len(f), bool)
+    problems = []
+
+    def refuse(bad, reason):
+        for i in np.flatnonzero(bad & valid):
+            problems.append((i, f'marker {keys[i][0]}/{keys[i][1]}: {reason(i)}'))
+        valid[bad] = False
+    refuse(~np.isin(f.action, (Marker.ADD, Marker.DELETE, Marker.DELETEALL)),
+           lambda i: f'unknown action {f.action[i]}')
+    adding = f.action == Marker.ADD               # ADD and MODIFY share the value 0
+    for name, v in (('pose.position.x', f.x), ('pose.position.y', f.y), ('scale.x', f.scale_x)):
+        refuse(adding & ~np.isfinite(v), lambda i, v=v, name=name: f'{name} is not finite '
+                                                                   f'({v[i]})')
+        refuse(adding & (np.abs(v) > MAX_COORDINATE),
+               lambda i, v=v, name=name: f'{name} is out of range (|{v[i]}| > '
+                                         f'{MAX_COORDINATE:g})')
+    refuse(adding & (f.scale_x < 0), lambda i: f'scale.x is negative ({f.scale_x[i]})')
+
+    wipe = np.flatnonzero(valid & (f.action == Marker.DELETEALL))
+    first = wipe[-1] + 1 if len(wipe) else 0
+    index = (np.flatnonzero(valid[first:]) + first).tolist()
+    last = dict(zip((keys[i] for i in index), index))    # key -> its last valid marker
+    take = np.array([i for i in last.values() if f.action[i] == Marker.ADD], dtype=int)
+    stamps = f.stamp[take]
+    return TrackUpdates(bool(len(wipe)), [k for k, i in last.items()
+                                          if f.action[i] == Marker.DELETE],
+                        [keys[i] for i in take], np.column_stack([f.x[take], f.y[take]]),
+                        f.scale_x[take] / 2.0, np.where(stamps == 0, fallback_stamp, stamps)
+                        ), [text for _, text in sorted(problems)]
 
 
 def twist(command, stamped=False, stamp=None, frame_id=''):

@@ -23,7 +23,7 @@ PLANNER_NODE = {
                                      '(1 = raw finite difference)', 0.01, 1.0),
     'track_velocity_window': Spec(0.5, 'Track velocities are fitted over this much history '
                                   '[s]', 0.0, 10.0),
-    'max_tracks': Spec(300, 'Tracks updated per obstacle message, the nearest to the robot '
+    'max_tracks': Spec(2000, 'Tracks updated per obstacle message, the nearest to the robot '
                        '(chosen in numpy); 0 = all', 0, 1000000),
     'stamped': Spec(False, 'Publish cmd_vel as TwistStamped (ros2_control diff drive)'),
     'publish_swarm': Spec(True, 'Publish the swarm and the plan for RViz'),

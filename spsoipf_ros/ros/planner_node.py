@@ -53,7 +53,7 @@ class PlannerNode(Node):
         self.create_subscription(Odometry, 'odom', self.on_odometry, qos_profile_sensor_data)
         self.create_subscription(PoseStamped, 'goal_pose', self.on_goal, 10)
         self.create_subscription(MarkerArray, 'obstacles', self.on_obstacles,
-                                 qos_profile_sensor_data)
+                                 qos_profile_sensor_data, raw=True)   # read as CDR
         self.create_subscription(OccupancyGrid, 'map', self.on_map, LATCHED)
         self.create_subscription(Path, 'plan', self.on_plan, 10)
         self.map_field = self.map_frame = None
@@ -119,22 +119,23 @@ class PlannerNode(Node):
         self.stopped = False
         self.get_logger().info(f'new goal ({goal[0]:.2f}, {goal[1]:.2f}) in {frame}')
 
-    def on_obstacles(self, msg):
+    def on_obstacles(self, raw):
         now = self.now()
-        updates, problems = convert.marker_updates(msg, now)
+        try:
+            u, problems = convert.marker_updates(raw, now)
+        except ValueError as exc:
+            self.get_logger().warn(f'obstacles dropped: {exc}', throttle_duration_sec=2.0)
+            return
         for p in problems:
             self.get_logger().warn(f'track dropped: {p}', throttle_duration_sec=2.0)
-        updates = self.nearest(updates)
-        for u in updates:
-            if u[0] == 'deleteall':
-                self.tracks.clear()
-            elif u[0] == 'delete':
-                self.tracks.remove(u[1])
-            else:
-                _, key, pos, radius, stamp = u
-                if abs(stamp - now) > self.tracks.timeout:   # clock skew: trust receipt
-                    stamp = now
-                self.tracks.update(key, pos, radius, stamp)
+        if u.clear:
+            self.tracks.clear()
+        self.tracks.remove(u.deleted)
+        keep = self.nearest(u.positions)
+        stamps = u.stamps[keep]
+        skewed = np.abs(stamps - now) > self.tracks.timeout       # clock skew: trust receipt
+        self.tracks.update_many([u.keys[i] for i in keep], u.positions[keep],
+                                u.radii[keep], np.where(skewed, now, stamps))
 
     def on_plan(self, msg):
         try:
@@ -153,17 +154,14 @@ class PlannerNode(Node):
             self.get_logger().info(f'following an external plan of {len(points)} poses to '
                                    f'({points[-1][0]:.2f}, {points[-1][1]:.2f}) in {frame}')
 
-    def nearest(self, updates):
-        """The updates with only the ``max_tracks`` new positions nearest the robot (the
+    def nearest(self, positions):
+        """Indices of the ``max_tracks`` of ``positions`` (K, 2) [m] nearest the robot (the
         load-shedding rule: the others are not refreshed and expire if they stay far)."""
         cap = self.values['max_tracks']
-        adds = [i for i, u in enumerate(updates) if u[0] == 'add']
-        if not cap or len(adds) <= cap or self.state is None:
-            return updates
-        pos = np.array([updates[i][2] for i in adds], dtype=float)
-        dist = np.hypot(*(pos - self.state.position).T)
-        keep = {adds[i] for i in np.argpartition(dist, cap - 1)[:cap]}
-        return [u for i, u in enumerate(updates) if u[0] != 'add' or i in keep]
+        if not cap or len(positions) <= cap or self.state is None:
+            return np.arange(len(positions))
+        dist = np.hypot(*(positions - self.state.position).T)
+        return np.sort(np.argpartition(dist, cap - 1)[:cap])
 
     def on_map(self, msg):
         try:
@@ -196,7 +194,7 @@ class PlannerNode(Node):
                                    'resetting timers and track estimates')
             self.tracks.clear()
             self.nav.reset()
-            self.odom_received = None
+            self.state = self.odom_received = None      # odometry of the old timeline
         self.last_tick = now
         if self.nav.goal is None:
             return self.halt('idle' if self.status not in ('reached', 'blocked')

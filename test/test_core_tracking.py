@@ -1,0 +1,106 @@
+"""The track table: least-squares velocity over the window, batches, resets, expiry."""
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from spsoipf_ros.core.tracking import HISTORY, TrackTable
+
+
+def test_constant_velocity_tracks_are_exact_in_one_batch():
+    table = TrackTable(timeout=1.0, smoothing=0.5, window=0.5)
+    rng = np.random.default_rng(0)
+    start, vel = rng.uniform(-10, 10, (500, 2)), rng.uniform(-1, 1, (500, 2))
+    keys = [('walker', i) for i in range(500)]
+    for k in range(8):
+        t = 0.05 * k
+        table.update_many(keys, start + t * vel, np.full(500, 0.3), np.full(500, t))
+    got = table.tracks(0.45)                          # predicted 0.1 s past the last stamp
+    assert got.observed.all()
+    np.testing.assert_allclose(got.velocities, vel, atol=1e-9)
+    np.testing.assert_allclose(got.centers, start + 0.45 * vel, atol=1e-9)
+
+
+def test_velocity_is_the_least_squares_slope_over_the_window():
+    table = TrackTable(timeout=5.0, smoothing=1.0, window=0.5)
+    rng = np.random.default_rng(1)
+    stamps = np.cumsum(rng.uniform(0.03, 0.12, 30))
+    points = rng.normal(0, 0.2, (30, 2)) + stamps[:, None] * [0.4, -0.2]
+    for t, p in zip(stamps, points):
+        table.update('noisy', p, 0.2, t)
+    inside = stamps >= stamps[-1] - 0.5
+    slope_x, at_x = np.polyfit(stamps[inside] - stamps[-1], points[inside, 0], 1)
+    slope_y, at_y = np.polyfit(stamps[inside] - stamps[-1], points[inside, 1], 1)
+    got = table.tracks(stamps[-1])
+    np.testing.assert_allclose(got.velocities[0], [slope_x, slope_y], rtol=1e-9)
+    np.testing.assert_allclose(got.centers[0], [at_x, at_y], rtol=1e-9)
+
+
+def test_sparse_observations_use_the_last_two_and_the_history_is_bounded():
+    table = TrackTable(timeout=5.0, smoothing=1.0, window=0.1)
+    table.update('a', (0.0, 0.0), 0.2, 0.0)
+    assert not table.tracks(0.0).observed[0]              # one sighting: no velocity
+    table.update('a', (1.0, 0.0), 0.2, 1.0)               # 1 s later, outside the window
+    np.testing.assert_allclose(table.tracks(1.0).velocities[0], [1.0, 0.0])
+    fast = TrackTable(timeout=5.0, smoothing=1.0, window=10.0)
+    for k in range(3 * HISTORY):                          # more than the ring holds
+        fast.update('b', (0.1 * k + (k < 2 * HISTORY) * 5.0, 0.0), 0.2, 0.1 * k)
+    np.testing.assert_allclose(fast.tracks(0.1 * (3 * HISTORY - 1)).velocities[0],
+                               [1.0, 0.0])                # only the newest HISTORY count
+
+
+def test_batches_take_each_keys_last_entry_and_equal_single_updates():
+    batch, single = TrackTable(), TrackTable()
+    for k in range(4):
+        t = 0.1 * k
+        keys = ['a', 'b', 'a']
+        pos = np.array([[0.0, t], [t, 0.0], [5.0, 5.0 + t]])
+        batch.update_many(keys, pos, [0.1, 0.2, 0.3], [t, t, t])
+        single.update('b', pos[1], 0.2, t)
+        single.update('a', pos[2], 0.3, t)
+    a, b = batch.tracks(0.3), single.tracks(0.3)
+    order = np.argsort(a.radii), np.argsort(b.radii)
+    for field in ('centers', 'radii', 'velocities', 'observed'):
+        np.testing.assert_allclose(getattr(a, field)[order[0]], getattr(b, field)[order[1]])
+    assert len(batch) == 2 and batch.tracks(0.3).radii.max() == 0.3
+
+
+def test_time_going_back_restarts_the_track_and_expiry_drops_both_ways():
+    table = TrackTable(timeout=1.0, smoothing=1.0)
+    for k in range(5):
+        table.update('a', (0.1 * k, 0.0), 0.2, 10.0 + 0.1 * k)
+    table.update('a', (3.0, 0.0), 0.2, 0.5)                 # a simulator reset
+    got = table.tracks(0.5)
+    assert not got.observed[0] and got.centers[0].tolist() == [3.0, 0.0]
+    table.update('b', (0.0, 0.0), 0.2, 0.0)
+    assert table.expire(1.2) == 1 and len(table) == 1       # 'b' is 1.2 s old
+    assert table.expire(-5.0) == 1 and len(table) == 0      # 'a' is far in the future
+    table.update('c', (0.0, 0.0), 0.2, 0.0)
+    table.remove(['c', 'unknown'])
+    assert len(table) == 0 and len(table.tracks(0.0)) == 0
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 5), st.floats(-1e3, 1e3), st.floats(-1e3, 1e3),
+                          st.floats(-2.0, 2.0), st.floats(0, 2)), max_size=60))
+def test_any_sequence_gives_finite_tracks(seq):
+    """Random keys, positions and stamps (jumping back and forth, steps down to the
+    smallest float): every output is finite."""
+    table = TrackTable(timeout=1.0, smoothing=0.7, window=0.5)
+    now = 0.0
+    for key, x, y, dt, radius in seq:
+        now += dt
+        table.update(key, (x, y), radius, now)
+        table.expire(now)
+        got = table.tracks(now)
+        for field in (got.centers, got.velocities, got.radii):
+            assert np.isfinite(field).all()
+        assert len(got) <= 6
+    if seq:
+        assert len(table.tracks(now, still_for=0.0)) <= len(table)
+
+
+@pytest.mark.parametrize('bad', [{'timeout': 0.0}, {'smoothing': 0.0}, {'smoothing': 1.5}])
+def test_bad_settings_are_refused(bad):
+    with pytest.raises(ValueError, match=next(iter(bad))):
+        TrackTable(**bad)
