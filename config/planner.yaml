@@ -18,6 +18,7 @@ spsoipf_planner:
     particle_speed_fraction: 0.25
     grid_v: 7
     grid_w: 11
+    manoeuvres: true
     seed: 0
     horizon: 2.0
     rollout_dt: 0.1
@@ -41,6 +42,7 @@ spsoipf_planner:
     guidance_margin: 0.1
     guidance_replan_period: 1.0
     guidance_deviation: 1.0
+    static_reach_from_path: true
     external_plan_timeout: 2.0
     static_speed: 0.05
     static_time: 0.3

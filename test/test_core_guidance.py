@@ -61,11 +61,19 @@ def test_boxed_in_robot_replans_rotates_then_stops_blocked():
     scn = parse_scenario({'name': 'boxed', 'robot': {'start': [0, 0, 1.0], 'radius': 0.2},
                           'goal': [4.0, 0.0], 'time_limit': 20.0, 'obstacles': ring})
     world, decisions = run(scn, CFG.with_values(blocked_timeout=3.0))
-    modes = [d.mode for d in decisions]
     assert world.status != 'collision'
     assert decisions[-1].status == 'blocked' and 'no progress' in decisions[-1].reason
-    assert 'rotate' in modes
+    assert any(d.info.get('replanned') for d in decisions[1:])
+    assert abs(math.remainder(world.yaw, 2 * math.pi)) < 0.3      # it faces the goal
     assert all(abs(d.command[0]) <= 0.3 for d in decisions)   # no dithering at full speed
+    # a robot that does not turn by itself (the state held) is turned by the recovery
+    nav = Navigator(CFG.with_values(blocked_timeout=3.0), np.random.default_rng(0))
+    nav.set_goal(scn.goal)
+    held = RobotState(0.0, 0.0, 2.5)
+    still = Tracks(np.array([o.center for o in scn.obstacles]),
+                   np.array([o.radius for o in scn.obstacles]), np.zeros((16, 2)))
+    modes = [nav.tick(0.1 * k, held, still, still).mode for k in range(35)]
+    assert 'rotate' in modes[20:] and 'rotate' not in modes[:19] and modes[-1] == 'stop'
 
 
 def test_navigator_measures_progress_along_the_path():
@@ -85,7 +93,7 @@ def test_external_plan_guides_while_fresh_then_our_own_takes_over():
     d = nav.tick(0.1, RobotState(0.0, 0.0, 0.0), Tracks(), Tracks())
     assert d.info['external_plan'] and d.info['path_left_m'] > 10.0   # along the detour
     d = nav.tick(1.5, RobotState(0.0, 0.0, 0.0), Tracks(), Tracks())
-    assert not d.info['external_plan'] and d.info['path_left_m'] == pytest.approx(5.0)
+    assert not d.info['external_plan'] and d.info['path_left_m'] == pytest.approx(5.0, rel=0.03)
     with pytest.raises(ValueError, match='plan'):
         nav.set_external_path([[0.0, np.nan], [1.0, 1.0]], 2.0)
 

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.kinematics import Limits, arc_step, ramp, rollout
+from spsoipf_ros.core.kinematics import Limits, arc_step, pursuit, ramp, rollout
 from spsoipf_ros.core.planner import plan
 from spsoipf_ros.core.swarm import adaptive_inertia, evolutionary_factor
 from spsoipf_ros.core.types import RobotState, Tracks
@@ -162,3 +162,19 @@ def test_arc_step_is_the_circular_arc(w):
         expect = (1.0 + r * (np.sin(0.7 + w * 0.5) - np.sin(0.7)),
                   -1.0 - r * (np.cos(0.7 + w * 0.5) - np.cos(0.7)))
     np.testing.assert_allclose([x, y, yaw], [*expect, 0.7 + w * 0.5], atol=1e-12)
+
+
+def test_pursuit_turns_in_place_then_drives_to_the_target_and_stops():
+    lim = Limits(v_max=0.8, w_max=np.pi / 6, acc_v=1.0, acc_w=1.5)
+    pose, target = np.array([0.0, 0.0, 0.0]), np.array([0.0, 1.5])      # 90 deg to the left
+    cmds = pursuit(pose, np.zeros(2), target, 0.8, lim, 0.1, 60, [0.1, np.pi], 2.0)
+    path = rollout(pose, cmds, 0.1)
+    pivot, sweep = cmds
+    turning = np.flatnonzero(np.abs(pivot[:, 1]) > 0.05)
+    assert np.all(pivot[:turning[0] + 20, 0] == 0.0)            # turns in place first ...
+    assert np.all(sweep[:5, 1] > 0) and sweep[0, 0] < 1e-9     # turns as it drives
+    for p, c in zip(path, cmds):
+        assert np.hypot(*(p[-1, :2] - target)) < 0.15           # ... reaches the target
+        assert abs(c[-1, 0]) < 0.05                             # and stops there
+        assert np.all(c[:, 0] <= lim.v_max) and np.all(np.abs(c[:, 1]) <= lim.w_max)
+        assert np.all(np.abs(np.diff(c[:, 0])) <= lim.acc_v * 0.1 + 1e-12)

@@ -3,6 +3,7 @@
 # global planner.
 spsoipf_planner:
   ros__parameters:
+    manoeuvres: false
     optimizer: grid
     grid_v: 11
     grid_w: 21

@@ -2,5 +2,6 @@
 # potential field, no kinematic, speed, smoothness or heading terms.
 spsoipf_planner:
   ros__parameters:
+    manoeuvres: false
     guidance: false
     cost_terms: [goal_distance, barrier]

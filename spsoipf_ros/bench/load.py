@@ -16,8 +16,9 @@ import numpy as np
 import yaml
 
 
-def _publisher(domain, tracks, rate, odom_rate, duration, seed):
-    """Publish odometry (robot at rest at the origin) and ``tracks`` walkers."""
+def _publisher(domain, tracks, rate, odom_rate, duration, seed, parent):
+    """Publish odometry (robot at rest at the origin) and ``tracks`` walkers, for
+    ``duration`` [s] or until the ``parent`` process is gone."""
     import rclpy
     from nav_msgs.msg import Odometry
     from rclpy.context import Context
@@ -52,7 +53,7 @@ def _publisher(domain, tracks, rate, odom_rate, duration, seed):
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(node)
     try:
-        while time.monotonic() - t0 < duration:
+        while time.monotonic() - t0 < duration and os.getppid() == parent:
             executor.spin_once(timeout_sec=0.01)
     finally:
         node.destroy_node()
@@ -79,7 +80,8 @@ def run(tracks=2000, rate=20.0, odom_rate=100.0, duration=60.0, params=None, dom
     from spsoipf_ros.ros.send_goal import GoalSender
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     pub = multiprocessing.get_context('spawn').Process(
-        target=_publisher, args=(domain, tracks, rate, odom_rate, duration + 5.0, 0))
+        target=_publisher, args=(domain, tracks, rate, odom_rate, duration + 5.0, 0, os.getpid()),
+        daemon=True)
     pub.start()
     context = Context()
     rclpy.init(context=context, domain_id=domain)

@@ -3,14 +3,15 @@
 ``spsoipf-make-suite --out DIR [--family NAME]... [--count 10] [--seed 0]`` writes
 ``<family>_NN.yaml``: ``static_clutter`` (static discs between start and goal, every
 field solvable for the robot disc), ``crossing_crowd`` (walkers crossing the straight line
-to the goal at staggered times) and ``barn`` (BARN-like cluttered maps). The default is
-the first two; the same seed gives the same files.
+to the goal at staggered times) and ``barn`` (BARN-like cluttered maps, 5-25 % filled).
+The default is the first two; the same seed gives the same files.
 """
 import argparse
 import pathlib
 
 import numpy as np
 import yaml
+from scipy.ndimage import gaussian_filter
 
 from spsoipf_ros.core.scenario import cell_boxes
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
@@ -31,7 +32,7 @@ def _scenario(name, description, obstacles, time_limit):
                 goal_tolerance=0.2, time_limit=time_limit, obstacles=obstacles)
 
 
-def static_clutter(rng, name):
+def static_clutter(rng, name, index=0, count=1):
     """12-16 static discs of radius 0.2-0.5 m in x in [1.5, 8.5], |y| <= 2.5 m, none within
     1 m of start or goal; redrawn until the robot has a path."""
     while True:
@@ -51,7 +52,7 @@ def static_clutter(rng, name):
                      obstacles, 60.0)
 
 
-def crossing_crowd(rng, name):
+def crossing_crowd(rng, name, index=0, count=1):
     """5-8 walkers (radius 0.25 m, 0.3-0.7 m/s) crossing y = 0 at x in [2, 8] m at times
     2-12 s, from either side."""
     n = int(rng.integers(5, 9))
@@ -64,21 +65,27 @@ def crossing_crowd(rng, name):
     return _scenario(name, f'{n} walkers crossing the line to the goal', obstacles, 60.0)
 
 
-def barn(rng, name):
-    """A BARN-like field (Perille et al. 2020): 4.5 m x 4.5 m of 0.15 m cells, 5-25 % of them
-    occupied at random, entered through a 1.05 m corridor in a wall across its front, inside
-    a closed lane from 2.5 m before it to 4 m after it; start 2 m before the field, goal
-    3.5 m after it; redrawn until the robot has a path keeping ``PASSAGE_MARGIN`` (10
-    failed draws thin the fill by a tenth)."""
+BLOB_SIGMA = 1.5
+"""Smoothing [cells] of the noise a BARN field is thresholded from: obstacles come in
+clusters, as the cellular automaton of BARN (Perille et al. 2020) makes them."""
+
+
+def barn(rng, name, index=0, count=1):
+    """A BARN-like field (after Perille et al. 2020): 4.5 m x 4.5 m of 0.15 m cells, of
+    which 5-25 % (the entry wall included; spread evenly over the family: field ``index``
+    of ``count``) is occupied in clusters (Gaussian-smoothed noise above its fill
+    quantile), entered
+    through a 1.05 m corridor in a wall across its front, inside a closed lane from 2.5 m
+    before it to 4 m after it; start 2 m before the field, goal 3.5 m after it; redrawn
+    until the robot has a path keeping ``PASSAGE_MARGIN``."""
     res, n, before, after = 0.15, 30, 17, 27             # cells
     origin = (-before * res, -2.25 - res)
-    fill = rng.uniform(0.05, 0.25)
-    for attempt in range(10 ** 6):
-        if attempt and attempt % 10 == 0:       # too dense to pass: a little sparser
-            fill *= 0.9
+    fill = 0.025 + 0.20 * (index + rng.uniform()) / count     # + ~2.5 % of entry wall
+    while True:
+        noise = gaussian_filter(rng.normal(size=(n, n)), BLOB_SIGMA, mode='wrap')
         occ = np.zeros((n + 2, before + n + after), dtype=bool)   # row 0 at the bottom
         occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True     # a closed lane
-        occ[1:-1, before:before + n] = rng.uniform(size=(n, n)) < fill
+        occ[1:-1, before:before + n] = noise > np.quantile(noise, 1.0 - fill)
         occ[1:-1, before] = True                                   # the entry wall ...
         occ[n // 2 - 2:n // 2 + 5, before:before + 3] = False      # ... and its corridor
         world = StaticWorld(np.zeros((0, 2)), np.zeros(0), cell_boxes(occ, res, origin))
@@ -113,7 +120,8 @@ def main(argv=None):
         rng = np.random.default_rng([a.seed, k])
         for i in range(a.count):
             name = f'{family}_{i:02d}'
-            text = yaml.safe_dump(make(rng, name), sort_keys=False, default_flow_style=None)
+            text = yaml.safe_dump(make(rng, name, i, a.count), sort_keys=False,
+                                  default_flow_style=None)
             (out / f'{name}.yaml').write_text(
                 f'# generated: spsoipf-make-suite --family {family} --seed {a.seed}\n{text}')
             print(out / f'{name}.yaml')

@@ -49,6 +49,8 @@ PARAMETERS = {
                                     'width per iteration', 0.01, 1.0),
     'grid_v': Spec(7, 'Linear samples of the grid optimiser', 2, 101),
     'grid_w': Spec(11, 'Angular samples of the grid optimiser', 2, 101),
+    'manoeuvres': Spec(True, 'Also score two pursuit manoeuvres (drive to the target and '
+                       'stop there, turning in place first or while driving)'),
     'seed': Spec(0, 'Seed of the random generator', 0, 2 ** 31 - 1),
     # rollout
     'horizon': Spec(2.0, 'Rollout horizon [s]', 0.1, 20.0),
@@ -86,6 +88,10 @@ PARAMETERS = {
                                    0.05, 600.0),
     'guidance_deviation': Spec(1.0, 'Replan when the robot is this far off the path [m]',
                                0.05, 100.0),
+    'static_reach_from_path': Spec(True, 'With guidance, cap the influence distance d0 of '
+                                   'the walls and still obstacles at the clearance the '
+                                   'path keeps over the horizon ahead, so the sides of a '
+                                   'passage it takes do not close it'),
     'external_plan_timeout': Spec(2.0, 'A path received on plan guides instead of our own '
                                   'for this long [s]', 0.01, 3600.0),
     'static_speed': Spec(0.05, 'A track slower than this counts as standing still [m/s]',

@@ -23,7 +23,10 @@ class Problem:
     guidance point) [m]; target_offset: path length from the target on to the goal (0 for
     the goal itself) [m]; tracks: the obstacles considered (core.types.Tracks);
     times: (K,) end time of each rollout step [s]; preferred_speed: v_des [m/s];
-    map_field: static map walls (core.map_field.MapField) or None.
+    map_field: static map walls (core.map_field.MapField) or None; cost_to_go: the
+    guidance's distance to the goal through the static world
+    (core.static_world.CostToGo) or None; static_reach: the largest d0 [m] of the map's
+    walls and of the tracks standing still (slower than ``static_speed``).
     """
 
     cfg: object
@@ -36,6 +39,8 @@ class Problem:
     preferred_speed: float
     target_offset: float = 0.0
     map_field: object = None
+    cost_to_go: object = None
+    static_reach: float = np.inf
 
     def _influence(self, velocities, observed):
         cfg = self.cfg
@@ -58,6 +63,14 @@ class Problem:
         return float(base[0]), float(slope[0])
 
     @cached_property
+    def influence_cap(self):
+        """(M,) the largest d0 per obstacle [m]: ``static_reach`` for those standing still,
+        else inf."""
+        still = self.tracks.observed & (np.hypot(*self.tracks.velocities.T)
+                                        < self.cfg.static_speed)
+        return np.where(still, self.static_reach, np.inf)
+
+    @cached_property
     def obstacle_positions(self):
         """(K, M, 2) constant-velocity predicted centres at the rollout times [m]."""
         return self.tracks.predicted(self.times)
@@ -66,17 +79,22 @@ class Problem:
 class Batch:
     """N candidate target commands, their rollouts and the derived quantities, lazily.
 
-    targets: (N, 2) (v, w). commands: (N, K, 2) the ramped command in each rollout step.
+    targets: (N, 2) (v, w), then for each of E ``sequences`` (E, K, 2) (manoeuvres given
+    step by step) its first command. commands: (N + E, K, 2) the ramped command in each
+    rollout step, then the sequences.
     poses: (N, K, 3) the pose at the end of each step; x, y: (N, K) contiguous copies of
     its position [m]. Per-obstacle arrays put the obstacle axis first, (M', N, K), so the
     sums over obstacles add whole blocks instead of reducing a short trailing axis.
     """
 
-    def __init__(self, problem, targets):
+    def __init__(self, problem, targets, sequences=None):
         self.problem = problem
-        self.targets = targets
         dt = problem.cfg.rollout_dt
         self.commands = ramp(problem.command, targets, problem.cfg.limits, problem.times)
+        if sequences is not None and len(sequences):           # manoeuvres, step by step
+            self.commands = np.concatenate([self.commands, sequences])
+            targets = np.concatenate([targets, sequences[:, 0]])
+        self.targets = targets
         self.poses = rollout(problem.pose, self.commands, dt)
         self.x = np.ascontiguousarray(self.poses[..., 0])
         self.y = np.ascontiguousarray(self.poses[..., 1])
@@ -178,8 +196,11 @@ class Batch:
 
 
 def to_goal(p, b):
-    """(N,) distance from each rollout end to the goal through the target: straight to the
-    target, then along the guidance path [m]."""
+    """(N,) distance from each rollout end to the goal [m]: the guidance's cost-to-go
+    through the static world if there is one, else straight to the target and from there
+    along the guidance path."""
+    if p.cost_to_go is not None:
+        return p.cost_to_go(b.end[:, :2])
     return np.hypot(*(b.end[:, :2] - p.target).T) + p.target_offset
 
 
@@ -200,7 +221,8 @@ def repulsion(p, b):
     occupied cell, as an obstacle standing still), averaged over the rollout's steps.
 
     d0 (eq. 8) per obstacle uses the rollout's own speed at each step, so a faster
-    candidate feels obstacles from farther away.
+    candidate feels obstacles from farther away; for the walls and the obstacles standing
+    still it is at most ``static_reach``.
     """
     cfg = p.cfg
     speed = np.abs(b.commands[..., 0])                                    # (N, K)
@@ -208,13 +230,15 @@ def repulsion(p, b):
     if len(b.near):
         base, slope = (a[b.near, None, None] for a in p.influence)
         d0 = base + slope * speed                                         # (M', N, K)
+        if np.isfinite(p.static_reach):
+            np.minimum(d0, p.influence_cap[b.near, None, None], out=d0)
         gap = influence_gap(np.maximum(b.clearances, cfg.min_clearance), d0, out=d0)
         gap *= gap
         squares += gap.sum(axis=0)
     if b.wall_clearance is not None:
         base, slope = p.wall_influence
         gap = influence_gap(np.maximum(b.wall_clearance, cfg.min_clearance),
-                            base + slope * speed)
+                            np.minimum(base + slope * speed, p.static_reach))
         squares += gap * gap
     if not len(b.near) and b.wall_clearance is None:
         return np.zeros(len(b.targets))
@@ -289,9 +313,10 @@ TERMS = {f.__name__: f for f in (attraction, goal_distance, repulsion, kinematic
                                  smoothness, heading, barrier, proximity)}
 
 
-def evaluate(problem, targets):
-    """Objective of (N, 2) target commands -> (total (N,), {term: weighted (N,)}, Batch)."""
-    batch = Batch(problem, np.asarray(targets, dtype=float))
+def evaluate(problem, targets, sequences=None):
+    """Objective of (N, 2) target commands and of (E, K, 2) command ``sequences`` ->
+    (total (N + E,), {term: weighted (N + E,)}, Batch)."""
+    batch = Batch(problem, np.asarray(targets, dtype=float), sequences)
     parts = {name: problem.cfg.weight(name) * TERMS[name](problem, batch)
              for name in problem.cfg.cost_terms}
     total = np.sum(list(parts.values()), axis=0) if parts else np.zeros(len(targets))

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from .static_world import StaticWorld, shortest_path
+from .static_world import StaticWorld, route
 
 SIGHT = 8.0
 """How far along the path [m] the target may be chosen in sight of the robot."""
@@ -25,9 +25,10 @@ def _signature(world):
 
 
 class Guidance:
-    """The path (P, 2) [m] from where the robot was when it was planned to the goal, kept
-    until the goal or the static world changes, the robot strays ``guidance_deviation``
-    from it, ``guidance_replan_period`` passes, or a replan is asked for."""
+    """The path (P, 2) [m] from where the robot was when it was planned to the goal, and
+    the cost-to-go field it was taken from, kept until the goal or the static world
+    changes, the robot strays ``guidance_deviation`` from the path,
+    ``guidance_replan_period`` passes, or a replan is asked for."""
 
     def __init__(self, cfg):
         self.cfg = cfg
@@ -35,7 +36,7 @@ class Guidance:
 
     def reset(self):
         self.path, self.arc, self.key, self.planned_at = None, None, None, -math.inf
-        self.world = None
+        self.world = self.field = None
 
     def update(self, now, position, goal, world, force=False):
         """Replan if needed; returns True if it replanned. now [s]; position, goal (2,)."""
@@ -47,21 +48,37 @@ class Guidance:
         if not due:
             return False
         path, res = None, cfg.guidance_resolution
-        for inflate, cell in ((cfg.robot_radius + cfg.guidance_margin, res),
-                              (cfg.robot_radius, res), (cfg.robot_radius, res / 2)):
-            path, _ = shortest_path(world, position, goal, inflate, cell, iterations=30)
+        tight = cfg.robot_radius + cfg.safety_margin            # what the barrier allows
+        for inflate, cell in ((max(tight, cfg.robot_radius + cfg.guidance_margin), res),
+                              (tight, res), (tight, res / 2)):
+            path, _, field = route(world, position, goal, inflate, cell, iterations=30)
             if path is not None:     # with the margin if it can; a finer search for gaps
                 break
-        self.adopt(now, path, world, key)
+        self.adopt(now, path, world, key, field if path is not None else None)
         return True
 
-    def adopt(self, now, path, world, key=None):
+    def adopt(self, now, path, world, key=None, field=None):
         """Follow ``path`` (P, 2) [m] (ours, or an external global planner's; None: no path)
-        planned at now [s] in ``world``; ``key`` is what it was planned for."""
+        planned at now [s] in ``world``; ``key`` is what it was planned for; ``field`` the
+        cost-to-go (core.static_world.CostToGo) it was taken from, if any."""
         path = None if path is None else np.asarray(path, dtype=float)
         self.path, self.key, self.planned_at, self.world = path, key, now, world
+        self.field = field
         self.arc = None if path is None else np.concatenate(
             [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+        self.room = None if path is None else world.clearance(path) - self.cfg.robot_radius
+
+    def room_ahead(self, position, distance):
+        """Least clearance [m] of the robot disc along the next ``distance`` [m] of the path
+        from the robot's projection on it, beyond the robot's own footprint (which may be
+        in a tighter spot than the path needs); inf without a path or static world."""
+        if self.path is None or len(self.path) < 2:
+            return math.inf
+        cfg = self.cfg
+        here = self._project(position)[0]
+        beyond = np.hypot(*(self.path - position).T) > cfg.robot_radius + cfg.guidance_margin
+        ahead = (self.arc >= here) & (self.arc <= here + distance) & beyond
+        return float(self.room[ahead].min(initial=math.inf))
 
     def _project(self, position):
         """(arc length of the nearest path point [m], distance to it [m])."""
@@ -81,24 +98,31 @@ class Guidance:
         return self._project(position)[1]
 
     def target(self, position, goal, shortcut=True):
-        """(point (2,), path length left beyond it [m]): the point ``guidance_lookahead``
-        ahead of the robot's projection on the path or, with ``shortcut``, the farthest
-        point of the path beyond it, up to ``SIGHT``, in sight of the robot (straight
-        segment keeping the guidance margin from the static world), so in open space the
-        goal itself; (goal, 0) without a path."""
+        """(point (2,), path length left beyond it [m]). With ``shortcut``, the farthest
+        point of the path ahead of the robot's projection, up to ``SIGHT``, in sight of
+        the robot (the straight segment keeps the guidance margin from the static world,
+        or else the safety margin), so in open space the goal itself; else, or with none
+        in sight, the point ``guidance_lookahead`` ahead of the projection. (goal, 0)
+        without a path."""
         if self.path is None or len(self.path) < 2:
             return np.asarray(goal, dtype=float), 0.0
+        cfg = self.cfg
         length = self.arc[-1]
         here = self._project(position)[0]
-        s0 = min(here + self.cfg.guidance_lookahead, length)
+        s0 = min(here + cfg.guidance_lookahead, length)
         far = min(max(s0, here + SIGHT), length)       # bounded work on long paths
-        s = np.append(np.arange(s0, far, 2 * self.cfg.guidance_resolution), far)
-        if not shortcut:
-            s = s[:1]
+        s = np.append(np.arange(min(here + cfg.guidance_resolution, far), far,
+                                2 * cfg.guidance_resolution), far) if shortcut else [s0]
         pts = np.column_stack([np.interp(s, self.arc, self.path[:, 0]),
                                np.interp(s, self.arc, self.path[:, 1])])
-        seen = self.world.visible(np.repeat(np.asarray(position, float)[None], len(s), 0),
-                                  pts, self.cfg.robot_radius + self.cfg.guidance_margin,
-                                  self.cfg.guidance_resolution / 2)
-        i = int(np.flatnonzero(seen)[-1]) if seen.any() else 0
-        return pts[i], float(length - s[i])
+        if shortcut:
+            start = np.repeat(np.asarray(position, float)[None], len(s), 0)
+            for inflate in (cfg.robot_radius + cfg.guidance_margin,
+                            cfg.robot_radius + cfg.safety_margin):
+                seen = self.world.visible(start, pts, inflate, cfg.guidance_resolution / 2)
+                if seen.any():
+                    i = int(np.flatnonzero(seen)[-1])
+                    return pts[i], float(length - s[i])
+            return np.array([np.interp(s0, self.arc, self.path[:, 0]),
+                             np.interp(s0, self.arc, self.path[:, 1])]), float(length - s0)
+        return pts[0], float(length - s0)

@@ -67,6 +67,40 @@ def ramp(current, target, limits, t):
     return current + clip(delta, -step, step)
 
 
+def pursuit(pose, current, target, v, limits, dt, steps, aligned, gain):
+    """Commands that drive a pose to a target point and stop there: (E, K, 2).
+
+    pose: (3,); current: (2,) command in force; target: (2,) [m]; v: top speed [m/s];
+    aligned: (E,) [rad], one per variant. Each step, from the pose reached so far, the
+    command moves at the acceleration limits towards w = gain * bearing (clipped to
+    w_max) and, within ``aligned`` of the bearing, v * cos(bearing) limited so the robot
+    can brake to a stop at the target and turn into it (its turning radius no larger than
+    the circle through robot and target tangent to its heading), else 0 (turn in place
+    first); dt [s], steps K.
+    """
+    aligned = np.asarray(aligned, dtype=float)
+    out = np.empty((len(aligned), steps, 2))
+    c = np.broadcast_to(np.asarray(current, dtype=float), out[:, 0].shape).copy()
+    x, y, yaw = (np.full(len(aligned), float(a)) for a in pose)
+    rate = np.array([limits.acc_v * dt, limits.acc_w * dt])
+    brake = limits.acc_v if np.isfinite(limits.acc_v) else 1.0
+    for k in range(steps):
+        dx, dy = target[0] - x, target[1] - y
+        bearing = wrap_angle(np.arctan2(dy, dx) - yaw)
+        dist = np.hypot(dx, dy)
+        left = np.maximum(dist - c[:, 0] * dt, 0.0)                 # after this step
+        turn = limits.w_max * dist / np.maximum(2.0 * np.abs(np.sin(bearing)), 1e-9)
+        speed = np.minimum(np.minimum(v, np.sqrt(2.0 * brake * left)), turn) * \
+            np.maximum(np.cos(bearing), 0.0)
+        goal = np.stack([np.where(np.abs(bearing) < aligned, speed, 0.0),
+                         clip(gain * bearing, -limits.w_max, limits.w_max)], axis=-1)
+        c += clip(goal - c, -rate, rate)
+        c[:, 0] = clip(c[:, 0], limits.v_min, limits.v_max)
+        out[:, k] = c
+        x, y, yaw = arc_step(x, y, yaw, c[:, 0], c[:, 1], dt)
+    return out
+
+
 def chord(v, w, dt):
     """Length [m] and turn [rad] of the exact unicycle arc over dt [s] at constant (v, w):
     the robot moves ``length`` along the heading it has half-way, ``yaw + turn / 2``.

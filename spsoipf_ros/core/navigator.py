@@ -94,7 +94,9 @@ class Navigator:
                 self.guidance.reset()
             replanned = self.guidance.update(now, state.position, goal, world)
             target, left = self.guidance.target(state.position, goal)
-        measure = left + float(np.hypot(*(target - state.position)))
+        field = self.guidance.field if cfg.guidance and not external else None
+        measure = float(field(state.position)) if field is not None else \
+            left + float(np.hypot(*(target - state.position)))
         if self.progress is None or measure < self.progress[0] - cfg.progress_distance:
             self.progress = [measure, now, False, False]
         stalled = now - self.progress[1]
@@ -109,6 +111,7 @@ class Navigator:
             self.progress[2] = True
             self.guidance.update(now, state.position, goal, world, True)
             target, left = self.guidance.target(state.position, goal)
+            field = self.guidance.field
             info['replanned'] = True
         bearing = float(wrap_angle(math.atan2(*(target - state.position)[::-1]) - state.yaw))
         if stalled > 2 * cfg.blocked_timeout / 3 and not self.progress[3]:
@@ -119,7 +122,9 @@ class Navigator:
                 self.swarm = None
                 return Decision(self.command, 'navigating', 'rotate', info=info)
             self.progress[3] = True           # aligned: one rotation per stall
+        reach = self.guidance.room_ahead(state.position, cfg.max_linear_velocity * cfg.horizon) \
+            if field is not None and cfg.static_reach_from_path else math.inf
         step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
-                    left, map_field)
+                    left, map_field, field, max(reach, cfg.safety_margin))
         self.swarm, self.command = step.swarm, step.command
         return Decision(step.command, 'navigating', 'plan', step=step, info=info)

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .costs import Problem, evaluate
-from .kinematics import ramp, wrap_angle
+from .kinematics import pursuit, ramp, wrap_angle
 from .potentials import attractive_force, repulsive_force, repulsive_force_from_clearance
 from .swarm import (
     Swarm,
@@ -105,6 +105,20 @@ def candidates(state, target, previous, cfg, v_des):
     return lim.clamp(fixed)
 
 
+PIVOT_ALIGNED = 0.1
+"""Heading error [rad] below which the pivoting pursuit stops turning in place."""
+
+
+def manoeuvres(state, target, previous, cfg, v_des, steps):
+    """Command sequences scored beside the constant commands: (2, K, 2), driving to the
+    target and stopping there, one turning in place first, one turning as it drives. No
+    constant command can do either; a passage at an angle, or a gap just before the
+    target with clutter behind it, needs them."""
+    pose = np.array([state.x, state.y, state.yaw])
+    return pursuit(pose, previous, target, v_des, cfg.limits, cfg.rollout_dt, steps,
+                   [PIVOT_ALIGNED, math.pi], TURN_GAIN)
+
+
 def _validate(state, goal, tracks, cfg):
     if not isinstance(state, RobotState):
         raise ValueError(f'state: expected RobotState, got {type(state).__name__}')
@@ -114,7 +128,7 @@ def _validate(state, goal, tracks, cfg):
 
 
 def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None,
-         target_offset=0.0, map_field=None):
+         target_offset=0.0, map_field=None, cost_to_go=None, static_reach=math.inf):
     """Run one control tick.
 
     state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
@@ -122,7 +136,10 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     previous_command: (2,) command in force (defaults to (state.v, state.w));
     target: (2,) point to attract to instead of the goal (global guidance) [m];
     target_offset: path length from the target on to the goal [m];
-    map_field: the static map's walls (core.map_field.MapField), or None.
+    map_field: the static map's walls (core.map_field.MapField), or None;
+    cost_to_go: distance to the goal through the static world
+    (core.static_world.CostToGo) for the attraction, or None; static_reach: the largest
+    influence distance d0 of walls and still obstacles [m].
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
@@ -139,10 +156,13 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                       goal=goal, target=target, tracks=considered,
                       times=cfg.rollout_dt * np.arange(1, steps + 1),
                       preferred_speed=preferred_speed(state, target, cfg, target_offset),
-                      target_offset=target_offset, map_field=map_field)
+                      target_offset=target_offset, map_field=map_field,
+                      cost_to_go=cost_to_go, static_reach=float(static_reach))
     fixed = candidates(state, target, prev, cfg, problem.preferred_speed)
+    moves = manoeuvres(state, target, prev, cfg, problem.preferred_speed, steps) \
+        if cfg.manoeuvres else None
     best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
-        problem, fixed, swarm, rng)
+        problem, fixed, moves, swarm, rng)
     command = limits.clamp(ramp(prev, best, limits, [cfg.rollout_dt])[0])
     info.update(tracks=len(tracks), tracks_relevant=relevant, tracks_considered=len(considered),
                 tracks_near=len(batch.near),
@@ -154,10 +174,10 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                       info=info)
 
 
-def _swarm(problem, fixed, swarm, rng):
+def _swarm(problem, fixed, moves, swarm, rng):
     """SPSO with one evaluation per iteration: the particles move on the scores they have
     (from the last tick, for the first iteration), then positions, personal bests (re-scored,
-    as the objective changed) and the fixed candidates are scored together.
+    as the objective changed), the fixed candidates and the manoeuvres are scored together.
 
     Returns (best target (2,), swarm, info, (total, parts, batch, index of the best)).
     """
@@ -178,27 +198,29 @@ def _swarm(problem, fixed, swarm, rng):
             info.update(evolutionary_factor=float(fe), inertia=float(inertia))
         targets = np.vstack([to_commands(swarm.positions, low, high),
                              to_commands(swarm.best_positions, low, high), fixed])
-        total, parts, batch = evaluate(problem, targets)
+        total, parts, batch = evaluate(problem, targets, moves)
         swarm.best_costs = total[n:2 * n].copy()
         remember(swarm, total[:n])
     i = int(np.argmin(total))
-    info['best_from'] = 'candidate' if i >= 2 * n else 'swarm'
-    return targets[i], swarm, info, (total, parts, batch, i)
+    info['best_from'] = 'swarm' if i < 2 * n else 'candidate' if i < len(targets) \
+        else 'manoeuvre'
+    return batch.targets[i], swarm, info, (total, parts, batch, i)
 
 
-def _grid(problem, fixed, swarm, rng):
-    """Exhaustive grid over the command bounds (the sampled window of DWA), no swarm."""
+def _grid(problem, fixed, moves, swarm, rng):
+    """Exhaustive grid over the command bounds (the sampled window of DWA) and the
+    manoeuvres, no swarm."""
     cfg = problem.cfg
     lim = cfg.limits
     v, w = np.meshgrid(np.linspace(lim.v_min, lim.v_max, cfg.grid_v),
                        np.linspace(-lim.w_max, lim.w_max, cfg.grid_w), indexing='ij')
     pool = np.vstack([np.stack([v.ravel(), w.ravel()], axis=1), fixed])
-    scored = evaluate(problem, pool)
+    scored = evaluate(problem, pool, moves)
     i = int(np.argmin(scored[0]))
-    return pool[i], None, dict(samples=len(pool)), (*scored, i)
+    return scored[2].targets[i], None, dict(samples=len(scored[0])), (*scored, i)
 
 
-def _gradient(problem, fixed, swarm, rng):
+def _gradient(problem, fixed, moves, swarm, rng):
     """The mere potential field: head along the total force at the robot, the attraction
     (eq. 3) towards the target plus the repulsion (eq. 5-7, d0 of eq. 8 at the current
     speed) of the obstacles and the map's nearest wall; speed v_des, scaled by the alignment

@@ -2,9 +2,10 @@
 robot radius. Used for the benchmark's optimal path length and for global guidance.
 
 The free space is rasterised on a fine grid (clearance at every cell centre, vectorised),
-searched with Dijkstra over 8-connected cells (scipy.sparse.csgraph), and the cell path is
-shortened by string pulling against the exact clearance, so its length comes within about
-one cell of the true shortest path.
+searched with Dijkstra from the goal over 16-connected cells (scipy.sparse.csgraph), which
+gives the cost-to-go of every cell (:class:`CostToGo`) and, shortened by string pulling
+against the exact clearance, a path whose length comes within about one cell of the true
+shortest path.
 """
 from dataclasses import dataclass
 from functools import cached_property
@@ -16,9 +17,9 @@ from scipy.spatial import cKDTree
 
 from .world import box_clearance
 
-_NEIGHBOURS = [(1, 0), (0, 1), (1, 1), (1, -1)]   # the other four are their reverses
 DETOUR = 0.5
-"""How far beyond start and goal the search box reaches, as a fraction of their distance."""
+"""How far beyond start and goal the search box reaches first, as a fraction of their
+distance; if the goal cannot be reached in it, the search covers the whole world."""
 MAX_CELLS = 200_000
 """Largest search grid; beyond it the cells grow."""
 
@@ -81,15 +82,15 @@ class StaticWorld:
         _, idx = self._box_tree.query(p, k=k)
         return box_clearance(p[:, None, :], self.boxes[idx.reshape(len(p), k)]).min(axis=1)
 
-    def free_grid(self, lo, hi, resolution, inflate):
-        """Boolean grid (H, W) of cells whose centre keeps ``inflate`` [m] of clearance, over
-        the box lo (2,) .. hi (2,) [m]; cell (i, j) is centred at lo + (j + 0.5, i + 0.5) res."""
+    def clearance_grid(self, lo, hi, resolution):
+        """(H, W) clearance [m] at the centres of the cells of ``resolution`` [m] over the
+        box lo (2,) .. hi (2,) [m]; cell (i, j) is centred at lo + (j + 0.5, i + 0.5) res."""
         nx = max(1, int(np.ceil((hi[0] - lo[0]) / resolution)))
         ny = max(1, int(np.ceil((hi[1] - lo[1]) / resolution)))
         xs = lo[0] + (np.arange(nx) + 0.5) * resolution
         ys = lo[1] + (np.arange(ny) + 0.5) * resolution
         gx, gy = np.meshgrid(xs, ys)
-        return self.clearance(np.stack([gx, gy], axis=-1)) >= inflate
+        return self.clearance(np.stack([gx, gy], axis=-1))
 
     def visible(self, a, b, inflate, step):
         """True where the straight segments a (N, 2) -> b (N, 2) keep ``inflate`` [m] of
@@ -101,55 +102,139 @@ class StaticWorld:
         return (self.clearance(pts) >= inflate).all(axis=1)
 
 
-def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
-    """Shortest collision-free path for a disc of radius ``inflate`` from start (2,) to goal
-    (2,) [m]: (waypoints (P, 2) from start to goal, length [m]); (None, inf) if there is
-    none. The search box covers start, goal and the obstacles plus ``margin`` [m], but
-    reaches no farther than ``DETOUR`` times the start-goal distance beyond the two, and
-    its cells grow where it would hold more than ``MAX_CELLS`` (so a far goal or a wide
-    world cost bounded time);
-    ``iterations`` bounds the final tightening (:func:`_tighten`)."""
-    start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
-    if world.visible(start, goal, inflate, resolution / 2)[0]:
-        return np.array([start, goal]), float(np.hypot(*(goal - start)))
+@dataclass(frozen=True)
+class CostToGo:
+    """Geodesic distance to the goal through the free cells of a grid (a navigation function
+    without local minima): distance (H, W) [m] per cell, inf where the robot does not fit;
+    cells of ``resolution`` [m] with (0, 0) centred at lo + resolution / 2; ``goal`` (2,)."""
+
+    distance: np.ndarray
+    lo: np.ndarray
+    resolution: float
+    goal: np.ndarray
+
+    def __call__(self, points):
+        """(..., 2) [m] -> (...,) [m]: over the 3 x 3 cells around each point, the least of
+        the cell's distance plus the straight line to its centre (continuous, exact on free
+        cell centres). Points with no free cell around them get the largest distance of the
+        grid plus their straight distance to the goal, more than any reachable point."""
+        pts = np.asarray(points, dtype=float)
+        flat = pts.reshape(-1, 2)
+        ny, nx = self.distance.shape
+        ij = np.floor((flat - self.lo) / self.resolution).astype(int)[:, ::-1]   # (P, 2) i, j
+        best = np.full(len(flat), np.inf)
+        for di in (-1, 0, 1):
+            i = np.clip(ij[:, 0] + di, 0, ny - 1)
+            for dj in (-1, 0, 1):
+                j = np.clip(ij[:, 1] + dj, 0, nx - 1)
+                centre = self.lo + (np.stack([j, i], axis=1) + 0.5) * self.resolution
+                best = np.minimum(best, self.distance[i, j] + np.hypot(*(flat - centre).T))
+        stuck = ~np.isfinite(best)
+        if stuck.any():
+            top = self.distance[np.isfinite(self.distance)].max(initial=0.0)
+            best[stuck] = top + np.hypot(*(flat[stuck] - self.goal).T)
+        return best.reshape(pts.shape[:-1])
+
+
+_MOVES = [((1, 0), []), ((0, 1), []), ((1, 1), [(1, 0), (0, 1)]), ((1, -1), [(1, 0), (0, -1)]),
+          ((1, 2), [(0, 1), (1, 1)]), ((2, 1), [(1, 0), (1, 1)]), ((2, -1), [(1, 0), (1, -1)]),
+          ((1, -2), [(0, -1), (1, -1)])]
+"""Grid moves (di, dj) (16-connected with their reverses: within 3 % of the straight
+distance) and the cells each passes beside, which must be free too."""
+
+
+def _search_box(world, start, goal, margin, resolution, detour):
+    """(lo (2,), hi (2,), resolution, clipped): start, goal and the obstacles plus
+    ``margin`` [m], no farther than ``detour`` times their distance beyond start and goal
+    (clipped: whether that cut the box), cells grown to keep within ``MAX_CELLS``."""
     box = world.bounds()
     ends_lo, ends_hi = np.minimum(start, goal), np.maximum(start, goal)
-    pad = max(margin, DETOUR * float(np.hypot(*(goal - start))))
-    lo = np.maximum(np.minimum(ends_lo, box[:2]) - margin, ends_lo - pad)
-    hi = np.minimum(np.maximum(ends_hi, box[2:]) + margin, ends_hi + pad)
-    resolution = max(resolution, float(np.sqrt(np.prod(hi - lo) / MAX_CELLS)))
-    free = world.free_grid(lo, hi, resolution, inflate)
+    pad = max(margin, detour * float(np.hypot(*(goal - start))))
+    full_lo, full_hi = np.minimum(ends_lo, box[:2]) - margin, np.maximum(ends_hi, box[2:]) + margin
+    lo, hi = np.maximum(full_lo, ends_lo - pad), np.minimum(full_hi, ends_hi + pad)
+    clipped = bool(np.any(lo > full_lo) or np.any(hi < full_hi))
+    return lo, hi, max(resolution, float(np.sqrt(np.prod(hi - lo) / MAX_CELLS))), clipped
+
+
+def _dijkstra_from_goal(world, start, goal, inflate, resolution, margin, detour=DETOUR):
+    """Dijkstra from the goal's cell over the free cells of the search box (the whole world
+    if the goal cannot be reached within ``detour``):
+    (CostToGo, predecessors (H * W,), the start's cell id, cell centres (H * W, 2))."""
+    lo, hi, cell_size, clipped = _search_box(world, start, goal, margin, resolution, detour)
+    found = _dijkstra_in(world, start, goal, inflate, lo, hi, cell_size)
+    if clipped and not np.isfinite(found[0].distance.flat[found[2]]):
+        lo, hi, cell_size, _ = _search_box(world, start, goal, margin, resolution, np.inf)
+        found = _dijkstra_in(world, start, goal, inflate, lo, hi, cell_size)
+    return found
+
+
+def _dijkstra_in(world, start, goal, inflate, lo, hi, resolution):
+    """:func:`_dijkstra_from_goal` over the box lo (2,) .. hi (2,) [m]."""
+    clear = world.clearance_grid(lo, hi, resolution)
+    free = clear >= inflate
     ny, nx = free.shape
-    cell = lambda p: (min(ny - 1, max(0, int((p[1] - lo[1]) / resolution))),   # noqa: E731
-                      min(nx - 1, max(0, int((p[0] - lo[0]) / resolution))))
+    i, j = np.divmod(np.arange(free.size), nx)
+    centres = np.stack([lo[0] + (j + 0.5) * resolution, lo[1] + (i + 0.5) * resolution], 1)
+    for end in (start, goal):          # a robot in a tight spot may leave it as it came
+        own = float(world.clearance(end))
+        if own < inflate:
+            near = np.hypot(*(centres - end).T) <= inflate - own + 2 * resolution
+            free |= (near & (clear.ravel() >= own - 1e-9)).reshape(free.shape)
+
+    def cell(p):
+        return (min(ny - 1, max(0, int((p[1] - lo[1]) / resolution))),
+                min(nx - 1, max(0, int((p[0] - lo[0]) / resolution))))
     s, g = cell(start), cell(goal)
     free[s] = free[g] = True                     # the endpoints themselves may sit tight
     ids = np.arange(free.size).reshape(free.shape)
     rows, cols, costs = [], [], []
-    for di, dj in _NEIGHBOURS:
-        a = free[max(0, -di):ny - max(0, di), max(0, -dj):nx - max(0, dj)]
-        b = free[max(0, di):ny + min(0, di) or None, max(0, dj):nx + min(0, dj) or None]
-        ok = a & b
-        if di and dj:                            # no cutting corners past an occupied cell
-            ok &= free[max(0, di):ny + min(0, di) or None, max(0, -dj):nx - max(0, dj)]
-            ok &= free[max(0, -di):ny - max(0, di), max(0, dj):nx + min(0, dj) or None]
-        ia = ids[max(0, -di):ny - max(0, di), max(0, -dj):nx - max(0, dj)][ok]
-        ib = ids[max(0, di):ny + min(0, di) or None, max(0, dj):nx + min(0, dj) or None][ok]
+    for (di, dj), beside in _MOVES:
+        def block(a, b):                         # cells (i + a, j + b) for every valid (i, j)
+            i0, j0 = -min(0, di, a), -min(0, dj, b)
+            i1, j1 = ny - max(0, di, a), nx - max(0, dj, b)
+            return slice(i0 + a, i1 + a), slice(j0 + b, j1 + b)
+        ok = free[block(0, 0)] & free[block(di, dj)]
+        for a, b in beside:                      # no cutting corners past an occupied cell
+            ok &= free[block(a, b)]
+        ia, ib = ids[block(0, 0)][ok], ids[block(di, dj)][ok]
         rows += [ia, ib]
         cols += [ib, ia]
         costs += [np.full(2 * ia.size, resolution * np.hypot(di, dj))]
     graph = coo_matrix((np.concatenate(costs), (np.concatenate(rows), np.concatenate(cols))),
                        shape=(free.size, free.size)).tocsr()
-    dist, pred = dijkstra(graph, indices=ids[s], return_predecessors=True)
-    if not np.isfinite(dist[ids[g]]):
-        return None, np.inf
-    chain = [ids[g]]
-    while chain[-1] != ids[s]:
+    dist, pred = dijkstra(graph, indices=ids[g], return_predecessors=True)
+    return CostToGo(dist.reshape(ny, nx), lo, resolution, np.asarray(goal, float)), pred, \
+        ids[s], centres
+
+
+def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
+    """(path, length, field) for a disc of radius ``inflate`` [m] from start (2,) to goal
+    (2,): the :class:`CostToGo` over the search box, and from it the shortest path
+    (waypoints (P, 2) from start to goal, string-pulled and tightened, at most
+    ``iterations`` times: :func:`_tighten`) and its length [m]; (None, inf, field) if the
+    goal cannot be reached. The search box covers start, goal and the obstacles plus
+    ``margin`` [m], but reaches no farther than ``DETOUR`` times the start-goal distance
+    beyond the two unless the goal cannot be reached so, and its cells grow where it would
+    hold more than ``MAX_CELLS`` (so a far goal or a wide world cost bounded time)."""
+    start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
+    field, pred, s, centres = _dijkstra_from_goal(world, start, goal, inflate, resolution,
+                                                  margin)
+    if not np.isfinite(field.distance.flat[s]):
+        return None, np.inf, field
+    chain = [s]
+    while pred[chain[-1]] >= 0:                  # towards the goal
         chain.append(pred[chain[-1]])
-    i, j = np.divmod(np.array(chain[::-1]), nx)
-    cells = np.stack([lo[0] + (j + 0.5) * resolution, lo[1] + (i + 0.5) * resolution], axis=1)
+    cells = centres[chain + [chain[-1]]]         # start ... goal, two points at least
     cells[0], cells[-1] = start, goal
-    return _pull(world, cells, inflate, resolution, iterations)
+    return (*_pull(world, cells, inflate, field.resolution, iterations), field)
+
+
+def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
+    """:func:`route`'s (path, length), straight when start and goal see each other."""
+    start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
+    if world.visible(start, goal, inflate, resolution / 2)[0]:
+        return np.array([start, goal]), float(np.hypot(*(goal - start)))
+    return route(world, start, goal, inflate, resolution, margin, iterations)[:2]
 
 
 def _pull(world, path, inflate, resolution, iterations):
