@@ -1,4 +1,5 @@
 """Unicycle kinematics: exact arc integration, acceleration ramps and batched rollouts."""
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -76,28 +77,34 @@ def pursuit(pose, current, target, v, limits, dt, steps, aligned, gain):
     w_max) and, within ``aligned`` of the bearing, v * cos(bearing) limited so the robot
     can brake to a stop at the target and turn into it (its turning radius no larger than
     the circle through robot and target tangent to its heading), else 0 (turn in place
-    first); dt [s], steps K.
+    first); dt [s], steps K. A sequential recurrence over a few variants: plain floats,
+    which numpy would only slow down.
     """
-    aligned = np.asarray(aligned, dtype=float)
     out = np.empty((len(aligned), steps, 2))
-    c = np.broadcast_to(np.asarray(current, dtype=float), out[:, 0].shape).copy()
-    x, y, yaw = (np.full(len(aligned), float(a)) for a in pose)
-    rate = np.array([limits.acc_v * dt, limits.acc_w * dt])
-    brake = limits.acc_v if np.isfinite(limits.acc_v) else 1.0
-    for k in range(steps):
-        dx, dy = target[0] - x, target[1] - y
-        bearing = wrap_angle(np.arctan2(dy, dx) - yaw)
-        dist = np.hypot(dx, dy)
-        left = np.maximum(dist - c[:, 0] * dt, 0.0)                 # after this step
-        turn = limits.w_max * dist / np.maximum(2.0 * np.abs(np.sin(bearing)), 1e-9)
-        speed = np.minimum(np.minimum(v, np.sqrt(2.0 * brake * left)), turn) * \
-            np.maximum(np.cos(bearing), 0.0)
-        goal = np.stack([np.where(np.abs(bearing) < aligned, speed, 0.0),
-                         clip(gain * bearing, -limits.w_max, limits.w_max)], axis=-1)
-        c += clip(goal - c, -rate, rate)
-        c[:, 0] = clip(c[:, 0], limits.v_min, limits.v_max)
-        out[:, k] = c
-        x, y, yaw = arc_step(x, y, yaw, c[:, 0], c[:, 1], dt)
+    rate_v, rate_w = limits.acc_v * dt, limits.acc_w * dt
+    brake = limits.acc_v if math.isfinite(limits.acc_v) else 1.0
+    tx, ty = float(target[0]), float(target[1])
+    for e, align in enumerate(aligned):
+        x, y, yaw = (float(a) for a in pose)
+        cv, cw = float(current[0]), float(current[1])
+        for k in range(steps):
+            dx, dy = tx - x, ty - y
+            dist = math.hypot(dx, dy)
+            bearing = (math.atan2(dy, dx) - yaw + math.pi) % (2 * math.pi) - math.pi
+            speed = 0.0
+            if abs(bearing) < align and math.cos(bearing) > 0:
+                sin_b = 2.0 * abs(math.sin(bearing))
+                speed = min(v, math.sqrt(2.0 * brake * max(dist - cv * dt, 0.0)),
+                            limits.w_max * dist / sin_b if sin_b > 1e-9 else math.inf) \
+                    * math.cos(bearing)
+            turn = min(max(gain * bearing, -limits.w_max), limits.w_max)
+            cv = min(max(cv + min(max(speed - cv, -rate_v), rate_v), limits.v_min),
+                     limits.v_max)
+            cw += min(max(turn - cw, -rate_w), rate_w)
+            out[e, k] = cv, cw
+            length = cv * dt * (math.sin(cw * dt / 2) / (cw * dt / 2) if cw else 1.0)
+            mid = yaw + cw * dt / 2
+            x, y, yaw = x + length * math.cos(mid), y + length * math.sin(mid), yaw + cw * dt
     return out
 
 

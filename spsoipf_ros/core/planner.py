@@ -110,13 +110,16 @@ PIVOT_ALIGNED = 0.1
 
 
 def manoeuvres(state, target, previous, cfg, v_des, steps):
-    """Command sequences scored beside the constant commands: (2, K, 2), driving to the
-    target and stopping there, one turning in place first, one turning as it drives. No
+    """Command sequences scored beside the constant commands: (E, K, 2), driving to the
+    target and stopping there, one turning in place first (unless the robot faces the
+    target already, when the two are the same), one turning as it drives. No
     constant command can do either; a passage at an angle, or a gap just before the
     target with clutter behind it, needs them."""
     pose = np.array([state.x, state.y, state.yaw])
+    d = target - state.position
+    facing = abs(float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw))) < PIVOT_ALIGNED
     return pursuit(pose, previous, target, v_des, cfg.limits, cfg.rollout_dt, steps,
-                   [PIVOT_ALIGNED, math.pi], TURN_GAIN)
+                   [math.pi] if facing else [PIVOT_ALIGNED, math.pi], TURN_GAIN)
 
 
 def _validate(state, goal, tracks, cfg):
