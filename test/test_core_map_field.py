@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.map_field import MapField
+from spsoipf_ros.core.map_field import FINE, MapField
 from spsoipf_ros.core.static_world import StaticWorld
 
 
@@ -18,8 +18,8 @@ def test_clearance_matches_the_exact_distance_to_the_cell_squares():
     truth = exact.clearance(pts)
     err = f.clearance(pts) - truth
     free = truth > 0.0
-    assert np.abs(err[free]).max() <= 0.5 * f.resolution      # within half a cell
-    assert np.median(np.abs(err[free])) < 0.2 * f.resolution
+    assert np.abs(err[free]).max() <= 0.5 * FINE < 0.5 * 0.15    # within half a sub-cell
+    assert np.median(np.abs(err[free])) < 0.2 * FINE
     assert np.all(f.clearance(pts[truth > 0.5]) > 0.3)
 
 

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from .static_world import StaticWorld, route
+from .static_world import StaticWorld, cost_to_go, route
 
 SIGHT = 8.0
 """How far along the path [m] the target may be chosen in sight of the robot."""
@@ -54,6 +54,8 @@ class Guidance:
             path, _, field = route(world, position, goal, inflate, cell, iterations=30)
             if path is not None:     # with the margin if it can; a finer search for gaps
                 break
+        if path is not None and inflate != tight:     # the field over all the barrier allows
+            field = cost_to_go(world, position, goal, tight, res)
         self.adopt(now, path, world, key, field if path is not None else None)
         return True
 

@@ -10,15 +10,22 @@ from .scenario import cell_boxes
 PAD = 2.5
 """Free border [m] added round the map, so clearance grows correctly just outside it (beyond
 that it is clamped, far past any influence distance)."""
+FINE = 0.05
+"""The distance transform runs on cells at most this big [m] (a coarser map's cells are
+split), so the clearance is within a few cm, well inside the barrier's margin."""
+MAX_FINE_CELLS = 4_000_000
+"""Cells of the split grid at most; a bigger map is split less."""
 
 
 class MapField:
-    """occupied: (R, C) bool, row 0 at the bottom (lowest y); resolution [m]; origin (2,)
-    world position of the grid's lower-left corner [m].
+    """occupied: (R, C) bool, row 0 at the bottom (lowest y); resolution [m] of its cells;
+    origin (2,) world position of the grid's lower-left corner [m].
 
-    The clearance at a cell centre is its distance to the nearest occupied cell centre minus
-    half a cell (the distance to that cell's square, within about a third of a cell on the
-    diagonal), interpolated bilinearly between cell centres; negative inside occupied cells.
+    The map's cells are split into sub-cells of at most ``FINE``; the clearance at a
+    sub-cell centre is its distance to the nearest occupied sub-cell centre minus half a
+    sub-cell (the distance to that square, within about a third of a sub-cell on the
+    diagonal), interpolated bilinearly between sub-cell centres; negative inside occupied
+    cells.
     """
 
     def __init__(self, occupied, resolution, origin):
@@ -30,9 +37,12 @@ class MapField:
         origin = np.asarray(origin, dtype=float)
         if origin.shape != (2,) or not np.all(np.isfinite(origin)):
             raise ValueError(f'map.origin: expected 2 finite numbers, got {origin}')
-        pad = int(np.ceil(PAD / resolution))
-        grid = np.pad(occupied, pad)
-        self.resolution = float(resolution)
+        split = max(1, int(np.ceil(resolution / FINE - 1e-9)))
+        split = max(1, min(split, int(np.sqrt(MAX_FINE_CELLS / occupied.size))))
+        self.map_resolution = float(resolution)
+        self.resolution = float(resolution) / split           # of the field's sub-cells
+        pad = int(np.ceil(PAD / self.resolution))
+        grid = np.pad(np.kron(occupied, np.ones((split, split), dtype=bool)), pad)
         self.map_origin = origin                              # lower-left of the map
         self.origin = origin - pad * self.resolution          # lower-left of the padded grid
         self.occupied = occupied
@@ -49,7 +59,7 @@ class MapField:
     @cached_property
     def boxes(self):
         """(B, 4) occupied squares x0, y0, x1, y1 [m] (for the guidance's static world)."""
-        return cell_boxes(self.occupied, self.resolution, self.map_origin)
+        return cell_boxes(self.occupied, self.map_resolution, self.map_origin)
 
     def _cells(self, points):
         """Fractional (row, col) of points (..., 2) in cell-centre coordinates, clamped."""

@@ -1,9 +1,10 @@
 """The navigator's state across ticks, shared by the planner node and the pure closed loop:
 goal, swarm, command in force, global guidance, progress checking and recovery.
 
-Per tick: reached? -> guidance (replanned when due) -> progress check (no progress for a
-third of ``blocked_timeout``: replan; for two thirds: rotate in place towards the path;
-for all of it: blocked) -> one SPSO-IPF step (core.planner.plan) towards the guidance point.
+Per tick: reached (``GOAL_CONFIRM`` ticks in a row)? -> guidance (replanned when due) ->
+progress check (no progress for a third of ``blocked_timeout``: replan; for two thirds:
+rotate in place towards the path; for all of it: blocked) -> one SPSO-IPF step
+(core.planner.plan) down the guidance's cost-to-go.
 """
 import math
 from dataclasses import dataclass, field
@@ -16,6 +17,10 @@ from .planner import StepResult, goal_reached, plan
 
 ALIGNED = 0.2
 """Heading error [rad] at which an in-place recovery rotation ends."""
+GOAL_CONFIRM = 3
+"""Ticks in a row the pose must be within the goal tolerance before the goal counts as
+reached (meanwhile the robot keeps closing in), so one noisy pose just inside does not
+stop the robot just outside."""
 
 
 @dataclass
@@ -44,6 +49,7 @@ class Navigator:
         """Forget what depends on time (after a backward jump of the clock) and motion."""
         self.swarm, self.command = None, np.zeros(2)
         self.progress = None            # (best measure [m], time [s], replanned, rotating)
+        self.inside = 0                 # ticks in a row within the goal tolerance
         self.guidance.reset()
 
     def reconfigure(self, cfg):
@@ -66,6 +72,7 @@ class Navigator:
         self.goal = np.asarray(goal, dtype=float)
         self.external = None
         self.progress = None
+        self.inside = 0
         self.guidance.reset()
 
     def _stop(self, status, mode, reason=''):
@@ -78,7 +85,8 @@ class Navigator:
         obstacles; still (Tracks) those that stand still; map_field: the static map
         (core.map_field.MapField) or None."""
         cfg, goal = self.cfg, self.goal
-        if goal_reached(state, goal, cfg.goal_tolerance):
+        self.inside = self.inside + 1 if goal_reached(state, goal, cfg.goal_tolerance) else 0
+        if self.inside >= GOAL_CONFIRM:
             return self._stop('reached', 'stop')
         target, left = goal, 0.0
         replanned = False

@@ -207,6 +207,13 @@ def _dijkstra_in(world, start, goal, inflate, lo, hi, resolution):
         ids[s], centres
 
 
+def cost_to_go(world, start, goal, inflate, resolution=0.05, margin=1.0):
+    """The :class:`CostToGo` to ``goal`` (2,) for a disc of radius ``inflate`` [m] over the
+    search box of ``start`` (2,) and ``goal`` (as :func:`route`'s)."""
+    return _dijkstra_from_goal(world, np.asarray(start, float), np.asarray(goal, float),
+                               inflate, resolution, margin)[0]
+
+
 def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
     """(path, length, field) for a disc of radius ``inflate`` [m] from start (2,) to goal
     (2,): the :class:`CostToGo` over the search box, and from it the shortest path
