@@ -42,6 +42,7 @@ spsoipf_planner:
     guidance_margin: 0.1
     guidance_replan_period: 1.0
     guidance_deviation: 1.0
+    guidance_cost_to_go: true
     static_reach_from_path: true
     external_plan_timeout: 2.0
     static_speed: 0.05

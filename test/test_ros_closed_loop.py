@@ -19,8 +19,9 @@ def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
     rows = [line.split(',') for line in csv.read_text().splitlines()[1:]]
     v = [float(r[4]) for r in rows]
     w = [float(r[5]) for r in rows]
-    assert all(0.0 <= x <= 0.8 + 1e-9 for x in v)
-    assert all(abs(x) <= math.pi / 6 + 1e-9 for x in w)
+    rounding = 5e-7                                   # the CSV keeps 6 decimals
+    assert all(0.0 <= x <= 0.8 + rounding for x in v)
+    assert all(abs(x) <= math.pi / 6 + rounding for x in w)
     res = referee([scenario_dir / f'{name}.yaml'], tmp_path, tmp_path)
     if res is not None:     # the shared referee recomputes the outcome from the CSV alone
         assert len(res) == 1 and res[0]['success'] and not res[0]['collision']

@@ -88,6 +88,9 @@ PARAMETERS = {
                                    0.05, 600.0),
     'guidance_deviation': Spec(1.0, 'Replan when the robot is this far off the path [m]',
                                0.05, 100.0),
+    'guidance_cost_to_go': Spec(True, 'Attract down the guidance\'s cost-to-go field; false: '
+                                'towards the farthest path point in sight, scored by the '
+                                'distance through it and along the rest of the path'),
     'static_reach_from_path': Spec(True, 'With guidance, cap the influence distance d0 of '
                                    'the walls and still obstacles at the clearance the '
                                    'path keeps over the horizon ahead, so the sides of a '

@@ -100,14 +100,22 @@ class Guidance:
         return self._project(position)[1]
 
     def target(self, position, goal, shortcut=True):
-        """(point (2,), path length left beyond it [m]). With ``shortcut``, the farthest
-        point of the path ahead of the robot's projection, up to ``SIGHT``, in sight of
-        the robot (the straight segment keeps the guidance margin from the static world,
-        or else the safety margin), so in open space the goal itself; else, or with none
-        in sight, the point ``guidance_lookahead`` ahead of the projection. (goal, 0)
-        without a path."""
+        """:meth:`aims` without the point in sight."""
+        return self.aims(position, goal, shortcut)[:2]
+
+    def aims(self, position, goal, shortcut=True):
+        """(target (2,), path length left beyond it [m], point in sight (2,)).
+
+        target: with ``shortcut``, the farthest point of the path from ``guidance_lookahead``
+        ahead of the robot's projection on, up to ``SIGHT``, in sight of the robot (the
+        straight segment keeps the guidance margin from the static world, or else the
+        safety margin), so in open space the goal itself; else, or with none in sight, the
+        point ``guidance_lookahead`` ahead. point in sight: the farthest point ahead in
+        sight, nearer ones too (where the path bends just ahead), for the pursuit
+        manoeuvres; the target if none. (goal, 0, goal) without a path."""
         if self.path is None or len(self.path) < 2:
-            return np.asarray(goal, dtype=float), 0.0
+            goal = np.asarray(goal, dtype=float)
+            return goal, 0.0, goal
         cfg = self.cfg
         length = self.arc[-1]
         here = self._project(position)[0]
@@ -117,6 +125,8 @@ class Guidance:
                                 2 * cfg.guidance_resolution), far) if shortcut else [s0]
         pts = np.column_stack([np.interp(s, self.arc, self.path[:, 0]),
                                np.interp(s, self.arc, self.path[:, 1])])
+        ahead = np.array([np.interp(s0, self.arc, self.path[:, 0]),
+                          np.interp(s0, self.arc, self.path[:, 1])])
         if shortcut:
             start = np.repeat(np.asarray(position, float)[None], len(s), 0)
             for inflate in (cfg.robot_radius + cfg.guidance_margin,
@@ -124,7 +134,7 @@ class Guidance:
                 seen = self.world.visible(start, pts, inflate, cfg.guidance_resolution / 2)
                 if seen.any():
                     i = int(np.flatnonzero(seen)[-1])
-                    return pts[i], float(length - s[i])
-            return np.array([np.interp(s0, self.arc, self.path[:, 0]),
-                             np.interp(s0, self.arc, self.path[:, 1])]), float(length - s0)
-        return pts[0], float(length - s0)
+                    if s[i] >= s0:
+                        return pts[i], float(length - s[i]), pts[i]
+                    return ahead, float(length - s0), pts[i]
+        return ahead, float(length - s0), ahead

@@ -88,7 +88,7 @@ class Navigator:
         self.inside = self.inside + 1 if goal_reached(state, goal, cfg.goal_tolerance) else 0
         if self.inside >= GOAL_CONFIRM:
             return self._stop('reached', 'stop')
-        target, left = goal, 0.0
+        target, left, sighted = goal, 0.0, goal
         replanned = False
         world = world_from(still, map_field)
         external = self.external is not None and \
@@ -96,12 +96,13 @@ class Navigator:
         if external:
             self.guidance.adopt(now, self.external[0], world)
             target, left = self.guidance.target(state.position, goal, shortcut=False)
+            sighted = target
         elif cfg.guidance:
             if self.external is not None:         # gone stale: plan our own again
                 self.external = None
                 self.guidance.reset()
             replanned = self.guidance.update(now, state.position, goal, world)
-            target, left = self.guidance.target(state.position, goal)
+            target, left, sighted = self.guidance.aims(state.position, goal)
         field = self.guidance.field if cfg.guidance and not external else None
         measure = float(field(state.position)) if field is not None else \
             left + float(np.hypot(*(target - state.position)))
@@ -118,7 +119,7 @@ class Navigator:
                 and not self.progress[2]:
             self.progress[2] = True
             self.guidance.update(now, state.position, goal, world, True)
-            target, left = self.guidance.target(state.position, goal)
+            target, left, sighted = self.guidance.aims(state.position, goal)
             field = self.guidance.field
             info['replanned'] = True
         bearing = float(wrap_angle(math.atan2(*(target - state.position)[::-1]) - state.yaw))
@@ -133,6 +134,7 @@ class Navigator:
         reach = self.guidance.room_ahead(state.position, cfg.max_linear_velocity * cfg.horizon) \
             if field is not None and cfg.static_reach_from_path else math.inf
         step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
-                    left, map_field, field, max(reach, cfg.safety_margin))
+                    left, map_field, field if cfg.guidance_cost_to_go else None,
+                    max(reach, cfg.safety_margin), sighted)
         self.swarm, self.command = step.swarm, step.command
         return Decision(step.command, 'navigating', 'plan', step=step, info=info)

@@ -131,7 +131,8 @@ def _validate(state, goal, tracks, cfg):
 
 
 def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None,
-         target_offset=0.0, map_field=None, cost_to_go=None, static_reach=math.inf):
+         target_offset=0.0, map_field=None, cost_to_go=None, static_reach=math.inf,
+         pursue=None):
     """Run one control tick.
 
     state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
@@ -142,7 +143,8 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     map_field: the static map's walls (core.map_field.MapField), or None;
     cost_to_go: distance to the goal through the static world
     (core.static_world.CostToGo) for the attraction, or None; static_reach: the largest
-    influence distance d0 of walls and still obstacles [m].
+    influence distance d0 of walls and still obstacles [m]; pursue: (2,) the point the
+    pursuit manoeuvres drive to [m] (defaults to the target).
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
@@ -162,7 +164,8 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                       target_offset=target_offset, map_field=map_field,
                       cost_to_go=cost_to_go, static_reach=float(static_reach))
     fixed = candidates(state, target, prev, cfg, problem.preferred_speed)
-    moves = manoeuvres(state, target, prev, cfg, problem.preferred_speed, steps) \
+    pursue = target if pursue is None else finite_array('pursue', pursue, (2,))
+    moves = manoeuvres(state, pursue, prev, cfg, problem.preferred_speed, steps) \
         if cfg.manoeuvres else None
     best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
         problem, fixed, moves, swarm, rng)
