@@ -7,6 +7,10 @@ import numpy as np
 
 from .static_world import StaticWorld, cost_to_go, route
 
+MIN_REPLAN = 0.25
+"""Least time [s] between replans for static obstacles that moved (slowly drifting tracks
+do so every tick; a replan can cost tens of ms); a new goal or obstacles coming or going
+replan at once."""
 SIGHT = 8.0
 """How far along the path [m] the target may be chosen in sight of the robot."""
 
@@ -21,7 +25,7 @@ def world_from(still, walls=None):
 def _signature(world):
     """What a replan depends on, rounded to 5 cm."""
     return (np.round(world.centers / 0.05).astype(int).tobytes(),
-            np.round(world.radii / 0.05).astype(int).tobytes(), len(world.boxes))
+            np.round(world.radii / 0.05).astype(int).tobytes(), b'#' * len(world.boxes))
 
 
 class Guidance:
@@ -42,9 +46,12 @@ class Guidance:
         """Replan if needed; returns True if it replanned. now [s]; position, goal (2,)."""
         cfg = self.cfg
         key = (tuple(np.round(goal, 3)), _signature(world))
-        due = force or self.path is None or key != self.key \
+        other = self.key is None or key[0] != self.key[0] or \
+            [len(k) for k in key[1]] != [len(k) for k in self.key[1]]   # goal or count
+        due = force or self.path is None or other \
             or now - self.planned_at >= cfg.guidance_replan_period \
-            or self.deviation(position) > cfg.guidance_deviation
+            or self.deviation(position) > cfg.guidance_deviation \
+            or key != self.key and now - self.planned_at >= MIN_REPLAN
         if not due:
             return False
         path, res = None, cfg.guidance_resolution
@@ -54,7 +61,7 @@ class Guidance:
             path, _, field = route(world, position, goal, inflate, cell, iterations=30)
             if path is not None:     # with the margin if it can; a finer search for gaps
                 break
-        if path is not None and inflate != tight:     # the field over all the barrier allows
+        if field is not None and inflate != tight:    # the field over all the barrier allows
             field = cost_to_go(world, position, goal, tight, res)
         self.adopt(now, path, world, key, field if path is not None else None)
         return True

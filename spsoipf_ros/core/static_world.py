@@ -20,6 +20,9 @@ from .world import box_clearance
 DETOUR = 0.5
 """How far beyond start and goal the search box reaches first, as a fraction of their
 distance; if the goal cannot be reached in it, the search covers the whole world."""
+PULL_REACH = 400
+"""String pulling looks at most this many cells ahead (bounded work on long paths; the
+elastic band straightens what is left)."""
 MAX_CELLS = 200_000
 """Largest search grid; beyond it the cells grow."""
 
@@ -219,11 +222,14 @@ def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=3
     (2,): the :class:`CostToGo` over the search box, and from it the shortest path
     (waypoints (P, 2) from start to goal, string-pulled and tightened, at most
     ``iterations`` times: :func:`_tighten`) and its length [m]; (None, inf, field) if the
-    goal cannot be reached. The search box covers start, goal and the obstacles plus
+    goal cannot be reached; (the straight path, its length, None) without a search when
+    start and goal see each other. The search box covers start, goal and the obstacles plus
     ``margin`` [m], but reaches no farther than ``DETOUR`` times the start-goal distance
     beyond the two unless the goal cannot be reached so, and its cells grow where it would
     hold more than ``MAX_CELLS`` (so a far goal or a wide world cost bounded time)."""
     start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
+    if world.visible(start, goal, inflate, resolution / 2)[0]:
+        return np.array([start, goal]), float(np.hypot(*(goal - start))), None
     field, pred, s, centres = _dijkstra_from_goal(world, start, goal, inflate, resolution,
                                                   margin)
     if not np.isfinite(field.distance.flat[s]):
@@ -237,10 +243,7 @@ def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=3
 
 
 def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
-    """:func:`route`'s (path, length), straight when start and goal see each other."""
-    start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
-    if world.visible(start, goal, inflate, resolution / 2)[0]:
-        return np.array([start, goal]), float(np.hypot(*(goal - start)))
+    """:func:`route`'s (path, length)."""
     return route(world, start, goal, inflate, resolution, margin, iterations)[:2]
 
 
@@ -249,7 +252,7 @@ def _pull(world, path, inflate, resolution, iterations):
     tighten the string (:func:`_tighten`)."""
     out, i = [path[0]], 0
     while i < len(path) - 1:
-        later = path[i + 1:]
+        later = path[i + 1:i + 1 + PULL_REACH]
         seen = world.visible(np.repeat(path[i][None], len(later), axis=0), later, inflate,
                              resolution / 2)
         seen[0] = True                           # the next cell is always reachable
