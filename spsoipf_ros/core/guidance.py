@@ -22,10 +22,12 @@ def world_from(still, walls=None):
                        np.zeros((0, 4)) if walls is None else walls.boxes, walls)
 
 
-def _signature(world):
-    """What a replan depends on, rounded to 5 cm."""
-    return (np.round(world.centers / 0.05).astype(int).tobytes(),
-            np.round(world.radii / 0.05).astype(int).tobytes(), b'#' * len(world.boxes))
+def _key(goal, world):
+    """What a replan depends on: (goal, how many obstacles and map cells, their places and
+    sizes rounded to 5 cm)."""
+    return (tuple(np.round(goal, 3)), (len(world.centers), len(world.boxes)),
+            np.round(world.centers / 0.05).astype(int).tobytes()
+            + np.round(world.radii / 0.05).astype(int).tobytes())
 
 
 class Guidance:
@@ -40,14 +42,13 @@ class Guidance:
 
     def reset(self):
         self.path, self.arc, self.key, self.planned_at = None, None, None, -math.inf
-        self.world = self.field = None
+        self.world = self.field = self._room = None
 
     def update(self, now, position, goal, world, force=False):
         """Replan if needed; returns True if it replanned. now [s]; position, goal (2,)."""
         cfg = self.cfg
-        key = (tuple(np.round(goal, 3)), _signature(world))
-        other = self.key is None or key[0] != self.key[0] or \
-            [len(k) for k in key[1]] != [len(k) for k in self.key[1]]   # goal or count
+        key = _key(goal, world)
+        other = self.key is None or key[:2] != self.key[:2]      # goal or count changed
         due = force or self.path is None or other \
             or now - self.planned_at >= cfg.guidance_replan_period \
             or self.deviation(position) > cfg.guidance_deviation \
@@ -75,7 +76,7 @@ class Guidance:
         self.field = field
         self.arc = None if path is None else np.concatenate(
             [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-        self.room = None if path is None else world.clearance(path) - self.cfg.robot_radius
+        self._room = None               # clearance of the path points, when first asked
 
     def room_ahead(self, position, distance):
         """Least clearance [m] of the robot disc along the next ``distance`` [m] of the path
@@ -84,10 +85,12 @@ class Guidance:
         if self.path is None or len(self.path) < 2:
             return math.inf
         cfg = self.cfg
+        if self._room is None:
+            self._room = self.world.clearance(self.path) - cfg.robot_radius
         here = self._project(position)[0]
         beyond = np.hypot(*(self.path - position).T) > cfg.robot_radius + cfg.guidance_margin
         ahead = (self.arc >= here) & (self.arc <= here + distance) & beyond
-        return float(self.room[ahead].min(initial=math.inf))
+        return float(self._room[ahead].min(initial=math.inf))
 
     def _project(self, position):
         """(arc length of the nearest path point [m], distance to it [m])."""

@@ -12,8 +12,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .guidance import Guidance, world_from
-from .kinematics import ramp, wrap_angle
-from .planner import StepResult, goal_reached, plan
+from .kinematics import ramp
+from .planner import StepResult, bearing_to, goal_reached, plan
 
 ALIGNED = 0.2
 """Heading error [rad] at which an in-place recovery rotation ends."""
@@ -122,7 +122,7 @@ class Navigator:
             target, left, sighted = self.guidance.aims(state.position, goal)
             field = self.guidance.field
             info['replanned'] = True
-        bearing = float(wrap_angle(math.atan2(*(target - state.position)[::-1]) - state.yaw))
+        bearing = bearing_to(state, target)
         if stalled > 2 * cfg.blocked_timeout / 3 and not self.progress[3]:
             if abs(bearing) > ALIGNED:
                 turn = np.array([0.0, math.copysign(cfg.max_angular_velocity, bearing)])

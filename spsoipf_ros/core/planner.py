@@ -75,14 +75,18 @@ def select_tracks(tracks, position, cfg):
     return tracks.subset(keep), keep.size
 
 
+def bearing_to(state, point):
+    """Angle [rad] in [-pi, pi) from the robot's heading to the direction of ``point`` (2,)."""
+    return float(wrap_angle(math.atan2(point[1] - state.y, point[0] - state.x) - state.yaw))
+
+
 def preferred_speed(state, target, cfg, target_offset=0.0):
     """v_des [m/s]: v_max, lowered so the robot can still brake (at its acceleration limit,
     1 m/s^2 if unbounded) before the goal, ``target_offset`` [m] of path beyond the target,
     and turn into a target off its heading (turning radius v / w_max no larger than the
     circle through robot and target tangent to the heading)."""
-    d = target - state.position
-    dist = float(np.hypot(*d))
-    bearing = abs(float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw)))
+    dist = float(np.hypot(*(target - state.position)))
+    bearing = abs(bearing_to(state, target))
     brake = cfg.limits.acc_v if math.isfinite(cfg.limits.acc_v) else 1.0
     sin_b = math.sin(bearing) if bearing < math.pi / 2 else 1.0
     turn = cfg.max_angular_velocity * dist / (2.0 * sin_b) if sin_b > 1e-9 else math.inf
@@ -96,8 +100,7 @@ def candidates(state, target, previous, cfg, v_des):
     proportional turn towards the target. Returns (C, 2), clamped."""
     lim = cfg.limits
     v, w = lim.v_max, lim.w_max
-    d = target - state.position
-    bearing = float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw))
+    bearing = bearing_to(state, target)
     pursuit = [v_des * max(0.0, math.cos(bearing)),
                TURN_GAIN * bearing]
     fixed = np.array([[0, 0], [0, w], [0, -w], [v, 0], [v, w], [v, -w], [v / 2, w / 2],
@@ -116,8 +119,7 @@ def manoeuvres(state, target, previous, cfg, v_des, steps):
     constant command can do either; a passage at an angle, or a gap just before the
     target with clutter behind it, needs them."""
     pose = np.array([state.x, state.y, state.yaw])
-    d = target - state.position
-    facing = abs(float(wrap_angle(math.atan2(d[1], d[0]) - state.yaw))) < PIVOT_ALIGNED
+    facing = abs(bearing_to(state, target)) < PIVOT_ALIGNED
     return pursuit(pose, previous, target, v_des, cfg.limits, cfg.rollout_dt, steps,
                    [math.pi] if facing else [PIVOT_ALIGNED, math.pi], TURN_GAIN)
 

@@ -85,15 +85,25 @@ class StaticWorld:
         _, idx = self._box_tree.query(p, k=k)
         return box_clearance(p[:, None, :], self.boxes[idx.reshape(len(p), k)]).min(axis=1)
 
+    @cached_property
+    def _grids(self):
+        return {}
+
     def clearance_grid(self, lo, hi, resolution):
         """(H, W) clearance [m] at the centres of the cells of ``resolution`` [m] over the
-        box lo (2,) .. hi (2,) [m]; cell (i, j) is centred at lo + (j + 0.5, i + 0.5) res."""
-        nx = max(1, int(np.ceil((hi[0] - lo[0]) / resolution)))
-        ny = max(1, int(np.ceil((hi[1] - lo[1]) / resolution)))
-        xs = lo[0] + (np.arange(nx) + 0.5) * resolution
-        ys = lo[1] + (np.arange(ny) + 0.5) * resolution
-        gx, gy = np.meshgrid(xs, ys)
-        return self.clearance(np.stack([gx, gy], axis=-1))
+        box lo (2,) .. hi (2,) [m]; cell (i, j) is centred at lo + (j + 0.5, i + 0.5) res.
+        Kept per box, as searches for several inflations share it (read only)."""
+        key = (*np.asarray(lo, float), *np.asarray(hi, float), float(resolution))
+        if key not in self._grids:
+            nx = max(1, int(np.ceil((hi[0] - lo[0]) / resolution)))
+            ny = max(1, int(np.ceil((hi[1] - lo[1]) / resolution)))
+            xs = lo[0] + (np.arange(nx) + 0.5) * resolution
+            ys = lo[1] + (np.arange(ny) + 0.5) * resolution
+            gx, gy = np.meshgrid(xs, ys)
+            grid = self.clearance(np.stack([gx, gy], axis=-1))
+            grid.flags.writeable = False
+            self._grids[key] = grid
+        return self._grids[key]
 
     def visible(self, a, b, inflate, step):
         """True where the straight segments a (N, 2) -> b (N, 2) keep ``inflate`` [m] of
