@@ -39,8 +39,9 @@ spsoipf_planner:
     guidance: true
     guidance_lookahead: 1.5
     guidance_resolution: 0.1
+    guidance_window: 20.0
     guidance_margin: 0.1
-    guidance_replan_period: 1.0
+    guidance_replan_period: 0.25
     guidance_deviation: 1.0
     guidance_cost_to_go: true
     static_reach_from_path: true

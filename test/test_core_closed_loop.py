@@ -4,6 +4,7 @@ import pytest
 
 from spsoipf_ros.core.closed_loop import run
 from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.faults import Faults
 from spsoipf_ros.core.scenario import load_scenario
 
 
@@ -36,3 +37,15 @@ def test_gradient_steering_shows_gnron_only_with_the_classic_field(scenario_dir)
     assert improved.status == 'success'
     assert classic.status == 'timeout'
     assert np.hypot(*(np.array([classic.x, classic.y]) - scn.goal)) > scn.goal_tolerance
+
+
+def test_faults_are_injected_as_in_the_fake_world_and_repeat_with_their_seed(scenario_dir):
+    scn = load_scenario(scenario_dir / 'crossing_walker.yaml')
+
+    def faulty(seed):
+        return run(scn, PlannerConfig(), seed=0, faults=Faults(
+            np.random.default_rng(seed), track_dropout=0.5, delay=0.2, cmd_loss=0.3))
+    (a, _), (b, _) = faulty(1), faulty(1)
+    assert a.status == b.status and a.t == b.t and a.path_length == b.path_length
+    clean, _ = run(scn, PlannerConfig(), seed=0)
+    assert a.status == 'success' and a.t != clean.t           # the faults were felt

@@ -6,7 +6,7 @@ import pytest
 
 from spsoipf_ros.core.closed_loop import run
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.guidance import Guidance, world_from
+from spsoipf_ros.core.guidance import CELLS_PER_SECOND, Guidance, world_from
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.scenario import load_scenario, parse_scenario
 from spsoipf_ros.core.tracking import TrackTable
@@ -105,3 +105,33 @@ def test_map_walls_are_seen_by_barrier_and_guidance(scenario_dir):
     assert any(d.info.get('guided') for d in decisions)
     local, _ = run(scn, CFG.with_values(guidance=False))
     assert local.status != 'collision'           # the barrier sees the wall even unguided
+
+
+def test_replans_on_new_obstacles_at_once_on_drift_beyond_its_bound_and_periodically():
+    cfg = CFG.with_values(guidance_replan_period=5.0)
+    g, goal = Guidance(cfg), np.array([5.0, 0.0])
+    rock = wall()
+    assert g.update(0.0, np.zeros(2), goal, world_from(rock))
+    moved = Tracks(rock.centers + [0.05, 0.0], rock.radii)          # drifts by 5 cm
+    assert not g.update(0.5, np.zeros(2), goal, world_from(moved))
+    moved = Tracks(rock.centers + [0.15, 0.0], rock.radii)          # by 15 cm
+    assert not g.update(0.1, np.zeros(2), goal, world_from(moved))  # not within MIN_REPLAN
+    assert g.update(0.6, np.zeros(2), goal, world_from(moved))
+    more = Tracks(np.vstack([moved.centers, [[3.0, 3.0]]]), np.append(moved.radii, 0.2))
+    assert g.update(0.65, np.zeros(2), goal, world_from(more))      # one more: at once
+    assert not g.update(5.0, np.zeros(2), goal, world_from(more))
+    assert g.update(5.7, np.zeros(2), goal, world_from(more))       # the period
+    assert g.update(5.71, np.zeros(2), goal + 1.0, world_from(more))  # a new goal: at once
+
+
+def test_a_costly_search_waits_for_its_budget():
+    rng = np.random.default_rng(0)
+    cluttered = Tracks(rng.uniform(-30, 30, (400, 2)), np.full(400, 0.2))
+    g = Guidance(CFG.with_values(guidance_window=15.0))
+    goal = np.array([500.0, 3.0])
+    assert g.update(0.0, np.zeros(2), goal, world_from(cluttered))
+    wait = g.searched / CELLS_PER_SECOND
+    assert wait > CFG.guidance_replan_period                       # 300 x 300 cells: ~1 s
+    fewer = Tracks(cluttered.centers[1:], cluttered.radii[1:])
+    assert not g.update(0.9 * wait, np.zeros(2), goal, world_from(fewer))
+    assert g.update(1.01 * wait, np.zeros(2), goal, world_from(fewer))

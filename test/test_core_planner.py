@@ -178,3 +178,15 @@ def test_pursuit_turns_in_place_then_drives_to_the_target_and_stops():
         assert abs(c[-1, 0]) < 0.05                             # and stops there
         assert np.all(c[:, 0] <= lim.v_max) and np.all(np.abs(c[:, 1]) <= lim.w_max)
         assert np.all(np.abs(np.diff(c[:, 0])) <= lim.acc_v * 0.1 + 1e-12)
+
+
+def test_pursuit_along_a_path_keeps_to_it_round_a_bend_and_stops_at_its_end():
+    lim = Limits(v_max=0.8, w_max=np.pi / 6, acc_v=1.0, acc_w=1.5)
+    s = np.linspace(0.0, np.pi, 40)                    # a half circle of radius 1.5 m
+    bend = np.column_stack([1.5 * np.sin(s), 1.5 - 1.5 * np.cos(s)])
+    pose = np.array([0.0, 0.0, 0.0])
+    cmds = pursuit(pose, np.zeros(2), bend, 0.8, lim, 0.1, 150, [np.pi / 2], 2.0, 0.5)
+    poses = rollout(pose, cmds, 0.1)[0]
+    off = np.abs(np.hypot(poses[:, 0], poses[:, 1] - 1.5) - 1.5)
+    assert off.max() < 0.2 and poses[:, 0].max() > 1.4    # round the bend, on it
+    assert np.hypot(*(poses[-1, :2] - bend[-1])) < 0.15 and abs(cmds[0, -1, 0]) < 0.05

@@ -61,3 +61,53 @@ def test_search_grows_to_the_whole_world_for_a_dead_end_and_leaves_a_tight_spot(
     assert path is not None and path[:, 0].min() < -1.2 and length > 10.0
     near_wall = [3.9, 0.0]              # 0.15 m from the closed end: inside the 0.3 m margin
     assert route(world, near_wall, [6.0, 0.0], 0.3, resolution=0.1)[0] is not None
+
+
+def test_a_goal_beyond_the_window_is_aimed_at_through_its_edge_with_a_bounded_grid():
+    rng = np.random.default_rng(3)
+    centers = rng.uniform(-60, 60, (300, 2))
+    centers[0] = (3.0, 0.0)                               # blocks the straight line
+    world = StaticWorld(centers, rng.uniform(0.1, 0.4, 300), NO_BOXES)
+    goal = np.array([1000.0, 0.0])
+    path, length, field = route(world, [0, 0], goal, 0.3, resolution=0.1, window=10.0)
+    assert field.distance.size <= 200 * 200 + 400          # the window, not 1 km of cells
+    assert path[-1] == pytest.approx(goal)
+    exit_point = path[-2]
+    assert exit_point[0] == pytest.approx(10.0, abs=0.15)  # left the window towards the goal
+    assert (world.clearance(path[:-1]) >= 0.3 - 1e-9).all()
+    assert length == pytest.approx(np.hypot(*np.diff(path, axis=0).T).sum())
+    assert length < 1000.0 * 1.01
+    # within the window the field is the path length on to the goal, the far part straight
+    assert float(field(np.zeros(2))) == pytest.approx(length, rel=0.03)
+
+
+def test_a_window_holding_start_and_goal_changes_nothing():
+    world = StaticWorld(np.array([[2.0, 0.1]]), np.array([0.5]), NO_BOXES)
+    wide = route(world, [0, 0], [4, 0], 0.25, resolution=0.1)
+    near = route(world, [0, 0], [4, 0], 0.25, resolution=0.1, window=10.0)
+    assert near[1] == pytest.approx(wide[1]) and near[0] == pytest.approx(wide[0])
+
+
+def test_clearance_from_the_nearest_discs_is_exact():
+    rng = np.random.default_rng(5)
+    centers = np.vstack([rng.uniform(-3, 3, (60, 2)), rng.normal(0, 0.2, (40, 2))])
+    radii = np.concatenate([rng.uniform(0.05, 0.1, 60), rng.uniform(0.5, 2.0, 40)])
+    world = StaticWorld(centers, radii, NO_BOXES)
+    pts = rng.uniform(-5, 5, (3000, 2))
+    brute = (np.hypot(pts[:, None, 0] - centers[:, 0], pts[:, None, 1] - centers[:, 1])
+             - radii).min(axis=1)
+    assert world.clearance(pts) == pytest.approx(brute, abs=1e-12)
+
+
+def test_the_path_keeps_the_preferred_clearance_unless_the_detour_is_long():
+    # a gap at y = 0 with 0.3 m of clearance at its middle in a wall of discs
+    def world(half):
+        ys = np.concatenate([-np.arange(0.35, half, 0.1), np.arange(0.35, half, 0.1)])
+        return StaticWorld(np.column_stack([np.zeros(len(ys)), ys]), np.full(len(ys), 0.05),
+                           NO_BOXES)
+    short = route(world(0.6), [-3, 0], [3, 0], 0.25, resolution=0.05, prefer=0.4)[0]
+    assert np.abs(short[:, 1]).max() > 1.0                 # round an end: keeps 0.4 m
+    assert (world(0.6).clearance(short) >= 0.4 - 1e-9).all()
+    long = route(world(6.0), [-3, 0], [3, 0], 0.25, resolution=0.05, prefer=0.4)[0]
+    assert np.abs(long[:, 1]).max() < 0.1                  # through the gap, 0.25 m kept
+    assert (world(6.0).clearance(long) >= 0.25 - 1e-9).all()

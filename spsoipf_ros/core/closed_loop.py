@@ -1,7 +1,8 @@
 """A closed loop with no ROS: the navigator driving a World, for tests and quick tuning.
 
 The navigator sees what the nodes would: the robot pose, and obstacle centres and radii
-sampled each control tick, velocities estimated by a TrackTable, the map's cells.
+sampled each control tick, velocities estimated by a TrackTable, the map's cells; with
+``faults``, through the same injected faults as the fake world's.
 """
 import numpy as np
 
@@ -12,8 +13,9 @@ from .types import RobotState
 from .world import World
 
 
-def run(scenario, cfg, seed=0, control_period=0.1):
-    """Drive ``scenario`` to its end with ``cfg``; returns (World, list of Decisions)."""
+def run(scenario, cfg, seed=0, control_period=0.1, faults=None):
+    """Drive ``scenario`` to its end with ``cfg`` (through ``faults``, a core.faults.Faults,
+    if given); returns (World, list of Decisions)."""
     cfg = cfg.with_values(goal_tolerance=scenario.goal_tolerance,
                           robot_radius=scenario.robot_radius)
     world = World(scenario)
@@ -21,16 +23,26 @@ def run(scenario, cfg, seed=0, control_period=0.1):
     nav = Navigator(cfg, np.random.default_rng(seed))
     nav.set_goal(scenario.goal)
     walls = MapField.from_grid_map(scenario.map)
-    command, decisions = np.zeros(2), []
+    radii = np.array([o.radius for o in scenario.obstacles]).reshape(-1)
+    command, decisions, state = np.zeros(2), [], None
     while world.status == 'running':
-        for i, (c, o) in enumerate(zip(world.obstacles_at(), scenario.obstacles)):
-            table.update(i, c, o.radius, world.t)
-        state = RobotState(world.x, world.y, world.yaw, world.v, world.w)
-        if nav.goal is not None:
+        seen = (RobotState(world.x, world.y, world.yaw, world.v, world.w), world.obstacles_at(),
+                np.ones(len(radii), bool), world.t)
+        if faults is not None:
+            centers, kept = faults.tracks(seen[1])
+            seen = (RobotState(*faults.odometry(world.x, world.y, world.yaw), world.v, world.w),
+                    centers, kept, world.t)
+        for pose, centers, kept, stamp in faults.send(world.t, seen) if faults else [seen]:
+            ids = np.flatnonzero(kept)
+            table.update_many(list(ids), centers[ids], radii[ids], np.full(len(ids), stamp))
+            state = pose
+        table.expire(world.t)
+        if nav.goal is not None and state is not None:
             d = nav.tick(world.t, state, table.tracks(world.t),
                          table.tracks(world.t, cfg.static_time), walls)
             decisions.append(d)
-            command = d.command
+            if faults is None or not faults.command_lost():
+                command = d.command
             if d.status != 'navigating':
                 nav.goal = None
         world.advance(command[0], command[1], control_period)

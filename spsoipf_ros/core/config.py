@@ -82,9 +82,15 @@ PARAMETERS = {
     'guidance_lookahead': Spec(1.5, 'Distance along the guidance path to the point the '
                                'attraction pulls to [m]', 0.1, 20.0),
     'guidance_resolution': Spec(0.1, 'Cell size of the guidance path search [m]', 0.02, 1.0),
+    'guidance_window': Spec(20.0, 'The guidance searches no farther than this from the '
+                            'robot [m]; a goal beyond is aimed at through the edge of that '
+                            'window, the world beyond taken as free (bounded time and '
+                            'memory for far goals)', 10.0, 1e6),
     'guidance_margin': Spec(0.1, 'Clearance the guidance path keeps beyond the robot radius '
                             'where it can [m]', 0.0, 5.0),
-    'guidance_replan_period': Spec(1.0, 'Replan the guidance path at least this often [s]',
+    'guidance_replan_period': Spec(0.25, 'Replan the guidance path at least this often, '
+                                   'from where the robot is (costly searches wait longer: '
+                                   'guidance.CELLS_PER_SECOND) [s]',
                                    0.05, 600.0),
     'guidance_deviation': Spec(1.0, 'Replan when the robot is this far off the path [m]',
                                0.05, 100.0),

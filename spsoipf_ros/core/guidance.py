@@ -4,13 +4,21 @@ world, the reactive SPSO-IPF for what moves)."""
 import math
 
 import numpy as np
+from scipy.spatial import cKDTree
 
-from .static_world import StaticWorld, cost_to_go, route
+from .static_world import StaticWorld, route
 
 MIN_REPLAN = 0.25
-"""Least time [s] between replans for static obstacles that moved (slowly drifting tracks
-do so every tick; a replan can cost tens of ms); a new goal or obstacles coming or going
-replan at once."""
+"""Least time [s] between replans but for a new goal, obstacles coming or going, or a
+replan asked for."""
+CELLS_PER_SECOND = 100_000
+"""Search budget: after a replan that searched C cells, the next waits at least
+C / CELLS_PER_SECOND [s] (about a fifth of the time on these machines: a 20 m window full
+of still obstacles costs ~0.5 s a replan; an uncluttered one nothing)."""
+DRIFT = 0.1
+"""How far [m] a still obstacle may have moved (or grown) since the last replan before it
+replans: the barrier sees every track where it is, the path need not follow each step of
+a slow drift."""
 SIGHT = 8.0
 """How far along the path [m] the target may be chosen in sight of the robot."""
 
@@ -22,57 +30,69 @@ def world_from(still, walls=None):
                        np.zeros((0, 4)) if walls is None else walls.boxes, walls)
 
 
-def _key(goal, world):
-    """What a replan depends on: (goal, how many obstacles and map cells, their places and
-    sizes rounded to 5 cm)."""
-    return (tuple(np.round(goal, 3)), (len(world.centers), len(world.boxes)),
-            np.round(world.centers / 0.05).astype(int).tobytes()
-            + np.round(world.radii / 0.05).astype(int).tobytes())
+def drift(before, after):
+    """How far [m] the static world ``after`` lies from ``before`` (StaticWorlds): the
+    largest distance of a disc of ``after`` from the nearest disc of ``before`` plus the
+    change of radius; inf if the discs are more or fewer or the map cells changed."""
+    if len(before.centers) != len(after.centers) or before.boxes.shape != after.boxes.shape \
+            or not np.array_equal(before.boxes, after.boxes):
+        return math.inf
+    if not len(after.centers):
+        return 0.0
+    d, i = cKDTree(before.centers).query(after.centers)
+    return float(np.max(d + np.abs(after.radii - before.radii[i])))
 
 
 class Guidance:
     """The path (P, 2) [m] from where the robot was when it was planned to the goal, and
-    the cost-to-go field it was taken from, kept until the goal or the static world
-    changes, the robot strays ``guidance_deviation`` from the path,
-    ``guidance_replan_period`` passes, or a replan is asked for."""
+    the cost-to-go field it was taken from. A new goal, or a replan asked for, replans at
+    once; else no sooner than the search budget allows (``CELLS_PER_SECOND``): at once when
+    obstacles came or went, and, after ``MIN_REPLAN``, when ``guidance_replan_period`` has
+    passed, there is no path, still obstacles moved by ``DRIFT``, or the robot strayed
+    ``guidance_deviation`` from the path."""
 
     def __init__(self, cfg):
         self.cfg = cfg
         self.reset()
 
     def reset(self):
-        self.path, self.arc, self.key, self.planned_at = None, None, None, -math.inf
+        self.path, self.arc, self.goal, self.planned_at = None, None, None, -math.inf
         self.world = self.field = self._room = None
+        self.searched = 0               # cells the last replan searched
 
     def update(self, now, position, goal, world, force=False):
         """Replan if needed; returns True if it replanned. now [s]; position, goal (2,)."""
         cfg = self.cfg
-        key = _key(goal, world)
-        other = self.key is None or key[:2] != self.key[:2]      # goal or count changed
-        due = force or self.path is None or other \
-            or now - self.planned_at >= cfg.guidance_replan_period \
-            or self.deviation(position) > cfg.guidance_deviation \
-            or key != self.key and now - self.planned_at >= MIN_REPLAN
-        if not due:
-            return False
-        path, res = None, cfg.guidance_resolution
+        goal = np.asarray(goal, dtype=float)
+        since = now - self.planned_at
+        if not (force or self.goal is None or not np.allclose(goal, self.goal, atol=1e-3)):
+            if since < self.searched / CELLS_PER_SECOND:
+                return False
+            moved = drift(self.world, world)
+            if not math.isinf(moved) and (since < MIN_REPLAN or (
+                    since < cfg.guidance_replan_period and self.path is not None
+                    and moved <= DRIFT
+                    and self.deviation(position) <= cfg.guidance_deviation)):
+                return False
+        path, res, self.searched = None, cfg.guidance_resolution, 0
         tight = cfg.robot_radius + cfg.safety_margin            # what the barrier allows
-        for inflate, cell in ((max(tight, cfg.robot_radius + cfg.guidance_margin), res),
-                              (tight, res), (tight, res / 2)):
-            path, _, field = route(world, position, goal, inflate, cell, iterations=30)
-            if path is not None:     # with the margin if it can; a finer search for gaps
+        for cell in (res, res / 2):          # a finer search for gaps the cells close
+            path, _, field = route(world, position, goal, tight, cell, iterations=30,
+                                   window=cfg.guidance_window,
+                                   prefer=cfg.robot_radius + cfg.guidance_margin)
+            self.searched += 0 if field is None else field.distance.size
+            if path is not None:
                 break
-        if field is not None and inflate != tight:    # the field over all the barrier allows
-            field = cost_to_go(world, position, goal, tight, res)
-        self.adopt(now, path, world, key, field if path is not None else None)
+        self.adopt(now, path, world, goal, field if path is not None else None)
         return True
 
-    def adopt(self, now, path, world, key=None, field=None):
+    def adopt(self, now, path, world, goal=None, field=None):
         """Follow ``path`` (P, 2) [m] (ours, or an external global planner's; None: no path)
-        planned at now [s] in ``world``; ``key`` is what it was planned for; ``field`` the
-        cost-to-go (core.static_world.CostToGo) it was taken from, if any."""
+        planned at now [s] in ``world``; ``goal`` (2,) is the goal it was planned for (None:
+        not ours); ``field`` the cost-to-go (core.static_world.CostToGo) it was taken from,
+        if any."""
         path = None if path is None else np.asarray(path, dtype=float)
-        self.path, self.key, self.planned_at, self.world = path, key, now, world
+        self.path, self.goal, self.planned_at, self.world = path, goal, now, world
         self.field = field
         self.arc = None if path is None else np.concatenate(
             [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
@@ -91,6 +111,17 @@ class Guidance:
         beyond = np.hypot(*(self.path - position).T) > cfg.robot_radius + cfg.guidance_margin
         ahead = (self.arc >= here) & (self.arc <= here + distance) & beyond
         return float(self._room[ahead].min(initial=math.inf))
+
+    def ahead(self, position, distance):
+        """The path (P, 2) [m] from the robot's projection on it to ``distance`` [m] further
+        (None without a path)."""
+        if self.path is None or len(self.path) < 2:
+            return None
+        here = self._project(position)[0]
+        s = np.concatenate([[here], self.arc[(self.arc > here) & (self.arc < here + distance)],
+                            [min(here + distance, self.arc[-1])]])
+        return np.column_stack([np.interp(s, self.arc, self.path[:, 0]),
+                                np.interp(s, self.arc, self.path[:, 1])])
 
     def _project(self, position):
         """(arc length of the nearest path point [m], distance to it [m])."""

@@ -68,33 +68,42 @@ def ramp(current, target, limits, t):
     return current + clip(delta, -step, step)
 
 
-def pursuit(pose, current, target, v, limits, dt, steps, aligned, gain):
-    """Commands that drive a pose to a target point and stop there: (E, K, 2).
+def pursuit(pose, current, target, v, limits, dt, steps, aligned, gain, lookahead=0.0):
+    """Commands that drive a pose to a target point, or along a path, and stop at its end:
+    (E, K, 2).
 
-    pose: (3,); current: (2,) command in force; target: (2,) [m]; v: top speed [m/s];
+    pose: (3,); current: (2,) command in force; target: (2,) [m], or a path (P, 2) [m]
+    followed by pure pursuit: each step aims at its first point ``lookahead`` [m] or more
+    from the pose reached, never going back along it; v: top speed [m/s];
     aligned: (E,) [rad], one per variant. Each step, from the pose reached so far, the
     command moves at the acceleration limits towards w = gain * bearing (clipped to
     w_max) and, within ``aligned`` of the bearing, v * cos(bearing) limited so the robot
-    can brake to a stop at the target and turn into it (its turning radius no larger than
-    the circle through robot and target tangent to its heading), else 0 (turn in place
-    first); dt [s], steps K. A sequential recurrence over a few variants: plain floats,
-    which numpy would only slow down.
+    can brake to a stop at the end and turn into the point aimed at (its turning radius
+    no larger than the circle through robot and point tangent to its heading), else 0
+    (turn in place first); dt [s], steps K. A sequential recurrence over a few variants:
+    plain floats, which numpy would only slow down.
     """
     out = np.empty((len(aligned), steps, 2))
     rate_v, rate_w = limits.acc_v * dt, limits.acc_w * dt
     brake = limits.acc_v if math.isfinite(limits.acc_v) else 1.0
-    tx, ty = float(target[0]), float(target[1])
+    points = np.asarray(target, dtype=float).reshape(-1, 2)
+    rest = np.concatenate([np.cumsum(np.hypot(*np.diff(points[::-1], axis=0).T))[::-1], [0.0]])
+    points, rest = points.tolist(), rest.tolist()       # rest: path length after each point
     for e, align in enumerate(aligned):
         x, y, yaw = (float(a) for a in pose)
         cv, cw = float(current[0]), float(current[1])
+        j = 0
         for k in range(steps):
-            dx, dy = tx - x, ty - y
+            while j < len(points) - 1 and \
+                    math.hypot(points[j][0] - x, points[j][1] - y) < lookahead:
+                j += 1
+            dx, dy = points[j][0] - x, points[j][1] - y
             dist = math.hypot(dx, dy)
             bearing = (math.atan2(dy, dx) - yaw + math.pi) % (2 * math.pi) - math.pi
             speed = 0.0
             if abs(bearing) < align and math.cos(bearing) > 0:
                 sin_b = 2.0 * abs(math.sin(bearing))
-                speed = min(v, math.sqrt(2.0 * brake * max(dist - cv * dt, 0.0)),
+                speed = min(v, math.sqrt(2.0 * brake * max(dist + rest[j] - cv * dt, 0.0)),
                             limits.w_max * dist / sin_b if sin_b > 1e-9 else math.inf) \
                     * math.cos(bearing)
             turn = min(max(gain * bearing, -limits.w_max), limits.w_max)

@@ -13,7 +13,7 @@ import numpy as np
 
 from .guidance import Guidance, world_from
 from .kinematics import ramp
-from .planner import StepResult, bearing_to, goal_reached, plan
+from .planner import FOLLOW_LOOKAHEAD, StepResult, bearing_to, goal_reached, plan
 
 ALIGNED = 0.2
 """Heading error [rad] at which an in-place recovery rotation ends."""
@@ -133,8 +133,10 @@ class Navigator:
             self.progress[3] = True           # aligned: one rotation per stall
         reach = self.guidance.room_ahead(state.position, cfg.max_linear_velocity * cfg.horizon) \
             if field is not None and cfg.static_reach_from_path else math.inf
+        follow = self.guidance.ahead(state.position, cfg.max_linear_velocity * cfg.horizon
+                                     + FOLLOW_LOOKAHEAD) if cfg.guidance or external else None
         step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
                     left, map_field, field if cfg.guidance_cost_to_go else None,
-                    max(reach, cfg.safety_margin), sighted)
+                    max(reach, cfg.safety_margin), sighted, follow)
         self.swarm, self.command = step.swarm, step.command
         return Decision(step.command, 'navigating', 'plan', step=step, info=info)

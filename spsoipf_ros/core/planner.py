@@ -112,16 +112,28 @@ PIVOT_ALIGNED = 0.1
 """Heading error [rad] below which the pivoting pursuit stops turning in place."""
 
 
-def manoeuvres(state, target, previous, cfg, v_des, steps):
+FOLLOW_LOOKAHEAD = 0.5
+"""How far ahead [m] the path-following manoeuvre aims (pure pursuit): short, so it keeps
+to the path round the bends where the path keeps clear of obstacles."""
+
+
+def manoeuvres(state, target, previous, cfg, v_des, steps, path=None):
     """Command sequences scored beside the constant commands: (E, K, 2), driving to the
     target and stopping there, one turning in place first (unless the robot faces the
-    target already, when the two are the same), one turning as it drives. No
-    constant command can do either; a passage at an angle, or a gap just before the
-    target with clutter behind it, needs them."""
+    target already, when the two are the same), one turning as it drives; and with a
+    ``path`` (P, 2) [m] ahead, following it by pure pursuit (turning in place first where
+    it lies behind). No constant command can do any of these; a passage at an angle, a gap
+    just before the target with clutter behind it, a bend round an obstacle beside the
+    robot need them."""
     pose = np.array([state.x, state.y, state.yaw])
     facing = abs(bearing_to(state, target)) < PIVOT_ALIGNED
-    return pursuit(pose, previous, target, v_des, cfg.limits, cfg.rollout_dt, steps,
-                   [math.pi] if facing else [PIVOT_ALIGNED, math.pi], TURN_GAIN)
+    moves = pursuit(pose, previous, target, v_des, cfg.limits, cfg.rollout_dt, steps,
+                    [math.pi] if facing else [PIVOT_ALIGNED, math.pi], TURN_GAIN)
+    if path is None or len(path) < 2:
+        return moves
+    return np.concatenate([moves, pursuit(pose, previous, path, v_des, cfg.limits,
+                                          cfg.rollout_dt, steps, [0.5 * math.pi], TURN_GAIN,
+                                          FOLLOW_LOOKAHEAD)])
 
 
 def _validate(state, goal, tracks, cfg):
@@ -134,7 +146,7 @@ def _validate(state, goal, tracks, cfg):
 
 def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None,
          target_offset=0.0, map_field=None, cost_to_go=None, static_reach=math.inf,
-         pursue=None):
+         pursue=None, follow=None):
     """Run one control tick.
 
     state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
@@ -146,7 +158,8 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     cost_to_go: distance to the goal through the static world
     (core.static_world.CostToGo) for the attraction, or None; static_reach: the largest
     influence distance d0 of walls and still obstacles [m]; pursue: (2,) the point the
-    pursuit manoeuvres drive to [m] (defaults to the target).
+    pursuit manoeuvres drive to [m] (defaults to the target); follow: (P, 2) the guidance
+    path ahead of the robot [m] for the path-following manoeuvre, or None.
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
@@ -167,7 +180,8 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                       cost_to_go=cost_to_go, static_reach=float(static_reach))
     fixed = candidates(state, target, prev, cfg, problem.preferred_speed)
     pursue = target if pursue is None else finite_array('pursue', pursue, (2,))
-    moves = manoeuvres(state, pursue, prev, cfg, problem.preferred_speed, steps) \
+    follow = None if follow is None else finite_array('follow', follow, (None, 2))
+    moves = manoeuvres(state, pursue, prev, cfg, problem.preferred_speed, steps, follow) \
         if cfg.manoeuvres else None
     best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
         problem, fixed, moves, swarm, rng)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.sparse import coo_matrix
+from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
@@ -25,6 +25,14 @@ PULL_REACH = 400
 elastic band straightens what is left)."""
 MAX_CELLS = 200_000
 """Largest search grid; beyond it the cells grow."""
+CHUNK = 20_000
+"""Points whose clearance is computed at once (bounded temporaries)."""
+NARROW_COST = 2.0
+"""Extra cost per metre [-] of a path through cells with less than the preferred
+clearance (a costmap's inflation: such cells are used where the detour round them is
+longer, so the path and the cost-to-go agree on where the robot should pass)."""
+NEAREST = 8
+"""Discs looked at first for a point's clearance: those of the nearest centres."""
 
 
 @dataclass(frozen=True)
@@ -64,17 +72,38 @@ class StaticWorld:
         pts = np.asarray(points, dtype=float)
         flat = pts.reshape(-1, 2)
         out = np.full(len(flat), np.inf)
-        for lo in range(0, len(flat), 20000):                # bounded (chunk, M) temporaries
-            p = flat[lo:lo + 20000]
+        for lo in range(0, len(flat), CHUNK):        # bounded (chunk, k) temporaries
+            p = flat[lo:lo + CHUNK]
             if len(self.centers):
-                d = np.hypot(p[:, None, 0] - self.centers[:, 0],
-                             p[:, None, 1] - self.centers[:, 1])
-                out[lo:lo + len(p)] = (d - self.radii).min(axis=1)
+                out[lo:lo + len(p)] = self._disc_clearance(p)
             if len(self.boxes):
                 boxes = self.walls.clearance(p) if self.walls is not None \
                     else self._box_clearance(p)
                 out[lo:lo + len(p)] = np.minimum(out[lo:lo + len(p)], boxes)
         return out.reshape(pts.shape[:-1])
+
+    @cached_property
+    def _disc_tree(self):
+        return cKDTree(self.centers)
+
+    def _disc_clearance(self, p):
+        """(P, 2) -> (P,) to the nearest disc surface, from the discs of the NEAREST nearest
+        centres; exact, as the points where a farther disc could be nearer (its centre is
+        no nearer than the last of those, its radius at most the largest) are checked
+        against every disc."""
+        k = min(NEAREST, len(self.centers))
+        d, idx = self._disc_tree.query(p, k=k)
+        d, idx = d.reshape(len(p), k), idx.reshape(len(p), k)
+        out = (d - self.radii[idx]).min(axis=1)
+        if k < len(self.centers):
+            doubt = np.flatnonzero(d[:, -1] - self.radii.max() < out)
+            step = max(1, CHUNK * NEAREST // len(self.centers))
+            for lo in range(0, len(doubt), step):
+                rows = doubt[lo:lo + step]
+                out[rows] = (np.hypot(p[rows, None, 0] - self.centers[:, 0],
+                                      p[rows, None, 1] - self.centers[:, 1])
+                             - self.radii).min(axis=1)
+        return out
 
     @cached_property
     def _box_tree(self):
@@ -156,40 +185,51 @@ _MOVES = [((1, 0), []), ((0, 1), []), ((1, 1), [(1, 0), (0, 1)]), ((1, -1), [(1,
 distance) and the cells each passes beside, which must be free too."""
 
 
-def _search_box(world, start, goal, margin, resolution, detour):
+def _search_box(world, start, goal, margin, resolution, detour, window):
     """(lo (2,), hi (2,), resolution, clipped): start, goal and the obstacles plus
     ``margin`` [m], no farther than ``detour`` times their distance beyond start and goal
-    (clipped: whether that cut the box), cells grown to keep within ``MAX_CELLS``."""
+    (clipped: whether that cut the box) and no farther than ``window`` [m] from the start
+    (which may leave the goal outside), cells grown to keep within ``MAX_CELLS``."""
     box = world.bounds()
     ends_lo, ends_hi = np.minimum(start, goal), np.maximum(start, goal)
     pad = max(margin, detour * float(np.hypot(*(goal - start))))
     full_lo, full_hi = np.minimum(ends_lo, box[:2]) - margin, np.maximum(ends_hi, box[2:]) + margin
+    full_lo, full_hi = np.maximum(full_lo, start - window), np.minimum(full_hi, start + window)
     lo, hi = np.maximum(full_lo, ends_lo - pad), np.minimum(full_hi, ends_hi + pad)
     clipped = bool(np.any(lo > full_lo) or np.any(hi < full_hi))
     return lo, hi, max(resolution, float(np.sqrt(np.prod(hi - lo) / MAX_CELLS))), clipped
 
 
-def _dijkstra_from_goal(world, start, goal, inflate, resolution, margin, detour=DETOUR):
-    """Dijkstra from the goal's cell over the free cells of the search box (the whole world
-    if the goal cannot be reached within ``detour``):
-    (CostToGo, predecessors (H * W,), the start's cell id, cell centres (H * W, 2))."""
-    lo, hi, cell_size, clipped = _search_box(world, start, goal, margin, resolution, detour)
-    found = _dijkstra_in(world, start, goal, inflate, lo, hi, cell_size)
+def _dijkstra_from_goal(world, start, goal, inflate, resolution, margin, window, prefer,
+                        detour=DETOUR):
+    """Dijkstra from the goal over the free cells of the search box (the whole world
+    within ``window`` of the start if the goal cannot be reached within ``detour``):
+    (CostToGo, predecessors (H * W,) (H * W where the path leaves the box straight for a
+    goal beyond it), the start's cell id, cell centres (H * W, 2))."""
+    lo, hi, cell_size, clipped = _search_box(world, start, goal, margin, resolution, detour,
+                                             window)
+    found = _dijkstra_in(world, start, goal, inflate, lo, hi, cell_size, prefer)
     if clipped and not np.isfinite(found[0].distance.flat[found[2]]):
-        lo, hi, cell_size, _ = _search_box(world, start, goal, margin, resolution, np.inf)
-        found = _dijkstra_in(world, start, goal, inflate, lo, hi, cell_size)
+        lo, hi, cell_size, _ = _search_box(world, start, goal, margin, resolution, np.inf,
+                                           window)
+        found = _dijkstra_in(world, start, goal, inflate, lo, hi, cell_size, prefer)
     return found
 
 
-def _dijkstra_in(world, start, goal, inflate, lo, hi, resolution):
-    """:func:`_dijkstra_from_goal` over the box lo (2,) .. hi (2,) [m]."""
+def _dijkstra_in(world, start, goal, inflate, lo, hi, resolution, prefer):
+    """:func:`_dijkstra_from_goal` over the box lo (2,) .. hi (2,) [m]. A goal outside the
+    box is reached from the free cells of the box's border, straight on from there (the
+    world beyond taken as free: the window of a local planner). A step into or out of a
+    cell with less clearance than ``prefer`` [m] costs ``1 + NARROW_COST`` times its
+    length."""
     clear = world.clearance_grid(lo, hi, resolution)
     free = clear >= inflate
     ny, nx = free.shape
-    i, j = np.divmod(np.arange(free.size), nx)
+    i, j = np.divmod(np.arange(free.size, dtype=np.int32), nx)
     centres = np.stack([lo[0] + (j + 0.5) * resolution, lo[1] + (i + 0.5) * resolution], 1)
-    for end in (start, goal):          # a robot in a tight spot may leave it as it came
-        own = float(world.clearance(end))
+    inside = bool(np.all(goal >= lo) and np.all(goal <= hi))
+    for end in (start, goal) if inside else (start,):   # a robot in a tight spot may leave
+        own = float(world.clearance(end))               # it as it came
         if own < inflate:
             near = np.hypot(*(centres - end).T) <= inflate - own + 2 * resolution
             free |= (near & (clear.ravel() >= own - 1e-9)).reshape(free.shape)
@@ -198,10 +238,20 @@ def _dijkstra_in(world, start, goal, inflate, lo, hi, resolution):
         return (min(ny - 1, max(0, int((p[1] - lo[1]) / resolution))),
                 min(nx - 1, max(0, int((p[0] - lo[0]) / resolution))))
     s, g = cell(start), cell(goal)
-    free[s] = free[g] = True                     # the endpoints themselves may sit tight
-    ids = np.arange(free.size).reshape(free.shape)
-    rows, cols, costs = [], [], []
-    for (di, dj), beside in _MOVES:
+    free[s] = True                               # the endpoints themselves may sit tight
+    ids = np.arange(free.size, dtype=np.int32).reshape(free.shape)
+    source = free.size                           # the goal, a node of its own
+    if inside:
+        free[g] = True
+        exits, exit_cost = ids[g][None], np.full(1, 1e-9)
+    else:
+        border = np.zeros(free.shape, bool)
+        border[[0, -1], :] = border[:, [0, -1]] = True
+        exits = ids[border & free]
+        exit_cost = np.hypot(*(centres[exits] - goal).T)
+    moves = len(_MOVES)
+    neighbour = np.full((ny, nx, 2 * moves), -1, np.int32)    # cell -> cell per move, or -1
+    for m, ((di, dj), beside) in enumerate(_MOVES):
         def block(a, b):                         # cells (i + a, j + b) for every valid (i, j)
             i0, j0 = -min(0, di, a), -min(0, dj, b)
             i1, j1 = ny - max(0, di, a), nx - max(0, dj, b)
@@ -209,25 +259,35 @@ def _dijkstra_in(world, start, goal, inflate, lo, hi, resolution):
         ok = free[block(0, 0)] & free[block(di, dj)]
         for a, b in beside:                      # no cutting corners past an occupied cell
             ok &= free[block(a, b)]
-        ia, ib = ids[block(0, 0)][ok], ids[block(di, dj)][ok]
-        rows += [ia, ib]
-        cols += [ib, ia]
-        costs += [np.full(2 * ia.size, resolution * np.hypot(di, dj))]
-    graph = coo_matrix((np.concatenate(costs), (np.concatenate(rows), np.concatenate(cols))),
-                       shape=(free.size, free.size)).tocsr()
-    dist, pred = dijkstra(graph, indices=ids[g], return_predecessors=True)
-    return CostToGo(dist.reshape(ny, nx), lo, resolution, np.asarray(goal, float)), pred, \
-        ids[s], centres
+        neighbour[(*block(0, 0), m)] = np.where(ok, ids[block(di, dj)], -1)
+        neighbour[(*block(di, dj), moves + m)] = np.where(ok, ids[block(0, 0)], -1)
+    neighbour = neighbour.reshape(free.size, 2 * moves)
+    edge = neighbour >= 0                        # CSR straight from it: rows in cell order
+    count = np.count_nonzero(edge)
+    data = np.empty(count + len(exits))
+    data[:count] = np.broadcast_to(np.array([resolution * np.hypot(di, dj)
+                                             for (di, dj), _ in _MOVES] * 2), edge.shape)[edge]
+    data[count:] = exit_cost
+    narrow = (clear < prefer).ravel()
+    if narrow.any():
+        near = narrow[neighbour[edge]]
+        near |= np.repeat(narrow, edge.sum(axis=1))
+        data[:count][near] *= 1.0 + NARROW_COST
+    indices = np.empty(count + len(exits), np.int32)
+    indices[:count] = neighbour[edge]
+    indices[count:] = exits
+    indptr = np.zeros(source + 2, np.int64)
+    np.cumsum(edge.sum(axis=1), out=indptr[1:-1])
+    indptr[-1] = len(indices)
+    del neighbour, edge
+    graph = csr_matrix((data, indices, indptr), shape=(source + 1, source + 1))
+    dist, pred = dijkstra(graph, indices=source, return_predecessors=True)
+    return CostToGo(dist[:source].reshape(ny, nx), lo, resolution, np.asarray(goal, float)), \
+        pred[:source], ids[s], centres
 
 
-def cost_to_go(world, start, goal, inflate, resolution=0.05, margin=1.0):
-    """The :class:`CostToGo` to ``goal`` (2,) for a disc of radius ``inflate`` [m] over the
-    search box of ``start`` (2,) and ``goal`` (as :func:`route`'s)."""
-    return _dijkstra_from_goal(world, np.asarray(start, float), np.asarray(goal, float),
-                               inflate, resolution, margin)[0]
-
-
-def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
+def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300,
+          window=np.inf, prefer=0.0):
     """(path, length, field) for a disc of radius ``inflate`` [m] from start (2,) to goal
     (2,): the :class:`CostToGo` over the search box, and from it the shortest path
     (waypoints (P, 2) from start to goal, string-pulled and tightened, at most
@@ -236,20 +296,29 @@ def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=3
     start and goal see each other. The search box covers start, goal and the obstacles plus
     ``margin`` [m], but reaches no farther than ``DETOUR`` times the start-goal distance
     beyond the two unless the goal cannot be reached so, and its cells grow where it would
-    hold more than ``MAX_CELLS`` (so a far goal or a wide world cost bounded time)."""
+    hold more than ``MAX_CELLS`` (so a far goal or a wide world cost bounded time); nor
+    farther than ``window`` [m] from the start: a goal beyond is reached through the
+    window's border, the path going on straight from where it leaves the window. Cells
+    closer than ``prefer`` [m] to an obstacle cost more (``NARROW_COST``); the path is
+    string-pulled keeping ``prefer`` where it can."""
     start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
-    if world.visible(start, goal, inflate, resolution / 2)[0]:
+    if world.visible(start, goal, max(inflate, prefer), resolution / 2)[0]:
         return np.array([start, goal]), float(np.hypot(*(goal - start))), None
     field, pred, s, centres = _dijkstra_from_goal(world, start, goal, inflate, resolution,
-                                                  margin)
+                                                  margin, window, prefer)
     if not np.isfinite(field.distance.flat[s]):
         return None, np.inf, field
     chain = [s]
-    while pred[chain[-1]] >= 0:                  # towards the goal
+    while 0 <= pred[chain[-1]] < len(centres):   # towards the goal, or the window's exit
         chain.append(pred[chain[-1]])
     cells = centres[chain + [chain[-1]]]         # start ... goal, two points at least
-    cells[0], cells[-1] = start, goal
-    return (*_pull(world, cells, inflate, field.resolution, iterations), field)
+    cells[0] = start
+    if np.hypot(*(cells[-1] - goal)) <= field.resolution:
+        cells[-1] = goal
+        return (*_pull(world, cells, max(inflate, prefer), field.resolution, iterations),
+                field)
+    path, length = _pull(world, cells, max(inflate, prefer), field.resolution, iterations)
+    return np.vstack([path, goal]), length + float(np.hypot(*(path[-1] - goal))), field
 
 
 def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):
