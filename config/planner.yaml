@@ -23,6 +23,7 @@ spsoipf_planner:
     horizon: 2.0
     rollout_dt: 0.1
     safety_margin: 0.05
+    track_uncertainty_gain: 1.0
     max_obstacles: 0
     attraction_gain: 1.0
     attraction_switch_distance: 2.0
@@ -62,7 +63,7 @@ spsoipf_planner:
     odom_timeout: 0.5
     track_timeout: 1.0
     track_velocity_smoothing: 0.5
-    track_velocity_window: 0.5
+    track_velocity_window: 1.0
     max_tracks: 2000
     blocked_timeout: 20.0
     progress_distance: 0.3

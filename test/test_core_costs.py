@@ -51,3 +51,21 @@ def test_proximity_is_one_at_contact_and_zero_beyond_its_distance():
     np.testing.assert_allclose(parts['proximity'], (1 - c / 0.5) ** 2)
     far = replace(p, tracks=p.tracks.subset(np.array([], dtype=int)))
     assert np.all(evaluate(far, np.array([[0.5, 0.0]]))[1]['proximity'] == 0.0)
+
+
+def test_uncertain_tracks_are_grown_by_their_predicted_deviation_step_by_step():
+    p, rng = problem(7)
+    targets = rng.uniform([0.0, -0.52], [0.8, 0.52], (30, 2))
+    pos_std, vel_std = rng.uniform(0, 0.1, len(p.tracks)), rng.uniform(0, 0.2, len(p.tracks))
+    unsure = replace(p, tracks=replace(p.tracks, position_std=pos_std, velocity_std=vel_std))
+    b, u = evaluate(p, targets)[2], evaluate(unsure, targets)[2]
+    assert set(b.near) <= set(u.near)                  # grown, they come nearer
+    common = np.flatnonzero(np.isin(u.near, b.near))
+    grown = p.cfg.track_uncertainty_gain * np.hypot(pos_std[b.near][:, None],
+                                                    p.times * vel_std[b.near][:, None])
+    np.testing.assert_allclose(u.clearances[common], b.clearances - grown[:, None, :],
+                               atol=1e-12)
+    off = replace(unsure, cfg=p.cfg.with_values(track_uncertainty_gain=0.0))
+    np.testing.assert_allclose(evaluate(off, targets)[0], evaluate(p, targets)[0])
+    with pytest.raises(ValueError, match='tracks.velocity_std'):
+        replace(p.tracks, velocity_std=-vel_std)

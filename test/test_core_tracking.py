@@ -104,3 +104,29 @@ def test_any_sequence_gives_finite_tracks(seq):
 def test_bad_settings_are_refused(bad):
     with pytest.raises(ValueError, match=next(iter(bad))):
         TrackTable(**bad)
+
+
+def test_the_scatter_of_noisy_tracks_gives_their_uncertainty_and_clean_ones_none():
+    rng = np.random.default_rng(4)
+    m, sigma, dt = 4000, 0.1, 0.1
+    start, vel = rng.uniform(-10, 10, (m, 2)), rng.uniform(-1, 1, (m, 2))
+    noisy, clean = TrackTable(window=0.95), TrackTable(window=0.95)
+    keys = list(range(m))
+    for k in range(30):
+        t = dt * k
+        truth = start + t * vel
+        noisy.update_many(keys, truth + rng.normal(0, sigma, (m, 2)), np.full(m, 0.3),
+                          np.full(m, t))
+        clean.update_many(keys, truth, np.full(m, 0.3), np.full(m, t))
+    got, exact = noisy.tracks(2.9), clean.tracks(2.9)
+    np.testing.assert_allclose(exact.position_std, 0.0, atol=1e-9)
+    np.testing.assert_allclose(exact.velocity_std, 0.0, atol=1e-9)
+    # least squares over 10 points 0.1 s apart: the end point's and the slope's deviations
+    tc = dt * np.arange(10) - 0.45
+    want_p, want_v = sigma * np.sqrt(1 / 10 + 0.45 ** 2 / (tc @ tc)), sigma / np.sqrt(tc @ tc)
+    assert np.median(got.position_std) == pytest.approx(want_p, rel=0.1)
+    assert np.median(got.velocity_std) == pytest.approx(want_v, rel=0.1)
+    err = np.hypot(*(got.centers - (start + 2.9 * vel)).T) / np.sqrt(2)   # per axis
+    assert np.sqrt(np.mean(err ** 2)) < 1.5 * want_p       # no worse than the fit promises
+    r = got.inflated_radii(np.array([0.0, 1.0]), 2.0)
+    assert r.shape == (2, m) and np.all(r[1] > r[0]) and np.all(r[0] > 0.3)

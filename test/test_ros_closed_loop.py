@@ -37,5 +37,7 @@ def test_faults_injected_by_the_fake_world_leave_commands_safe(scenario_dir, tmp
               domain_id=next_domain(), wall_timeout=240, world_params=faults)
     assert out['status'] in ('success', 'timeout'), out       # never a collision
     rows = [list(map(float, line.split(','))) for line in csv.read_text().splitlines()[1:]]
-    assert all(0.0 <= r[4] <= 0.8 + 1e-9 and abs(r[5]) <= math.pi / 6 + 1e-9 for r in rows)
+    rounding = 5e-7                                   # the CSV keeps 6 decimals
+    assert all(0.0 <= r[4] <= 0.8 + rounding and abs(r[5]) <= math.pi / 6 + rounding
+               for r in rows)
     assert all(math.isfinite(x) for r in rows for x in r)

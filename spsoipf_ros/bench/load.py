@@ -3,7 +3,8 @@
 ``spsoipf-load-bench [--tracks 2000] [--rate 20] [--odom-rate 100] [--duration 60]
 [-p NAME:=VALUE ...]`` runs a publisher process (odometry and a MarkerArray of moving
 tracks) against the planner node in this process, and prints JSON: the control rate it
-held, its tick time, how many tracks it considered, and its resident memory over the run.
+held, its tick time, how many tracks it considered, and its resident memory over the run
+(means of either half, the largest, and once a minute from the start).
 """
 import argparse
 import json
@@ -132,7 +133,8 @@ def run(tracks=2000, rate=20.0, odom_rate=100.0, duration=60.0, params=None, dom
                 tracks_held=int(np.median(considered)) if considered else 0,
                 rss_mib_first_half=round(float(mem[:half].mean()), 1) if half else None,
                 rss_mib_second_half=round(float(mem[half:].mean()), 1) if half else None,
-                rss_mib_max=round(float(mem.max()), 1) if len(mem) else None)
+                rss_mib_max=round(float(mem.max()), 1) if len(mem) else None,
+                rss_mib_each_minute=[round(float(m), 1) for _, m in memory[::60]])
 
 
 def main(argv=None):

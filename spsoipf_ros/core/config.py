@@ -57,6 +57,10 @@ PARAMETERS = {
     'rollout_dt': Spec(0.1, 'Rollout step [s]; also the collision-check spacing', 0.01, 1.0),
     'safety_margin': Spec(0.05, 'Clearance below which the barrier counts a collision [m]',
                           0.0, 2.0),
+    'track_uncertainty_gain': Spec(1.0, 'Obstacles are grown by this many standard '
+                                   'deviations of their predicted centres, as the scatter '
+                                   'of their observations about the fitted tracks gives '
+                                   'them (0: off) [-]', 0.0, 10.0),
     'max_obstacles': Spec(0, 'Nearest tracks considered per tick; 0 = all', 0, 100000),
     # potentials
     'attraction_gain': Spec(1.0, 'eps of eq. 2 [1/m^2]', 1e-6, 1e6),

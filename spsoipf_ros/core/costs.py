@@ -71,6 +71,12 @@ class Problem:
         return np.where(still, self.static_reach, np.inf)
 
     @cached_property
+    def radii(self):
+        """(K, M) the obstacles' radii at the rollout times, grown by
+        ``track_uncertainty_gain`` standard deviations of their predicted centres [m]."""
+        return self.tracks.inflated_radii(self.times, self.cfg.track_uncertainty_gain)
+
+    @cached_property
     def obstacle_positions(self):
         """(K, M, 2) constant-velocity predicted centres at the rollout times [m]."""
         return self.tracks.predicted(self.times)
@@ -157,7 +163,7 @@ class Batch:
                                    ox - self.x.max(axis=0)[:, None]), 0.0)
         gy = np.maximum(np.maximum(self.y.min(axis=0)[:, None] - oy,
                                    oy - self.y.max(axis=0)[:, None]), 0.0)
-        gap = np.hypot(gx, gy) - p.tracks.radii - p.cfg.robot_radius     # (K, M)
+        gap = np.hypot(gx, gy) - p.radii - p.cfg.robot_radius            # (K, M)
         return np.flatnonzero((gap <= self.reach).any(axis=0))
 
     @cached_property
@@ -166,14 +172,14 @@ class Batch:
         (the obstacles :attr:`near` lists, in that order)."""
         p = self.problem
         obs = p.obstacle_positions[:, self.near].transpose(2, 1, 0)       # (2, M', K)
-        rad = p.tracks.radii[self.near] + p.cfg.robot_radius
+        rad = p.radii[:, self.near].T + p.cfg.robot_radius               # (M', K)
         dx = self.x - obs[0][:, None, :]                                  # (M', N, K)
         dy = self.y - obs[1][:, None, :]
         dx *= dx
         dy *= dy
         dx += dy
         np.sqrt(dx, out=dx)
-        dx -= rad[:, None, None]
+        dx -= rad[:, None, :]
         return dx
 
     @cached_property

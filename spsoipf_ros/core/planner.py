@@ -61,7 +61,8 @@ def select_tracks(tracks, position, cfg):
     """
     if len(tracks) == 0:
         return tracks, 0
-    gap = (np.linalg.norm(tracks.centers - position, axis=1) - tracks.radii - cfg.robot_radius)
+    gap = (np.linalg.norm(tracks.centers - position, axis=1)
+           - tracks.inflated_radii(cfg.horizon, cfg.track_uncertainty_gain) - cfg.robot_radius)
     speed = np.linalg.norm(tracks.velocities, axis=1)
     v_max = cfg.max_linear_velocity
     u_max = cfg.max_obstacle_speed or 2.0 * v_max

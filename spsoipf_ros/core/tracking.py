@@ -20,9 +20,12 @@ class TrackTable:
     averaged out of both.
     Tracks not refreshed within ``timeout`` [s] expire. A track whose estimated speed stays
     below ``still_speed`` [m/s] is standing still since the first such observation.
+    The scatter of the observations about the fitted line (its variance low-pass filtered
+    as the velocity) gives the standard deviations of the fitted position and slope, by
+    least squares' formulas (a track's own noise, or how far it is from moving straight).
     """
 
-    def __init__(self, timeout=1.0, smoothing=0.5, still_speed=0.05, window=0.5):
+    def __init__(self, timeout=1.0, smoothing=0.5, still_speed=0.05, window=1.0):
         if not timeout > 0:
             raise ValueError(f'track timeout: must be > 0, got {timeout}')
         if not 0 < smoothing <= 1:
@@ -45,6 +48,9 @@ class TrackTable:
         self._vel = np.zeros((0, 2))        # [m/s], valid where observed
         self._observed = np.zeros(0, bool)
         self._since = np.zeros(0)           # standing still since [s]; NaN if moving
+        self._scatter = np.zeros(0)         # variance about the fitted line [m^2]
+        self._pos_std = np.zeros(0)         # [m]
+        self._vel_std = np.zeros(0)         # [m/s]
         self._hist_t = np.zeros((0, HISTORY))      # stamps [s], a ring; NaN = empty
         self._hist_x = np.zeros((0, HISTORY))      # positions seen [m]
         self._hist_y = np.zeros((0, HISTORY))
@@ -54,8 +60,8 @@ class TrackTable:
         """Keep only the rows where the (rows,) bool ``keep`` holds."""
         self._keys = [k for k, kept in zip(self._keys, keep) if kept]
         self._row = {k: i for i, k in enumerate(self._keys)}
-        for name in ('_pos', '_radius', '_stamp', '_vel', '_observed', '_since', '_hist_t',
-                     '_hist_x', '_hist_y', '_next'):
+        for name in ('_pos', '_radius', '_stamp', '_vel', '_observed', '_since', '_scatter',
+                     '_pos_std', '_vel_std', '_hist_t', '_hist_x', '_hist_y', '_next'):
             setattr(self, name, getattr(self, name)[keep])
 
     def remove(self, keys):
@@ -79,6 +85,8 @@ class TrackTable:
             self._vel = np.concatenate([self._vel, np.zeros((grow, 2))])
             self._observed = np.concatenate([self._observed, np.zeros(grow, bool)])
             self._since = np.concatenate([self._since, np.full(grow, np.nan)])
+            for name in ('_scatter', '_pos_std', '_vel_std'):
+                setattr(self, name, np.concatenate([getattr(self, name), np.zeros(grow)]))
             self._hist_t = np.concatenate([self._hist_t, np.full((grow, HISTORY), np.nan)])
             self._hist_x = np.concatenate([self._hist_x, np.zeros((grow, HISTORY))])
             self._hist_y = np.concatenate([self._hist_y, np.zeros((grow, HISTORY))])
@@ -113,6 +121,7 @@ class TrackTable:
         self._hist_t[rows[back]] = np.nan
         self._observed[rows[back]] = False
         self._since[rows[back]] = np.nan
+        self._scatter[rows[back]] = 0.0
         same = np.abs(dt) < MIN_STEP
         self._pos[rows[same]] = p[same]
         self._radius[rows] = r
@@ -139,6 +148,17 @@ class TrackTable:
             / var[:, None]                                        # (K, 2) [m/s]
         fit = np.column_stack([x_mean, y_mean]) - slope * t_mean[:, None]
         fit = np.where(seen_before[:, None], fit, p)
+        rx = np.where(use, x - fit[:, :1] - slope[:, :1] * rel, 0.0)
+        ry = np.where(use, y - fit[:, 1:] - slope[:, 1:] * rel, 0.0)
+        scatter = (np.einsum('ij,ij->i', rx, rx) + np.einsum('ij,ij->i', ry, ry)) \
+            / (2.0 * np.maximum(n - 2, 1))                        # (K,) per axis [m^2]
+        known = n >= 3
+        old = self._scatter[rows]
+        scatter = np.where(known, np.where(old > 0, self.smoothing * scatter
+                                           + (1.0 - self.smoothing) * old, scatter), old)
+        self._scatter[rows] = scatter
+        self._pos_std[rows] = np.sqrt(scatter * (1.0 / n + t_mean ** 2 / var))
+        self._vel_std[rows] = np.sqrt(scatter / var)
 
         was = self._observed[rows]
         vel = np.where(was[:, None], self.smoothing * slope
@@ -164,4 +184,5 @@ class TrackTable:
         rows = slice(None) if still_for is None else now - self._since >= still_for
         ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)[:, None]
         return Tracks(self._pos[rows] + ahead * self._vel[rows], self._radius[rows],
-                      self._vel[rows], self._observed[rows])
+                      self._vel[rows], self._observed[rows], self._pos_std[rows],
+                      self._vel_std[rows])

@@ -57,13 +57,17 @@ class Tracks:
 
     centers: (M, 2) [m]; radii: (M,) [m], >= 0; velocities: (M, 2) [m/s];
     observed: (M,) bool, True where the velocity is known (measured or estimated),
-    False where it is a placeholder (zeros) and d0 falls back to eq. 8's other cases.
+    False where it is a placeholder (zeros) and d0 falls back to eq. 8's other cases;
+    position_std: (M,) [m] and velocity_std: (M,) [m/s], the standard deviations of the
+    estimated centre and velocity (per axis; zeros: exact).
     """
 
     centers: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     radii: np.ndarray = field(default_factory=lambda: np.zeros(0))
     velocities: np.ndarray = None
     observed: np.ndarray = None
+    position_std: np.ndarray = None
+    velocity_std: np.ndarray = None
 
     def __post_init__(self):
         c = finite_array('tracks.centers', self.centers)
@@ -86,6 +90,12 @@ class Tracks:
         object.__setattr__(self, 'radii', r)
         object.__setattr__(self, 'velocities', u)
         object.__setattr__(self, 'observed', obs)
+        for name in ('position_std', 'velocity_std'):
+            std = np.zeros(m) if getattr(self, name) is None else finite_array(
+                f'tracks.{name}', getattr(self, name), (m,))
+            if np.any(std < 0):
+                raise ValueError(f'tracks.{name}: negative')
+            object.__setattr__(self, name, std)
 
     def __len__(self):
         return self.centers.shape[0]
@@ -93,7 +103,14 @@ class Tracks:
     def subset(self, index):
         """Tracks at ``index`` (an integer index array or a boolean mask)."""
         return Tracks(self.centers[index], self.radii[index], self.velocities[index],
-                      self.observed[index])
+                      self.observed[index], self.position_std[index],
+                      self.velocity_std[index])
+
+    def inflated_radii(self, t, gain):
+        """Radii grown by ``gain`` standard deviations of the predicted centre at times t
+        (K,) [s]: (K, M) [m], radius + gain * hypot(position_std, t * velocity_std)."""
+        t = np.asarray(t, dtype=float)[..., None]
+        return self.radii + gain * np.hypot(self.position_std, t * self.velocity_std)
 
     def predicted(self, t):
         """Constant-velocity centres at times t: (...,) [s] -> (..., M, 2) [m]."""

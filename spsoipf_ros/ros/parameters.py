@@ -21,7 +21,7 @@ PLANNER_NODE = {
     'track_timeout': Spec(1.0, 'A track not refreshed for this long expires [s]', 0.01, 60.0),
     'track_velocity_smoothing': Spec(0.5, 'Low-pass factor of the track velocity estimate '
                                      '(1 = raw finite difference)', 0.01, 1.0),
-    'track_velocity_window': Spec(0.5, 'Track velocities are fitted over this much history '
+    'track_velocity_window': Spec(1.0, 'Track velocities are fitted over this much history '
                                   '[s]', 0.0, 10.0),
     'max_tracks': Spec(2000, 'Tracks updated per obstacle message, the nearest to the robot '
                        '(chosen in numpy); 0 = all', 0, 1000000),
