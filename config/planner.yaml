@@ -42,7 +42,7 @@ spsoipf_planner:
     guidance_resolution: 0.1
     guidance_window: 20.0
     guidance_margin: 0.1
-    guidance_replan_period: 0.25
+    guidance_replan_period: 5.0
     guidance_deviation: 1.0
     guidance_cost_to_go: true
     static_reach_from_path: true

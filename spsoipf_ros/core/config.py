@@ -92,10 +92,10 @@ PARAMETERS = {
                             'memory for far goals)', 10.0, 1e6),
     'guidance_margin': Spec(0.1, 'Clearance the guidance path keeps beyond the robot radius '
                             'where it can [m]', 0.0, 5.0),
-    'guidance_replan_period': Spec(0.25, 'Replan the guidance path at least this often, '
-                                   'from where the robot is (costly searches wait longer: '
-                                   'guidance.CELLS_PER_SECOND) [s]',
-                                   0.05, 600.0),
+    'guidance_replan_period': Spec(5.0, 'Replan the guidance path at least this often, '
+                                   'from where the robot is (new goals, obstacles coming '
+                                   'or going or drifting, straying from the path replan '
+                                   'sooner) [s]', 0.05, 600.0),
     'guidance_deviation': Spec(1.0, 'Replan when the robot is this far off the path [m]',
                                0.05, 100.0),
     'guidance_cost_to_go': Spec(True, 'Attract down the guidance\'s cost-to-go field; false: '
