@@ -49,8 +49,9 @@ PARAMETERS = {
                                     'width per iteration', 0.01, 1.0),
     'grid_v': Spec(7, 'Linear samples of the grid optimiser', 2, 101),
     'grid_w': Spec(11, 'Angular samples of the grid optimiser', 2, 101),
-    'manoeuvres': Spec(True, 'Also score two pursuit manoeuvres (drive to the target and '
-                       'stop there, turning in place first or while driving)'),
+    'manoeuvres': Spec(True, 'Also score pursuit manoeuvres (drive to the target and stop '
+                       'there, turning in place first or while driving; follow the '
+                       'guidance path)'),
     'seed': Spec(0, 'Seed of the random generator', 0, 2 ** 31 - 1),
     # rollout
     'horizon': Spec(2.0, 'Rollout horizon [s]', 0.1, 20.0),
