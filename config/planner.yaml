@@ -62,7 +62,7 @@ spsoipf_planner:
     control_frequency: 10.0
     odom_timeout: 0.5
     track_timeout: 1.0
-    track_velocity_smoothing: 0.5
+    track_velocity_smoothing: 0.2
     track_velocity_window: 1.0
     max_tracks: 2000
     blocked_timeout: 20.0

@@ -25,7 +25,7 @@ class TrackTable:
     least squares' formulas (a track's own noise, or how far it is from moving straight).
     """
 
-    def __init__(self, timeout=1.0, smoothing=0.5, still_speed=0.05, window=1.0):
+    def __init__(self, timeout=1.0, smoothing=0.2, still_speed=0.05, window=1.0):
         if not timeout > 0:
             raise ValueError(f'track timeout: must be > 0, got {timeout}')
         if not 0 < smoothing <= 1:

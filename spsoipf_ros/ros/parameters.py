@@ -19,7 +19,7 @@ PLANNER_NODE = {
     'control_frequency': Spec(10.0, 'Rate of the control loop [Hz]', 0.5, 200.0),
     'odom_timeout': Spec(0.5, 'Odometry older than this stops the robot [s]', 0.01, 60.0),
     'track_timeout': Spec(1.0, 'A track not refreshed for this long expires [s]', 0.01, 60.0),
-    'track_velocity_smoothing': Spec(0.5, 'Low-pass factor of the track velocity estimate '
+    'track_velocity_smoothing': Spec(0.2, 'Low-pass factor of the track velocity estimate '
                                      '(1 = raw finite difference)', 0.01, 1.0),
     'track_velocity_window': Spec(1.0, 'Track velocities are fitted over this much history '
                                   '[s]', 0.0, 10.0),
