@@ -26,16 +26,15 @@ def run(scenario, cfg, seed=0, control_period=0.1, faults=None):
     radii = np.array([o.radius for o in scenario.obstacles]).reshape(-1)
     command, decisions, state = np.zeros(2), [], None
     while world.status == 'running':
-        seen = (RobotState(world.x, world.y, world.yaw, world.v, world.w), world.obstacles_at(),
-                np.ones(len(radii), bool), world.t)
+        pose, centers, kept = (world.x, world.y, world.yaw), world.obstacles_at(), \
+            np.ones(len(radii), bool)
         if faults is not None:
-            centers, kept = faults.tracks(seen[1])
-            seen = (RobotState(*faults.odometry(world.x, world.y, world.yaw), world.v, world.w),
-                    centers, kept, world.t)
-        for pose, centers, kept, stamp in faults.send(world.t, seen) if faults else [seen]:
-            ids = np.flatnonzero(kept)
+            centers, kept = faults.tracks(centers)
+            pose = faults.odometry(*pose)
+        seen = (RobotState(*pose, world.v, world.w), centers, kept, world.t)
+        for state, centers, kept, stamp in faults.send(world.t, seen) if faults else [seen]:
+            ids = np.flatnonzero(kept)          # what arrives now, late if delayed
             table.update_many(list(ids), centers[ids], radii[ids], np.full(len(ids), stamp))
-            state = pose
         table.expire(world.t)
         if nav.goal is not None and state is not None:
             d = nav.tick(world.t, state, table.tracks(world.t),

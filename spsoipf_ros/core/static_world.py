@@ -114,25 +114,15 @@ class StaticWorld:
         _, idx = self._box_tree.query(p, k=k)
         return box_clearance(p[:, None, :], self.boxes[idx.reshape(len(p), k)]).min(axis=1)
 
-    @cached_property
-    def _grids(self):
-        return {}
-
     def clearance_grid(self, lo, hi, resolution):
         """(H, W) clearance [m] at the centres of the cells of ``resolution`` [m] over the
-        box lo (2,) .. hi (2,) [m]; cell (i, j) is centred at lo + (j + 0.5, i + 0.5) res.
-        Kept per box, as searches for several inflations share it (read only)."""
-        key = (*np.asarray(lo, float), *np.asarray(hi, float), float(resolution))
-        if key not in self._grids:
-            nx = max(1, int(np.ceil((hi[0] - lo[0]) / resolution)))
-            ny = max(1, int(np.ceil((hi[1] - lo[1]) / resolution)))
-            xs = lo[0] + (np.arange(nx) + 0.5) * resolution
-            ys = lo[1] + (np.arange(ny) + 0.5) * resolution
-            gx, gy = np.meshgrid(xs, ys)
-            grid = self.clearance(np.stack([gx, gy], axis=-1))
-            grid.flags.writeable = False
-            self._grids[key] = grid
-        return self._grids[key]
+        box lo (2,) .. hi (2,) [m]; cell (i, j) is centred at lo + (j + 0.5, i + 0.5) res."""
+        nx = max(1, int(np.ceil((hi[0] - lo[0]) / resolution)))
+        ny = max(1, int(np.ceil((hi[1] - lo[1]) / resolution)))
+        xs = lo[0] + (np.arange(nx) + 0.5) * resolution
+        ys = lo[1] + (np.arange(ny) + 0.5) * resolution
+        gx, gy = np.meshgrid(xs, ys)
+        return self.clearance(np.stack([gx, gy], axis=-1))
 
     def visible(self, a, b, inflate, step):
         """True where the straight segments a (N, 2) -> b (N, 2) keep ``inflate`` [m] of
@@ -263,23 +253,22 @@ def _dijkstra_in(world, start, goal, inflate, lo, hi, resolution, prefer):
         neighbour[(*block(di, dj), moves + m)] = np.where(ok, ids[block(0, 0)], -1)
     neighbour = neighbour.reshape(free.size, 2 * moves)
     edge = neighbour >= 0                        # CSR straight from it: rows in cell order
-    count = np.count_nonzero(edge)
+    per_cell = edge.sum(axis=1)
+    count = int(per_cell.sum())
     data = np.empty(count + len(exits))
     data[:count] = np.broadcast_to(np.array([resolution * np.hypot(di, dj)
                                              for (di, dj), _ in _MOVES] * 2), edge.shape)[edge]
     data[count:] = exit_cost
+    indices = np.concatenate([neighbour[edge], exits])   # int32, as the cell ids
+    del neighbour, edge
     narrow = (clear < prefer).ravel()
     if narrow.any():
-        near = narrow[neighbour[edge]]
-        near |= np.repeat(narrow, edge.sum(axis=1))
+        near = narrow[indices[:count]]
+        near |= np.repeat(narrow, per_cell)
         data[:count][near] *= 1.0 + NARROW_COST
-    indices = np.empty(count + len(exits), np.int32)
-    indices[:count] = neighbour[edge]
-    indices[count:] = exits
     indptr = np.zeros(source + 2, np.int64)
-    np.cumsum(edge.sum(axis=1), out=indptr[1:-1])
+    np.cumsum(per_cell, out=indptr[1:-1])
     indptr[-1] = len(indices)
-    del neighbour, edge
     graph = csr_matrix((data, indices, indptr), shape=(source + 1, source + 1))
     dist, pred = dijkstra(graph, indices=source, return_predecessors=True)
     return CostToGo(dist[:source].reshape(ny, nx), lo, resolution, np.asarray(goal, float)), \
@@ -313,12 +302,13 @@ def route(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=3
         chain.append(pred[chain[-1]])
     cells = centres[chain + [chain[-1]]]         # start ... goal, two points at least
     cells[0] = start
-    if np.hypot(*(cells[-1] - goal)) <= field.resolution:
+    leaves = np.hypot(*(cells[-1] - goal)) > field.resolution   # the window, for the goal
+    if not leaves:
         cells[-1] = goal
-        return (*_pull(world, cells, max(inflate, prefer), field.resolution, iterations),
-                field)
     path, length = _pull(world, cells, max(inflate, prefer), field.resolution, iterations)
-    return np.vstack([path, goal]), length + float(np.hypot(*(path[-1] - goal))), field
+    if leaves:                                   # on straight from where it leaves
+        path, length = np.vstack([path, goal]), length + float(np.hypot(*(path[-1] - goal)))
+    return path, length, field
 
 
 def shortest_path(world, start, goal, inflate, resolution=0.05, margin=1.0, iterations=300):

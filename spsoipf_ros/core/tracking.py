@@ -8,6 +8,21 @@ MIN_STEP = 1e-6
 """Observations closer in time than this [s] count as the same stamp."""
 HISTORY = 16
 """Observations kept per track [-]; a window holding more than this uses the newest ones."""
+_COLUMNS = {                      # per track: (shape of its entry, dtype, value of a new one)
+    '_pos': ((2,), float, 0.0),             # fitted position at the newest stamp [m]
+    '_radius': ((), float, 0.0),            # [m]
+    '_stamp': ((), float, -np.inf),         # newest stamp [s]
+    '_vel': ((2,), float, 0.0),             # [m/s], valid where observed
+    '_observed': ((), bool, False),
+    '_since': ((), float, np.nan),          # standing still since [s]; NaN if moving
+    '_scatter': ((), float, 0.0),           # variance about the fitted line [m^2]
+    '_pos_std': ((), float, 0.0),           # [m]
+    '_vel_std': ((), float, 0.0),           # [m/s]
+    '_hist_t': ((HISTORY,), float, np.nan),  # stamps [s], a ring; NaN = empty
+    '_hist_x': ((HISTORY,), float, 0.0),    # positions seen [m]
+    '_hist_y': ((HISTORY,), float, 0.0),
+    '_next': ((), int, 0),                  # the ring's column written next
+}
 
 
 class TrackTable:
@@ -42,26 +57,14 @@ class TrackTable:
     def clear(self):
         self._keys = []              # row -> key
         self._row = {}               # key -> row
-        self._pos = np.zeros((0, 2))        # fitted position at the newest stamp [m]
-        self._radius = np.zeros(0)          # [m]
-        self._stamp = np.zeros(0)           # newest stamp [s]
-        self._vel = np.zeros((0, 2))        # [m/s], valid where observed
-        self._observed = np.zeros(0, bool)
-        self._since = np.zeros(0)           # standing still since [s]; NaN if moving
-        self._scatter = np.zeros(0)         # variance about the fitted line [m^2]
-        self._pos_std = np.zeros(0)         # [m]
-        self._vel_std = np.zeros(0)         # [m/s]
-        self._hist_t = np.zeros((0, HISTORY))      # stamps [s], a ring; NaN = empty
-        self._hist_x = np.zeros((0, HISTORY))      # positions seen [m]
-        self._hist_y = np.zeros((0, HISTORY))
-        self._next = np.zeros(0, int)              # the ring's column written next
+        for name, (shape, dtype, _) in _COLUMNS.items():
+            setattr(self, name, np.zeros((0, *shape), dtype))
 
     def _keep(self, keep):
         """Keep only the rows where the (rows,) bool ``keep`` holds."""
         self._keys = [k for k, kept in zip(self._keys, keep) if kept]
         self._row = {k: i for i, k in enumerate(self._keys)}
-        for name in ('_pos', '_radius', '_stamp', '_vel', '_observed', '_since', '_scatter',
-                     '_pos_std', '_vel_std', '_hist_t', '_hist_x', '_hist_y', '_next'):
+        for name in _COLUMNS:
             setattr(self, name, getattr(self, name)[keep])
 
     def remove(self, keys):
@@ -76,21 +79,12 @@ class TrackTable:
         """Row of each key, new rows (empty, unobserved) for unknown ones: (K,) int."""
         new = [k for k in dict.fromkeys(keys) if k not in self._row]
         if new:
-            n, grow = len(self), len(new)
+            n = len(self)
+            for name, (shape, dtype, value) in _COLUMNS.items():
+                setattr(self, name, np.concatenate(
+                    [getattr(self, name), np.full((len(new), *shape), value, dtype)]))
             self._keys += new
             self._row.update((k, n + i) for i, k in enumerate(new))
-            self._pos = np.concatenate([self._pos, np.zeros((grow, 2))])
-            self._radius = np.concatenate([self._radius, np.zeros(grow)])
-            self._stamp = np.concatenate([self._stamp, np.full(grow, -np.inf)])
-            self._vel = np.concatenate([self._vel, np.zeros((grow, 2))])
-            self._observed = np.concatenate([self._observed, np.zeros(grow, bool)])
-            self._since = np.concatenate([self._since, np.full(grow, np.nan)])
-            for name in ('_scatter', '_pos_std', '_vel_std'):
-                setattr(self, name, np.concatenate([getattr(self, name), np.zeros(grow)]))
-            self._hist_t = np.concatenate([self._hist_t, np.full((grow, HISTORY), np.nan)])
-            self._hist_x = np.concatenate([self._hist_x, np.zeros((grow, HISTORY))])
-            self._hist_y = np.concatenate([self._hist_y, np.zeros((grow, HISTORY))])
-            self._next = np.concatenate([self._next, np.zeros(grow, int)])
         row = self._row
         return np.fromiter((row[k] for k in keys), dtype=int, count=len(keys))
 
