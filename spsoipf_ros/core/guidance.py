@@ -30,13 +30,19 @@ def world_from(still, walls=None):
                        np.zeros((0, 4)) if walls is None else walls.boxes, walls)
 
 
-def drift(before, after):
+def drift(before, after, path=None, tight=0.0):
     """How far [m] the static world ``after`` lies from ``before`` (StaticWorlds): the
     largest distance of a disc of ``after`` from the nearest disc of ``before`` plus the
-    change of radius; inf if the discs are more or fewer or the map cells changed."""
-    if len(before.centers) != len(after.centers) or before.boxes.shape != after.boxes.shape \
-            or not np.array_equal(before.boxes, after.boxes):
+    change of radius; inf if the discs are more or fewer. Walls that changed (a rolling
+    local map changes with every scan) count as inf only where they now come within
+    ``tight`` [m] of ``path`` (P, 2) (the path is blocked; None: any change)."""
+    if len(before.centers) != len(after.centers):
         return math.inf
+    if before.boxes.shape != after.boxes.shape or not np.array_equal(before.boxes,
+                                                                      after.boxes):
+        walls = StaticWorld(np.zeros((0, 2)), np.zeros(0), after.boxes, after.walls)
+        if path is None or walls.clearance(path[1:]).min(initial=np.inf) < tight:
+            return math.inf
     if not len(after.centers):
         return 0.0
     d, i = cKDTree(before.centers).query(after.centers)
@@ -68,7 +74,7 @@ class Guidance:
         if not (force or self.goal is None or not np.allclose(goal, self.goal, atol=1e-3)):
             if since < self.searched / CELLS_PER_SECOND:
                 return False
-            moved = drift(self.world, world)
+            moved = drift(self.world, world, self.path, cfg.robot_radius + cfg.safety_margin)
             if not math.isinf(moved) and (since < MIN_REPLAN or (
                     since < cfg.guidance_replan_period and self.path is not None
                     and moved <= DRIFT

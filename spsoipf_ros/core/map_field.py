@@ -21,14 +21,15 @@ class MapField:
     """occupied: (R, C) bool, row 0 at the bottom (lowest y); resolution [m] of its cells;
     origin (2,) world position of the grid's lower-left corner [m].
 
-    The map's cells are split into sub-cells of at most ``FINE``; the clearance at a
+    The map's cells are split into sub-cells of at most ``fine`` [m] and padded with
+    ``pad`` [m] of free cells; the clearance at a
     sub-cell centre is its distance to the nearest occupied sub-cell centre minus half a
     sub-cell (the distance to that square, within about a third of a sub-cell on the
     diagonal), interpolated bilinearly between sub-cell centres; negative inside occupied
     cells.
     """
 
-    def __init__(self, occupied, resolution, origin):
+    def __init__(self, occupied, resolution, origin, fine=FINE, pad=PAD):
         occupied = np.asarray(occupied, dtype=bool)
         if occupied.ndim != 2 or not occupied.size:
             raise ValueError(f'map: expected a non-empty 2-D grid, got shape {occupied.shape}')
@@ -37,11 +38,11 @@ class MapField:
         origin = np.asarray(origin, dtype=float)
         if origin.shape != (2,) or not np.all(np.isfinite(origin)):
             raise ValueError(f'map.origin: expected 2 finite numbers, got {origin}')
-        split = max(1, int(np.ceil(resolution / FINE - 1e-9)))
+        split = max(1, int(np.ceil(resolution / fine - 1e-9)))
         split = max(1, min(split, int(np.sqrt(MAX_FINE_CELLS / occupied.size))))
         self.map_resolution = float(resolution)
         self.resolution = float(resolution) / split           # of the field's sub-cells
-        pad = int(np.ceil(PAD / self.resolution))
+        pad = int(np.ceil(pad / self.resolution))
         grid = np.pad(np.kron(occupied, np.ones((split, split), dtype=bool)), pad)
         self.map_origin = origin                              # lower-left of the map
         self.origin = origin - pad * self.resolution          # lower-left of the padded grid
@@ -92,3 +93,30 @@ class MapField:
         dx = (1 - fr) * (f[r0, c0 + 1] - f[r0, c0]) + fr * (f[r0 + 1, c0 + 1] - f[r0 + 1, c0])
         dy = (1 - fc) * (f[r0 + 1, c0] - f[r0, c0]) + fc * (f[r0 + 1, c0 + 1] - f[r0, c0 + 1])
         return np.stack([dx, dy], axis=-1) / self.resolution
+
+
+class WallUnion:
+    """Several walls (MapFields) as one: the clearance is the least of theirs, its gradient
+    that of the nearest, the occupied squares all of theirs (of different sizes)."""
+
+    def __init__(self, fields):
+        self.fields = list(fields)
+        self.any = any(f.any for f in self.fields)
+
+    @cached_property
+    def boxes(self):
+        return np.vstack([f.boxes for f in self.fields])
+
+    def clearance(self, points):
+        return np.min([f.clearance(points) for f in self.fields], axis=0)
+
+    def gradient(self, points):
+        c = np.array([f.clearance(points) for f in self.fields])           # (F, ...)
+        g = np.array([f.gradient(points) for f in self.fields])            # (F, ..., 2)
+        return np.take_along_axis(g, np.argmin(c, axis=0)[None, ..., None], axis=0)[0]
+
+
+def combine(*fields):
+    """The walls of every field given that is not None, as one (None if none)."""
+    fields = [f for f in fields if f is not None]
+    return None if not fields else fields[0] if len(fields) == 1 else WallUnion(fields)

@@ -116,3 +116,12 @@ class Tracks:
         """Constant-velocity centres at times t: (...,) [s] -> (..., M, 2) [m]."""
         t = np.asarray(t, dtype=float)
         return self.centers + t[..., None, None] * self.velocities
+
+
+def concat_tracks(parts):
+    """Several Tracks as one, in order."""
+    parts = list(parts)
+    if len(parts) == 1:
+        return parts[0]
+    return Tracks(*(np.concatenate([getattr(t, name) for t in parts]) for name in (
+        'centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std')))

@@ -86,6 +86,13 @@ class World:
                 self.status = 'timeout'
         return self.status
 
+    def scan(self, spec, laser, rng):
+        """The laser ``spec`` (core.laser.LaserSpec) mounted at ``laser``
+        (core.laser.LaserPose) reads the world now: (core.laser.Scan stamped now, (N,) the
+        obstacle index each beam hit, -1 for a map cell or nothing)."""
+        pose = laser.in_world(self.x, self.y, self.yaw)
+        return spec.read(pose, self.obstacles_at(), self.radii, self.boxes, rng, self.t)
+
     def write_trajectory(self, path):
         """Write the rows as CSV t,x,y,yaw,v,w."""
         with open(path, 'w') as f:

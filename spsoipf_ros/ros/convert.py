@@ -2,16 +2,19 @@
 
 Readers raise ``ValueError`` naming the offending field; writers take plain numbers.
 """
+import array
 import math
 from typing import NamedTuple
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from geometry_msgs.msg import Point, PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.serialization import serialize_message
+from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import Marker, MarkerArray
 
+from spsoipf_ros.core.laser import Scan
 from spsoipf_ros.core.types import RobotState
 from spsoipf_ros.ros.marker_cdr import read_markers
 
@@ -207,17 +210,20 @@ OCCUPIED = 50
 """OccupancyGrid values at or above this are walls; below (and -1, unknown) are free."""
 
 
-def occupancy_grid(occupied, resolution, origin, frame_id, stamp):
+def occupancy_grid(occupied, resolution, origin, frame_id, stamp, unknown=None):
     """(R, C) bool grid (row 0 at the bottom), cell size [m], origin (2,) [m] ->
-    nav_msgs/OccupancyGrid (100 occupied, 0 free)."""
+    nav_msgs/OccupancyGrid (100 occupied, 0 free, -1 where ``unknown`` (R, C) bool)."""
     occupied = np.asarray(occupied, dtype=bool)
+    values = occupied.astype(np.int8) * 100
+    if unknown is not None:
+        values[np.asarray(unknown, bool) & ~occupied] = -1
     msg = OccupancyGrid()
     msg.header.frame_id, msg.header.stamp = frame_id, stamp
     msg.info.resolution = float(resolution)
     msg.info.height, msg.info.width = occupied.shape
     msg.info.origin.position.x, msg.info.origin.position.y = (float(v) for v in origin)
     msg.info.origin.orientation.w = 1.0
-    msg.data = (occupied.astype(np.int8) * 100).ravel().tolist()
+    msg.data = array.array('b', values.tobytes())
     return msg
 
 
@@ -251,3 +257,87 @@ def path_points(msg):
                      _finite(f'plan.poses[{i}].pose.position.y', p.pose.position.y)]
                     for i, p in enumerate(msg.poses)])
     return pts, msg.header.frame_id
+
+
+def scan_from_message(msg):
+    """sensor_msgs/LaserScan -> core.laser.Scan; refuses (ValueError naming the field) a
+    ranges length that disagrees with the angles, a zero, negative or non-finite angle
+    increment, range_min > range_max, non-finite angles or range limits."""
+    for name in ('angle_min', 'angle_max', 'angle_increment', 'range_min', 'range_max'):
+        if not math.isfinite(getattr(msg, name)):
+            raise ValueError(f'scan.{name} is not finite ({getattr(msg, name)})')
+    if not msg.angle_increment > 0:
+        raise ValueError(f'scan.angle_increment must be > 0, got {msg.angle_increment}')
+    if msg.range_min > msg.range_max:
+        raise ValueError(f'scan.range_min {msg.range_min} > range_max {msg.range_max}')
+    n = len(msg.ranges)
+    expected = (msg.angle_max - msg.angle_min) / msg.angle_increment + 1
+    if n == 0 or abs(expected - n) > 1.01:       # drivers differ by one on the last beam
+        raise ValueError(f'scan.ranges has {n} beams, its angles '
+                         f'[{msg.angle_min:.4f}, {msg.angle_max:.4f}] by '
+                         f'{msg.angle_increment:.6f} give {expected:.1f}')
+    return Scan(np.asarray(msg.ranges, dtype=float), msg.angle_min, msg.angle_increment,
+                msg.range_min, msg.range_max, stamp_to_sec(msg.header.stamp))
+
+
+def scan_message(scan, frame_id, scan_time=0.0):
+    """core.laser.Scan -> sensor_msgs/LaserScan (ranges as float32)."""
+    msg = LaserScan()
+    msg.header.frame_id, msg.header.stamp = frame_id, sec_to_stamp(scan.stamp)
+    msg.angle_min = float(scan.angle_min)
+    msg.angle_increment = float(scan.angle_increment)
+    msg.angle_max = float(scan.angle_min + scan.angle_increment * (len(scan.ranges) - 1))
+    msg.range_min, msg.range_max = float(scan.range_min), float(scan.range_max)
+    msg.scan_time = float(scan_time)
+    msg.ranges = array.array('f', scan.ranges.astype(np.float32).tobytes())
+    return msg
+
+
+TRACK_HEIGHT = 1.0    # [m], how tall the planner draws its tracks
+
+
+def track_markers(ids, centers, radii, velocities, frame_id, stamp):
+    """Tracks as a MarkerArray for RViz: a DELETEALL (tracks that ended vanish), then per
+    track a CYLINDER (ns ``tracks``, id = track id, scale.x = diameter) and an ARROW (ns
+    ``velocity``, same id) from its centre to where it will be in one second."""
+    msg = MarkerArray()
+    wipe = Marker()
+    wipe.header.frame_id, wipe.header.stamp, wipe.action = frame_id, stamp, Marker.DELETEALL
+    msg.markers.append(wipe)
+    for i, c, r, u in zip(ids, centers, radii, velocities):
+        for ns, kind in (('tracks', Marker.CYLINDER), ('velocity', Marker.ARROW)):
+            m = Marker()
+            m.header.frame_id, m.header.stamp = frame_id, stamp
+            m.ns, m.id, m.type, m.action = ns, int(i), kind, Marker.ADD
+            m.pose.orientation.w = 1.0
+            if kind == Marker.CYLINDER:
+                m.pose.position.x, m.pose.position.y = float(c[0]), float(c[1])
+                m.pose.position.z = TRACK_HEIGHT / 2
+                m.scale.x = m.scale.y = 2.0 * float(r)
+                m.scale.z = TRACK_HEIGHT
+                m.color.r, m.color.g, m.color.b, m.color.a = 1.0, 0.6, 0.0, 0.6
+            else:
+                m.points = [Point(x=float(c[0]), y=float(c[1]), z=TRACK_HEIGHT),
+                            Point(x=float(c[0] + u[0]), y=float(c[1] + u[1]),
+                                  z=TRACK_HEIGHT)]
+                m.scale.x, m.scale.y, m.scale.z = 0.05, 0.1, 0.1
+                m.color.r, m.color.g, m.color.b, m.color.a = 1.0, 0.2, 0.0, 1.0
+            msg.markers.append(m)
+    return msg
+
+
+def tracks_from_markers(msg):
+    """The planner's ``~/tracks`` MarkerArray -> {id: (centre (2,), radius, velocity
+    (2,))} [m, m, m/s] (for the benchmark's tracking metrics)."""
+    out = {}
+    for m in msg.markers:
+        if m.action != Marker.ADD:
+            continue
+        if m.ns == 'tracks':
+            c, _, u = out.get(m.id, (None, 0.0, np.zeros(2)))
+            out[m.id] = (np.array([m.pose.position.x, m.pose.position.y]), m.scale.x / 2, u)
+        elif m.ns == 'velocity' and len(m.points) == 2:
+            c, r, _ = out.get(m.id, (None, 0.0, None))
+            out[m.id] = (c, r, np.array([m.points[1].x - m.points[0].x,
+                                         m.points[1].y - m.points[0].y]))
+    return {k: v for k, v in out.items() if v[0] is not None}

@@ -1,0 +1,269 @@
+"""Multi-target tracking of circle measurements: a constant-velocity Kalman filter per
+track, held in arrays, and assignment by ``scipy.optimize.linear_sum_assignment``.
+
+State per track: (x, y, vx, vy) [m, m/s] with its 4 x 4 covariance, driven by white
+acceleration of spectral density ``accel_noise`` [m^2/s^3]; a measurement is a centre
+with noise ``measurement_noise`` [m] per axis. Per scan: predict every track to the
+stamp, assign measurements to tracks minimising the Mahalanobis distances within the
+gate (chi-square, 2 degrees of freedom, and at most ``gate_distance`` [m]), update the
+assigned tracks, start a tentative track at each measurement left over whose centre
+does not lie inside a track (a second piece of a tracked object, split off by noise, is
+not a new object), drop what was not seen for too long. A track is confirmed after
+``confirm_hits`` hits; tentative ones are dropped when missed ``tentative_misses`` scans
+in a row, confirmed ones coast
+(predicted, their covariance growing) until ``timeout`` [s] without a hit, or
+``hidden_timeout`` [s] while the scan could not have seen them (behind the robot, out of
+range or behind something nearer): a walker that passes behind a pillar or the robot's
+back is still there; a moving track whose predicted position spreads beyond
+``max_position_std`` [m] is lost (no longer placed usefully). Only moving tracks are
+predicted; the others stay where they were last seen, with the spread they had then.
+
+Standing still is told apart from moving slowly by displacement, not by the filter's
+velocity (whose spread, from the acceleration it allows, is 0.2-0.3 m/s at 10 Hz even
+for a pillar): a confirmed track that stays within ``still_radius`` [m] of where it was
+``still_window`` [s] ago stands still from then on, is given velocity zero and no velocity
+spread, and joins the static world as MarkerArray tracks do; moving off that radius makes
+it a moving track at once, with the filter's velocity. Until it has done either, its
+velocity counts as unknown (eq. 8's third case), not as the filter's first guess: three
+noisy centres of a pillar give it a speed, and a pillar predicted to charge the robot
+leaves the planner no safe command.
+Two tracks whose centres lie inside each other's discs are one object seen twice: the
+one with fewer hits is dropped.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from .types import Tracks
+
+CHI2_GATE = 13.8
+"""Squared Mahalanobis distance of the gate: 99.9 % of a 2-D Gaussian."""
+BIG = 1e9
+
+
+@dataclass(frozen=True)
+class TrackerConfig:
+    """See the module's docstring (partial_noise: of a partly hidden object's centre
+    [m]). initial_speed: standard deviation [m/s] of a new
+    track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
+    as it shrinks (partial views), radius_rise as it grows;
+    still_radius [m], still_window [s]: see the module's docstring."""
+
+    measurement_noise: float = 0.05
+    partial_noise: float = 0.3
+    accel_noise: float = 0.5
+    hidden_timeout: float = 3.0
+    max_position_std: float = 0.5
+    initial_speed: float = 1.0
+    gate_distance: float = 1.0
+    confirm_hits: int = 3
+    tentative_misses: int = 2
+    timeout: float = 1.0
+    radius_smoothing: float = 0.2
+    radius_rise: float = 0.7
+    still_radius: float = 0.1
+    still_window: float = 1.0
+
+
+class KalmanTracker:
+    """Tracks with stable integer ids (``ids``, counted from 0), confirmed or tentative."""
+
+    def __init__(self, cfg=TrackerConfig()):
+        self.cfg = cfg
+        self.next_id = 0
+        self.clear()
+
+    def clear(self):
+        self.ids = np.zeros(0, int)
+        self.x = np.zeros((0, 4))                 # (T, 4) state at ``stamp``
+        self.P = np.zeros((0, 4, 4))
+        self.radius = np.zeros(0)
+        self.stamp = np.zeros(0)                  # time [s] the state is for
+        self.seen = np.zeros(0)                   # last hit [s]
+        self.born = np.zeros(0)                   # first hit [s]
+        self.hits = np.zeros(0, int)
+        self.misses = np.zeros(0, int)            # scans in a row without a hit
+        self.since = np.zeros(0)                  # standing still since [s]; NaN: moving
+        self.anchor = np.zeros((0, 2))            # where it was at ``anchored`` [m]
+        self.anchored = np.zeros(0)               # [s]
+        self.moved = np.zeros(0, bool)            # has left its anchor since born
+        self.x_seen = np.zeros((0, 4))            # state and covariance after the last hit
+        self.P_seen = np.zeros((0, 4, 4))
+        self.last_scan = None
+
+    def __len__(self):
+        return len(self.ids)
+
+    @property
+    def confirmed(self):
+        """(T,) bool."""
+        return self.hits >= self.cfg.confirm_hits
+
+    def _keep(self, keep):
+        for name in ('ids', 'x', 'P', 'radius', 'stamp', 'seen', 'born', 'hits', 'misses',
+                     'since', 'anchor', 'anchored', 'moved', 'x_seen', 'P_seen'):
+            setattr(self, name, getattr(self, name)[keep])
+
+    def _predicted(self, t):
+        """State and covariance of every track predicted to time t [s]: ((T, 4), (T, 4, 4))."""
+        dt = np.maximum(t - self.stamp, 0.0)
+        x = self.x.copy()
+        x[:, :2] += dt[:, None] * x[:, 2:]
+        F = np.broadcast_to(np.eye(4), (len(dt), 4, 4)).copy()
+        F[:, 0, 2] = F[:, 1, 3] = dt
+        q = self.cfg.accel_noise
+        Q = np.zeros((len(dt), 4, 4))
+        for i in range(2):
+            Q[:, i, i] = q * dt ** 3 / 3
+            Q[:, i, i + 2] = Q[:, i + 2, i] = q * dt ** 2 / 2
+            Q[:, i + 2, i + 2] = q * dt
+        return x, F @ self.P @ F.transpose(0, 2, 1) + Q
+
+    def update(self, t, centers, radii, in_view=None, partial=None):
+        """Take one scan's circle measurements (``centers`` (C, 2) [m], ``radii`` (C,)
+        [m]) at time t [s]; ``in_view`` (points (T, 2), radii (T,) -> (T,) bool) tells
+        which predicted tracks the scan could see (None: all); ``partial`` (C,) bool, the
+        measurements of objects partly hidden, whose centres are trusted less
+        (``partial_noise``) and whose radii are not taken. A scan older than the last
+        one (a clock reset) starts afresh. Returns the id of the track each measurement
+        went to: (C,) int."""
+        cfg = self.cfg
+        if self.last_scan is not None and t < self.last_scan:
+            self.clear()
+        self.last_scan = t
+        centers = np.asarray(centers, dtype=float).reshape(-1, 2)
+        radii = np.asarray(radii, dtype=float).reshape(-1)
+        x, P = self._predicted(t)
+        self.x, self.P, self.stamp = x, P, np.full(len(x), float(t))
+        seeable = np.ones(len(x), bool) if in_view is None else in_view(x[:, :2],
+                                                                         self.radius)
+        r2 = cfg.measurement_noise ** 2
+        partial = np.zeros(len(centers), bool) if partial is None else np.asarray(partial)
+        noise = np.where(partial, cfg.partial_noise, cfg.measurement_noise) ** 2     # (C,)
+        assigned = np.full(len(centers), -1)
+        if len(x) and len(centers):
+            S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)   # (T, C, 2, 2)
+            Si = np.linalg.inv(S)
+            d = centers[None] - x[:, None, :2]                       # (T, C, 2)
+            m2 = np.einsum('tci,tcij,tcj->tc', d, Si, d)
+            gated = (m2 <= CHI2_GATE) & (np.hypot(d[..., 0], d[..., 1]) <= cfg.gate_distance)
+            cost = np.where(gated, m2, BIG)
+            rows, cols = linear_sum_assignment(cost)
+            ok = gated[rows, cols]
+            rows, cols = rows[ok], cols[ok]
+            assigned[cols] = rows
+            K = P[rows][:, :, :2] @ Si[rows, cols]                  # (A, 4, 2)
+            x[rows] += np.einsum('aij,aj->ai', K, d[rows, cols])
+            I_KH = np.eye(4) - K @ np.eye(2, 4)
+            self.P[rows] = I_KH @ P[rows]
+            a = np.where(partial[cols], 0.0, np.where(
+                radii[cols] > self.radius[rows], cfg.radius_rise, cfg.radius_smoothing))
+            self.radius[rows] = a * radii[cols] + (1 - a) * self.radius[rows]
+            self.hits[rows] += 1
+            self.seen[rows] = t
+            self.x_seen[rows], self.P_seen[rows] = x[rows], self.P[rows]
+        hit = np.zeros(len(x), bool)
+        hit[assigned[assigned >= 0]] = True
+        self.misses = np.where(hit, 0, self.misses + 1)
+        off = hit & (np.hypot(*(self.x[:, :2] - self.anchor).T) > cfg.still_radius)
+        self.anchor[off], self.anchored[off] = self.x[off, :2], t
+        self.moved |= off
+        stayed = hit & ~off & self.confirmed & (t - self.anchored >= cfg.still_window)
+        self.since = np.where(off, np.nan, np.where(stayed & np.isnan(self.since),
+                                                    self.anchored, self.since))
+        keep = np.where(self.confirmed, t - self.seen <= np.where(
+            seeable, cfg.timeout, cfg.hidden_timeout), self.misses < cfg.tentative_misses)
+        keep &= ~self._lost(t)
+        keep &= ~self._duplicates()
+        index = np.append(np.cumsum(keep) - 1, -1)             # old row -> new row
+        out = index[assigned]                                   # -1 stays -1
+        self._keep(keep)
+        left = np.flatnonzero(out < 0)
+        if len(left) and len(self.ids):    # a piece of something tracked is not a new thing
+            gap = np.hypot(*(centers[left, None] - self.x[None, :, :2]).transpose(2, 0, 1))
+            left = left[(gap >= self.radius[None]).all(axis=1)]
+        new = left
+        if len(new):
+            n = len(new)
+            ids = np.arange(self.next_id, self.next_id + n)
+            self.next_id += n
+            P0 = np.zeros((n, 4, 4))
+            P0[:, 0, 0] = P0[:, 1, 1] = r2
+            P0[:, 2, 2] = P0[:, 3, 3] = cfg.initial_speed ** 2
+            fields = dict(ids=ids, x=np.column_stack([centers[new], np.zeros((n, 2))]), P=P0,
+                          radius=radii[new], stamp=np.full(n, float(t)),
+                          seen=np.full(n, float(t)), born=np.full(n, float(t)),
+                          hits=np.ones(n, int), misses=np.zeros(n, int),
+                          since=np.full(n, np.nan), anchor=centers[new],
+                          anchored=np.full(n, float(t)), moved=np.zeros(n, bool))
+            fields.update(x_seen=fields['x'], P_seen=P0)
+            for name, value in fields.items():
+                setattr(self, name, np.concatenate([getattr(self, name), value]))
+            out[new] = np.arange(len(self.ids) - n, len(self.ids))
+        return np.where(out >= 0, self.ids[np.maximum(out, 0)], -1) if len(self.ids) \
+            else out
+
+    def _duplicates(self):
+        """(T,) bool: tracks whose centre lies inside another track's disc that has more
+        hits (ties: the younger id goes)."""
+        if len(self.ids) < 2:
+            return np.zeros(len(self.ids), bool)
+        d = np.hypot(*(self.x[:, None, :2] - self.x[None, :, :2]).transpose(2, 0, 1))
+        inside = d < np.maximum(self.radius[:, None], self.radius[None])
+        better = (self.hits[None] > self.hits[:, None]) | (
+            (self.hits[None] == self.hits[:, None]) & (self.ids[None] < self.ids[:, None]))
+        return (inside & better).any(axis=1)
+
+    def expire(self, now):
+        """Drop tracks not seen within ``hidden_timeout`` of now [s] (scans drop those
+        they should have seen sooner), and moving ones whose predicted position spread
+        exceeds ``max_position_std``; returns how many."""
+        stale = (np.abs(now - self.seen) > self.cfg.hidden_timeout) | self._lost(now)
+        if stale.any():
+            self._keep(~stale)
+        return int(stale.sum())
+
+    def tracks(self, now, still_for=None, confirmed_only=False):
+        """Tracks predicted to now [s] (core.types.Tracks): centres and velocities of the
+        filter, their standard deviations from its covariance there (grown by the time
+        since each was last seen) for a confirmed track that has moved; zero with no
+        spread for a track standing still; unobserved (eq. 8's unknown speed) for one
+        that has done neither yet. With
+        ``still_for`` [s], only those standing still at least that long."""
+        rows = np.ones(len(self.ids), bool)
+        if still_for is not None:
+            rows &= now - self.since >= still_for
+        if confirmed_only:
+            rows &= self.confirmed
+        return self._tracks(now, rows)
+
+    def _moving(self):
+        """(T,) bool: confirmed tracks that have moved and do not stand still now."""
+        return self.confirmed & self.moved & np.isnan(self.since)
+
+    def _position_std(self, P):
+        """(T,) per-axis position standard deviation [m] of covariances (T, 4, 4)."""
+        return np.sqrt(np.maximum((P[:, 0, 0] + P[:, 1, 1]) / 2, 0.0))
+
+    def _lost(self, now):
+        """(T,) bool: moving tracks predicted to now [s] with a position spread beyond
+        ``max_position_std`` (coasted too long to say where they are)."""
+        return self._moving() & (self._position_std(self._predicted(now)[1])
+                                 > self.cfg.max_position_std)
+
+    def _tracks(self, now, rows):
+        moving = self._moving()
+        x, P = self._predicted(now)
+        x = np.where(moving[:, None], x, self.x_seen)[rows]   # the others stay as seen
+        P = np.where(moving[:, None, None], P, self.P_seen)[rows]
+        pos_std = self._position_std(P)
+        vel_std = np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
+        moving = moving[rows]
+        observed = moving | ~np.isnan(self.since[rows])
+        return Tracks(x[:, :2], self.radius[rows], np.where(moving[:, None], x[:, 2:], 0.0),
+                      observed, pos_std, np.where(moving, vel_std, 0.0))
+
+    def track_ids(self, confirmed_only=False):
+        """(T,) ids in the order :meth:`tracks` gives them (without ``still_for``)."""
+        return self.ids[self.confirmed] if confirmed_only else self.ids.copy()

@@ -1,0 +1,142 @@
+"""A rolling occupancy grid round the robot, in the odometry frame, from laser returns.
+
+Log-odds per cell: a return adds ``hit``, a beam passing through a cell adds ``miss``
+(negative), both clamped to [``low``, ``high``]; a cell is occupied at ``occupied`` or
+more (one hit by default, so a wall seen once is a wall at once; two passes clear it), and
+certainly occupied at ``certain`` or more (seen in two scans at least). The
+grid is ``size`` [m] square in cells of ``resolution`` [m]; when the robot comes within a
+quarter of the size of its edge, it is re-centred on the robot by whole cells, and what
+leaves it is forgotten (the world beyond counts as free, as a map's unknown cells do).
+Free space is found cell by cell, all at once: a cell is passed by the beam nearest its
+bearing when its centre lies more than a cell in front of that beam's return (any
+distance for a beam that saw nothing), which costs the same whatever the beams' ranges.
+The clearance field is at the grid's own resolution (within half a cell, as the returns
+themselves are).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .map_field import MapField
+
+FIELD_PAD = 1.0
+"""Free border [m] round the grid in its clearance field (beyond the grid nothing is
+known; the field only needs to grow correctly just outside it)."""
+
+
+@dataclass(frozen=True)
+class LocalMapConfig:
+    size: float = 12.0
+    resolution: float = 0.05
+    hit: float = 0.85
+    miss: float = -0.4
+    low: float = -2.0
+    high: float = 3.5
+    occupied: float = 0.85
+    certain: float = 1.7
+
+
+class LocalMap:
+    def __init__(self, cfg=LocalMapConfig()):
+        if not (cfg.resolution > 0 and cfg.size >= 4 * cfg.resolution):
+            raise ValueError(f'local map: size {cfg.size} m and resolution '
+                             f'{cfg.resolution} m must be > 0, the size 4 cells at least')
+        self.cfg = cfg
+        self.cells = int(round(cfg.size / cfg.resolution))
+        self.origin = None               # (2,) lower-left corner [m]
+        self.logodds = np.zeros((self.cells, self.cells))    # row 0 = lowest y
+        self.version = 0                 # bumped whenever the occupied set may change
+        self._field = None               # (version, MapField or None)
+        c = ((np.arange(self.cells) + 0.5) * cfg.resolution).astype(np.float32)
+        self._centres = (np.tile(c, self.cells), np.repeat(c, self.cells))
+        # x and y (cells * cells,) of the cell centres from the lower-left corner, row by
+        # row [m], in float32 (a cell's place to well under a mm, at half the cost)
+
+    def clear(self):
+        self.origin = None
+        self.logodds[:] = 0.0
+        self.version += 1
+
+    def follow(self, position):
+        """Keep ``position`` (2,) [m] (the robot) away from the grid's edges."""
+        res, n = self.cfg.resolution, self.cells
+        centre = np.floor(np.asarray(position, dtype=float) / res) * res - n // 2 * res
+        if self.origin is None:
+            self.origin = centre
+            return
+        offset = np.asarray(position) - self.origin
+        if np.all((offset > n * res / 4) & (offset < 3 * n * res / 4)):
+            return
+        shift = np.round((centre - self.origin) / res).astype(int)         # (cols, rows)
+        grid = np.zeros_like(self.logodds)
+        dc, dr = shift
+        src_r = slice(max(dr, 0), n + min(dr, 0))
+        dst_r = slice(max(-dr, 0), n + min(-dr, 0))
+        src_c = slice(max(dc, 0), n + min(dc, 0))
+        dst_c = slice(max(-dc, 0), n + min(-dc, 0))
+        grid[dst_r, dst_c] = self.logodds[src_r, src_c]
+        self.logodds = grid
+        self.origin = self.origin + shift * res
+        self.version += 1
+
+    def cell_of(self, points):
+        """(..., 2) points -> ((...,) row, (...,) col, (...,) bool inside the grid)."""
+        p = (np.asarray(points, dtype=float) - self.origin) / self.cfg.resolution
+        col, row = np.floor(p[..., 0]).astype(int), np.floor(p[..., 1]).astype(int)
+        inside = (row >= 0) & (row < self.cells) & (col >= 0) & (col < self.cells)
+        return row, col, inside
+
+    def certain_at(self, points):
+        """(K, 2) points -> (K,) bool, in a certainly occupied cell."""
+        if self.origin is None:
+            return np.zeros(len(points), bool)
+        row, col, inside = self.cell_of(points)
+        out = np.zeros(len(points), bool)
+        out[inside] = self.logodds[row[inside], col[inside]] >= self.cfg.certain
+        return out
+
+    def integrate(self, origin, angle_min, angle_increment, ranges, marks):
+        """One scan seen from the laser at ``origin`` (2,) [m]: N beams at world angles
+        ``angle_min + i * angle_increment`` [rad] reaching ``ranges`` (N,) [m] (inf: saw
+        nothing; 0: no reading), their end points marked occupied where ``marks`` (N,)
+        bool. A cell is passed when its centre lies in front of its nearest beam's return
+        by more than a cell."""
+        cfg, n = self.cfg, self.cells
+        self.follow(origin)
+        shift = (self.origin - np.asarray(origin)).astype(np.float32)
+        x, y = self._centres[0] + shift[0], self._centres[1] + shift[1]      # (n*n,)
+        bearing = np.arctan2(y, x)
+        bearing -= np.float32(angle_min)
+        bearing %= np.float32(2 * np.pi)
+        bearing *= np.float32(1.0 / angle_increment)
+        beam = np.rint(bearing).astype(np.int32)
+        np.minimum(beam, len(ranges), out=beam)
+        reach = np.append(ranges - cfg.resolution, -np.inf).astype(np.float32)
+        passed = np.hypot(x, y) < reach[beam]          # beam N (out of the scan): never
+        ends = np.flatnonzero(marks & np.isfinite(ranges))
+        a = angle_min + angle_increment * ends
+        end_pts = np.column_stack([origin[0] + ranges[ends] * np.cos(a),
+                                   origin[1] + ranges[ends] * np.sin(a)])
+        row, col, inside = self.cell_of(end_pts)
+        hit = np.zeros(n * n, bool)
+        hit[(row * n + col)[inside]] = True
+        grid = self.logodds.reshape(-1)
+        before = grid >= cfg.occupied
+        grid += np.where(hit, cfg.hit, np.where(passed, cfg.miss, 0.0))
+        np.clip(grid, cfg.low, cfg.high, out=grid)
+        if not np.array_equal(before, grid >= cfg.occupied):
+            self.version += 1
+
+    def occupancy(self):
+        """(R, C) occupied cells, row 0 at the bottom."""
+        return self.logodds >= self.cfg.occupied
+
+    def field(self):
+        """The occupied cells as a core.map_field.MapField (None while empty), rebuilt only
+        when they changed."""
+        if self._field is None or self._field[0] != self.version:
+            occ = self.occupancy()
+            self._field = (self.version, MapField(occ, self.cfg.resolution, self.origin,
+                                                  fine=self.cfg.resolution, pad=FIELD_PAD)
+                           if self.origin is not None and occ.any() else None)
+        return self._field[1]

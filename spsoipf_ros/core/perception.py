@@ -1,0 +1,83 @@
+"""From laser scans to what the planner needs: moving and standing circles as tracks, and
+the rest of the returns as a rolling occupancy grid (the walls), shared by the planner node
+and the pure closed loop.
+
+Per scan, with the robot's pose at the scan's stamp: returns into the odometry frame ->
+groups (core.segmentation) -> circle measurements, except groups lying on cells the grid
+already holds as certainly occupied (a wall seen in pieces past a walker is still a wall) ->
+constant-velocity Kalman tracks (core.kalman_tracker) -> the returns of no circle, and
+every beam's free space, into the grid (core.local_map). Circles never mark the grid: a
+track that stands still joins the static world as a disc, as MarkerArray tracks do.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .kalman_tracker import KalmanTracker, TrackerConfig
+from .laser import LaserPose
+from .local_map import LocalMap, LocalMapConfig
+from .segmentation import SegmentationConfig, circles
+
+
+@dataclass(frozen=True)
+class ScanResult:
+    """What one scan gave: its returns (K, 2) [m] in the odometry frame, the circle
+    measurements (core.segmentation.Circles) and the track id each went to (C,)."""
+
+    points: np.ndarray
+    circles: object
+    track_ids: np.ndarray
+
+
+def in_view(scan, origin, centers, radii):
+    """(M,) bool: which discs (centers (M, 2), radii (M,) [m]) the ``scan``, taken from
+    the laser's world pose ``origin`` (x, y, yaw), would have seen: within its angles and
+    range, and not behind a nearer return on the beam towards their centre."""
+    rel = np.asarray(centers, dtype=float).reshape(-1, 2) - np.asarray(origin[:2])
+    dist = np.hypot(rel[:, 0], rel[:, 1])
+    bearing = (np.arctan2(rel[:, 1], rel[:, 0]) - origin[2] - scan.angle_min) % (2 * np.pi)
+    beam = np.rint(bearing / scan.angle_increment).astype(int)
+    inside = beam < len(scan.ranges)
+    near = dist - radii
+    reading = np.where(inside, scan.ranges[np.minimum(beam, len(scan.ranges) - 1)], np.nan)
+    with np.errstate(invalid='ignore'):
+        unblocked = ~(reading < near - 0.1) & ~np.isnan(reading)     # inf: saw past it
+    return inside & (near <= scan.range_max) & (near >= scan.range_min) & unblocked
+
+
+class Perception:
+    def __init__(self, laser=LaserPose(), segmentation=SegmentationConfig(),
+                 tracker=TrackerConfig(), local_map=LocalMapConfig()):
+        self.laser = laser
+        self.segmentation = segmentation
+        self.tracker = KalmanTracker(tracker)
+        self.map = LocalMap(local_map)
+
+    def clear(self):
+        self.tracker.clear()
+        self.map.clear()
+
+    def process(self, scan, pose):
+        """Take ``scan`` (core.laser.Scan) seen with the robot at ``pose`` (x, y, yaw) at
+        the scan's stamp; returns a ScanResult."""
+        origin = self.laser.in_world(*pose)
+        points, beams = scan.points(origin)
+        known = self.map.certain_at(points)
+        circ = circles(points, beams, scan, np.asarray(origin[:2]), self.segmentation, known)
+        ids = self.tracker.update(scan.stamp, circ.centers, circ.radii,
+                                  lambda c, r: in_view(scan, origin, c, r), circ.occluded)
+        ranges = np.where(scan.clear, np.inf, np.where(scan.returns, scan.ranges, 0.0))
+        marks = np.zeros(len(ranges), bool)
+        marks[beams[circ.member < 0]] = True
+        self.map.integrate(np.asarray(origin[:2]), scan.angle_min + origin[2],
+                           scan.angle_increment, ranges, marks)
+        return ScanResult(points, circ, ids)
+
+    def tracks(self, now, still_for=None):
+        """Every track, tentative ones included (core.types.Tracks), predicted to now [s]."""
+        self.tracker.expire(now)
+        return self.tracker.tracks(now, still_for)
+
+    def walls(self):
+        """The occupancy grid's occupied cells as a core.map_field.MapField, or None."""
+        return self.map.field()

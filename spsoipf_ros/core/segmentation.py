@@ -1,0 +1,224 @@
+"""A scan's returns cut into groups, and the small compact groups measured as circles.
+
+Groups: consecutive returns (in beam order) stay together while the gap between them is
+within the adaptive breakpoint distance of Borges & Aldon (2004),
+``r sin(dphi) / sin(lambda - dphi) + 3 sigma``: what a surface at the grazing angle
+``lambda`` would leave between two beams dphi apart at range r, plus the range noise.
+Beams with no return in between widen dphi; a gap of ``lambda / 2`` or more always breaks.
+
+Split: a group in which two objects touch in the view (a walker in front of another, a
+walker against a pillar) is cut where its ranges peak between the two (:func:`_split`).
+
+Circles: a group no wider than ``max_diameter`` is fitted with Kasa's algebraic circle
+(a linear least-squares fit, closed form, summed per group with ``np.add.reduceat`` so
+every group of a scan is fitted at once), refined by a few Gauss-Newton steps of the
+geometric fit (Kasa's alone puts the centre of a noisy short arc several cm towards the
+laser and its radius short: more than the 5 cm safety margin at 3 cm of range noise). The
+fit is accepted where it is plausible for a solid seen from the laser: radius within
+[0.45 chord, max_radius], the centre beyond the points, five returns at least. Otherwise
+(short or flat arcs, where any fit is unstable, and a person's two legs) the circle is
+the one spanning the group: radius half its chord (at least ``min_radius``), centre half
+a radius behind the points' mean, away from the laser.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class SegmentationConfig:
+    """grazing_angle: lambda [rad]; range_noise: sigma [m]; max_diameter: widest group
+    measured as a circle [m]; min_points: fewest returns of a circle; min_radius,
+    max_radius: bounds of a circle's radius [m]; merge_distance: neighbouring groups each
+    no wider than ``merge_width`` [m] (legs) closer than this [m] whose union is still no
+    wider than ``max_diameter`` are one measurement (0 = never)."""
+
+    grazing_angle: float = np.radians(10.0)
+    range_noise: float = 0.03
+    max_diameter: float = 1.2
+    min_points: int = 3
+    min_radius: float = 0.05
+    max_radius: float = 0.8
+    merge_distance: float = 0.3
+    merge_width: float = 0.25
+
+
+def breakpoints(points, angles, ranges, cfg):
+    """Start index of each group in ``points`` (K, 2) [m] (returns in beam order, beam
+    ``angles`` (K,) [rad] and ``ranges`` (K,) [m]): (G,) int, the first 0."""
+    if not len(points):
+        return np.zeros(0, int)
+    gap = np.hypot(*np.diff(points, axis=0).T)                        # (K-1,)
+    dphi = np.diff(angles)
+    lam = cfg.grazing_angle
+    with np.errstate(divide='ignore', invalid='ignore'):
+        reach = np.minimum(ranges[:-1], ranges[1:]) * np.sin(dphi) / np.sin(lam - dphi) \
+            + 3.0 * cfg.range_noise
+    cut = (gap > reach) | (dphi >= lam / 2)
+    return np.concatenate([[0], np.flatnonzero(cut) + 1])
+
+
+@dataclass(frozen=True)
+class Circles:
+    """Circle measurements of one scan: centers (C, 2) [m], radii (C,) [m], for each
+    return of the scan the circle it belongs to, -1 for none (static points): (K,) int,
+    and which circles are partly hidden by something nearer (or by a beam with no
+    reading) next to them: occluded (C,) bool."""
+
+    centers: np.ndarray
+    radii: np.ndarray
+    member: np.ndarray
+    occluded: np.ndarray = None
+
+
+def circles(points, beams, scan, origin, cfg, static=None):
+    """Circle measurements among the returns of ``scan`` (core.laser.Scan): ``points``
+    (K, 2) [m] seen from ``origin`` (2,), on ``beams`` (K,) (increasing); ``static``: (K,)
+    bool, returns known to lie on static structure (their groups are never circles)."""
+    k = len(points)
+    ranges = scan.ranges[beams]
+    starts = breakpoints(points, scan.angles[beams], ranges, cfg)
+    ends = np.append(starts[1:], k) - 1
+    count = ends - starts + 1
+    chord = np.hypot(*(points[ends] - points[starts]).T) if k else np.zeros(0)
+    compact = (chord <= cfg.max_diameter) & (count >= 2)
+    if static is not None and k:
+        compact &= np.add.reduceat(static.astype(int), starts) * 2 < count
+    starts, ends = _split(ranges, starts[compact], ends[compact], cfg)
+    starts, ends, chord = _merge(points, starts, ends, cfg)
+    count = ends - starts + 1
+    keep = count >= cfg.min_points
+    starts, ends, chord, count = starts[keep], ends[keep], chord[keep], count[keep]
+    member = np.full(k, -1)
+    if not len(starts):
+        return Circles(np.zeros((0, 2)), np.zeros(0), member, np.zeros(0, bool))
+    group = np.repeat(np.arange(len(starts)), count)
+    idx = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
+    member[idx] = group
+    p = points[idx]
+    mean = np.add.reduceat(p, np.cumsum(count) - count) / count[:, None]
+    center, radius = _kasa(p - mean[group], group, count)
+    center, radius = _geometric(p - mean[group], group, count, center, radius)
+    center += mean
+    away = mean - origin
+    away /= np.maximum(np.hypot(*away.T), 1e-9)[:, None]
+    behind = np.einsum('ij,ij->i', center - mean, away) > 0
+    fits = np.isfinite(radius) & (radius >= 0.45 * chord) & (radius <= cfg.max_radius) \
+        & behind & (count >= 5)
+    span = np.clip(chord / 2, cfg.min_radius, cfg.max_radius)
+    radius = np.where(fits, radius, span)
+    center = np.where(fits[:, None], center, mean + 0.5 * span[:, None] * away)
+    return Circles(center, np.maximum(radius, cfg.min_radius), member,
+                   _occluded(scan, beams[starts], beams[ends], ranges, starts, count))
+
+
+def _occluded(scan, first, last, ranges, starts, count):
+    """(G,) bool: groups (first and last beam, their returns' ``ranges`` from
+    ``starts``/``count``) whose neighbouring beam on either side reads nearer than the
+    group (something in front hides part of it, so its circle is a part's)."""
+    n = len(scan.ranges)
+    near = np.minimum.reduceat(ranges, starts) - 0.1 if len(starts) else np.zeros(0)
+    out = np.zeros(len(starts), bool)
+    for side in (np.maximum(first - 1, 0), np.minimum(last + 1, n - 1)):
+        r = scan.ranges[side]
+        with np.errstate(invalid='ignore'):
+            out |= (r < near) | ~(scan.returns[side] | scan.clear[side])
+    return out
+
+
+def _split(ranges, starts, ends, cfg):
+    """Cut groups where two convex objects touch in the view: at an interior return that
+    lies farther than the nearest return on each side of it by more than three range
+    noises (seen from the laser, a single convex object's ranges fall from its edges to
+    its middle with no such peak). Repeated until no group has one: (starts, ends)."""
+    out_s, out_e, todo = [], [], list(zip(starts, ends))
+    prominence = 3.0 * cfg.range_noise + 0.02
+    while todo:
+        s, e = todo.pop()
+        r = ranges[s:e + 1]
+        if len(r) >= 2 * cfg.min_points:
+            left = np.minimum.accumulate(r)
+            right = np.minimum.accumulate(r[::-1])[::-1]
+            peak = r[1:-1] - np.maximum(left[:-2], right[2:])
+            i = int(np.argmax(peak)) + 1
+            if peak[i - 1] > prominence:
+                todo += [(s, s + i - 1), (s + i, e)]
+                continue
+        out_s.append(s)
+        out_e.append(e)
+    order = np.argsort(out_s)
+    return np.array(out_s, int)[order], np.array(out_e, int)[order]
+
+
+def _merge(points, starts, ends, cfg):
+    """Join neighbouring compact groups (in beam order) no wider than ``merge_width`` and
+    closer than ``merge_distance`` whose union stays within ``max_diameter``: (starts,
+    ends, chords)."""
+    out_s, out_e = [], []
+    narrow = np.hypot(*(points[ends] - points[starts]).T) <= cfg.merge_width
+    last_small = False
+    for s, e, small in zip(starts, ends, narrow):
+        if out_s and cfg.merge_distance > 0 and small and last_small \
+                and np.hypot(*(points[s] - points[out_e[-1]])) <= cfg.merge_distance \
+                and np.hypot(*(points[e] - points[out_s[-1]])) <= cfg.max_diameter:
+            out_e[-1] = e
+        else:
+            out_s.append(s)
+            out_e.append(e)
+        last_small = small
+    s, e = np.array(out_s, int), np.array(out_e, int)
+    chord = np.hypot(*(points[e] - points[s]).T) if len(s) else np.zeros(0)
+    return s, e, chord
+
+
+def _geometric(p, group, count, center, radius, iterations=4):
+    """Gauss-Newton steps from (center (G, 2), radius (G,)) on the geometric fit, the sum
+    of squared distances of the points ``p`` (K, 2) (of ``group``) to each circle, which
+    Kasa's algebraic fit only approximates (biased towards small circles on short noisy
+    arcs). Singular groups keep what they have."""
+    starts = np.cumsum(count) - count
+    n = count.astype(float)
+    for _ in range(iterations):
+        ok = np.isfinite(radius)
+        rel = p - np.where(ok[:, None], center, 0.0)[group]
+        d = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
+        u, v = rel[:, 0] / d, rel[:, 1] / d
+        e = d - np.where(ok, radius, 0.0)[group]
+        suu, suv, svv, su, sv, sue, sve, se = np.add.reduceat(
+            np.column_stack([u * u, u * v, v * v, u, v, u * e, v * e, e]), starts).T
+        a = np.stack([np.stack([suu, suv, su], -1), np.stack([suv, svv, sv], -1),
+                      np.stack([su, sv, n], -1)], -2)                # (G, 3, 3) = J^T J
+        b = np.stack([sue, sve, se], -1)                             # -J^T e, J = de/d(c, r)
+        ok &= np.abs(np.linalg.det(a)) > 1e-12
+        if not ok.any():
+            break
+        step = np.linalg.solve(a[ok], b[ok][..., None])[..., 0]
+        center[ok] += step[:, :2]
+        radius[ok] += step[:, 2]
+    return center, radius
+
+
+def _kasa(p, group, count):
+    """Kasa's algebraic circle per group of centred points ``p`` (K, 2) [m] (``group``
+    (K,) their group, ``count`` (G,) points per group): minimises
+    sum (x^2 + y^2 + D x + E y + F)^2, a linear least-squares problem whose normal
+    equations are summed per group. -> (centers (G, 2), radii (G,), NaN where singular)."""
+    starts = np.cumsum(count) - count
+    x, y = p[:, 0], p[:, 1]
+    z = x * x + y * y
+    sums = np.add.reduceat(np.column_stack([x * x, x * y, y * y, x, y, z * x, z * y, z]),
+                           starts)
+    sxx, sxy, syy, sx, sy, szx, szy, sz = sums.T
+    n = count.astype(float)
+    a = np.stack([np.stack([sxx, sxy, sx], -1), np.stack([sxy, syy, sy], -1),
+                  np.stack([sx, sy, n], -1)], -2)                    # (G, 3, 3)
+    b = -np.stack([szx, szy, sz], -1)
+    ok = np.abs(np.linalg.det(a)) > 1e-12
+    sol = np.full((len(n), 3), np.nan)
+    if ok.any():
+        sol[ok] = np.linalg.solve(a[ok], b[ok][..., None])[..., 0]
+    d, e, f = sol.T
+    center = np.column_stack([-d / 2, -e / 2])
+    with np.errstate(invalid='ignore'):
+        radius = np.sqrt(d * d / 4 + e * e / 4 - f)
+    return center, radius

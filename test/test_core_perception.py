@@ -1,0 +1,226 @@
+"""Laser perception in the core: ray casting, scans, segments and circles, the Kalman
+tracker, the pose at a scan's stamp, the rolling occupancy grid."""
+import math
+
+import numpy as np
+import pytest
+
+from spsoipf_ros.core.kalman_tracker import KalmanTracker, TrackerConfig
+from spsoipf_ros.core.laser import LaserPose, LaserSpec, Scan, cast
+from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig
+from spsoipf_ros.core.perception import Perception
+from spsoipf_ros.core.pose_history import PoseHistory
+from spsoipf_ros.core.segmentation import SegmentationConfig, circles
+
+NO_BOXES = np.zeros((0, 4))
+LASER = LaserSpec(noise=0.0)
+
+
+def take(spec, centers, radii, boxes=NO_BOXES, pose=(0.0, 0.0, 0.0), stamp=0.0, seed=0):
+    scan, _ = spec.read(pose, np.asarray(centers, float).reshape(-1, 2),
+                        np.asarray(radii, float), boxes, np.random.default_rng(seed), stamp)
+    return scan
+
+
+def measure(scan, pose=(0.0, 0.0, 0.0), cfg=SegmentationConfig()):
+    points, beams = scan.points(pose)
+    return circles(points, beams, scan, np.asarray(pose[:2]), cfg)
+
+
+def test_cast_hits_the_nearest_surface_and_misses_give_inf():
+    angles = np.array([0.0, np.pi / 2, np.pi, -np.pi / 2])
+    centers, radii = np.array([[3.0, 0.0], [6.0, 0.0]]), np.array([0.5, 0.5])
+    boxes = np.array([[-1.0, 2.0, 1.0, 2.5]])
+    r, hit = cast(np.zeros(2), angles, centers, radii, boxes, 30.0)
+    assert r[0] == pytest.approx(2.5)                 # the nearer disc hides the farther
+    assert hit[0] == 0
+    assert r[1] == pytest.approx(2.0) and hit[1] == -1        # the box's lower face
+    assert np.isinf(r[2]) and np.isinf(r[3])
+    r, _ = cast(np.array([3.0, 0.2]), angles, centers, radii, NO_BOXES, 30.0)
+    assert r[0] == 0.0                                # inside a disc: range 0
+
+
+@pytest.mark.parametrize('bad, field', [
+    (dict(angle_increment=0.0), 'angle_increment'),
+    (dict(angle_increment=-0.01), 'angle_increment'),
+    (dict(range_min=5.0, range_max=1.0), 'range_min'),
+    (dict(angle_min=math.nan), 'angle_min'),
+    (dict(ranges=np.zeros((0,))), 'ranges'),
+])
+def test_bad_scans_are_refused_naming_the_field(bad, field):
+    args = dict(ranges=np.ones(10), angle_min=0.0, angle_increment=0.01, range_min=0.1,
+                range_max=10.0, stamp=0.0)
+    args.update(bad)
+    with pytest.raises(ValueError, match=field):
+        Scan(**args)
+
+
+def test_returns_exclude_nan_inf_and_out_of_range():
+    s = Scan(np.array([1.0, np.nan, np.inf, -np.inf, 0.05, 50.0, 2.0]), 0.0, 0.1, 0.1, 30.0,
+             0.0)
+    assert s.returns.tolist() == [True, False, False, False, False, False, True]
+    assert s.clear.tolist() == [False, False, True, False, False, True, False]
+
+
+def test_a_disc_is_measured_exactly_from_an_exact_scan():
+    c = measure(take(LASER, [[3.0, 0.5]], [0.25]))
+    assert len(c.radii) == 1
+    assert np.allclose(c.centers[0], [3.0, 0.5], atol=2e-3)
+    assert c.radii[0] == pytest.approx(0.25, abs=2e-3)
+    assert not c.occluded[0]
+
+
+def test_noisy_discs_are_measured_within_centimetres():
+    spec = LaserSpec(noise=0.01)
+    errors = [np.hypot(*(measure(take(spec, [[d, 0.3]], [0.25], seed=s)).centers[0]
+                         - [d, 0.3])) for d in (1.5, 3.0, 6.0) for s in range(10)]
+    assert np.mean(errors) < 0.02 and np.max(errors) < 0.05
+
+
+def test_two_touching_discs_are_two_circles_and_a_wall_is_none():
+    c = measure(take(LASER, [[3.0, -0.26], [3.2, 0.26]], [0.25, 0.25]))
+    assert len(c.radii) == 2
+    for truth in ([3.0, -0.26], [3.2, 0.26]):
+        assert np.min(np.hypot(*(c.centers - truth).T)) < 0.03
+    wall = np.array([[2.0, -3.0, 2.1, 3.0]])
+    c = measure(take(LASER, [], [], wall))
+    assert len(c.radii) == 0 and np.all(c.member == -1)
+
+
+def test_a_person_s_two_legs_are_one_circle():
+    c = measure(take(LASER, [[2.0, -0.12], [2.0, 0.12]], [0.06, 0.06]))
+    assert len(c.radii) == 1
+    assert np.allclose(c.centers[0], [2.05, 0.0], atol=0.06)
+
+
+def test_a_disc_partly_hidden_is_flagged_occluded():
+    c = measure(take(LASER, [[2.0, 0.0], [4.0, 0.3]], [0.2, 0.4]))
+    far = np.argmax(c.centers[:, 0])
+    assert c.occluded[far] and not c.occluded[1 - far]
+
+
+def walk(tracker, truth, steps, noise=0.01, dt=0.1, seed=0, hidden=None):
+    """Feed centres truth(t) -> (M, 2) with noise; hidden(t) -> (M,) bool leaves some out."""
+    rng = np.random.default_rng(seed)
+    ids = []
+    for k in range(steps):
+        t = k * dt
+        c = truth(t)
+        keep = np.ones(len(c), bool) if hidden is None else ~hidden(t)
+        z = c[keep] + rng.normal(0.0, noise, c[keep].shape)
+        got = tracker.update(t, z, np.full(len(z), 0.25))
+        full = np.full(len(c), -1)
+        full[keep] = got
+        ids.append(full)
+    return np.array(ids)
+
+
+def test_the_filter_converges_to_a_walker_s_velocity():
+    tr = KalmanTracker()
+    walk(tr, lambda t: np.array([[1.0 + 0.5 * t, 2.0]]), 30)
+    tracks = tr.tracks(2.9)
+    assert len(tracks) == 1 and tracks.observed[0]
+    assert np.hypot(*(tracks.velocities[0] - [0.5, 0.0])) < 0.1
+    assert tracks.velocity_std[0] > 0 and tracks.position_std[0] < 0.05
+
+
+def test_two_crossing_walkers_keep_their_ids():
+    tr = KalmanTracker()
+    truth = lambda t: np.array([[-2.0 + 0.8 * t, -2.0 + 0.8 * t],    # noqa: E731
+                                [2.0 - 0.8 * t, -1.4 + 0.8 * t]])     # 0.6 m apart at best
+    ids = walk(tr, truth, 50, noise=0.02)
+    assert np.all(ids[:, 0] == ids[0, 0]) and np.all(ids[:, 1] == ids[0, 1])
+    assert ids[0, 0] != ids[0, 1]
+
+
+def test_a_walker_coasts_through_an_occlusion():
+    tr = KalmanTracker(TrackerConfig(timeout=1.0))
+    ids = walk(tr, lambda t: np.array([[0.5 * t, 0.0]]), 40,
+               hidden=lambda t: np.array([1.5 <= t < 2.2]))
+    seen = ids[ids[:, 0] >= 0, 0]
+    assert len(set(seen.tolist())) == 1                # the same id after the gap
+    tracks = tr.tracks(3.9)
+    assert np.hypot(*(tracks.centers[0] - [1.95, 0.0])) < 0.1
+
+
+def test_a_standing_disc_stands_still_and_a_hidden_track_outlives_the_timeout():
+    tr = KalmanTracker(TrackerConfig(timeout=0.5, hidden_timeout=3.0))
+    walk(tr, lambda t: np.array([[3.0, 1.0]]), 20)
+    still = tr.tracks(1.9, still_for=0.5)
+    assert len(still) == 1 and np.all(still.velocities == 0) and still.observed[0]
+    for k in range(20, 30):                            # out of view for a second
+        tr.update(k * 0.1, np.zeros((0, 2)), np.zeros(0), lambda c, r: np.zeros(len(c), bool))
+    assert len(tr) == 1
+    for k in range(30, 40):                            # in view, not there: dropped
+        tr.update(k * 0.1, np.zeros((0, 2)), np.zeros(0))
+    assert len(tr) == 0
+
+
+def test_new_tracks_have_no_velocity_until_they_move():
+    tr = KalmanTracker()
+    walk(tr, lambda t: np.array([[2.0, 0.0]]), 4, noise=0.03)
+    t = tr.tracks(0.3)
+    assert not t.observed[0] and np.all(t.velocities == 0)
+
+
+def test_pose_at_a_stamp_is_interpolated_on_a_rotating_robot():
+    h = PoseHistory()
+    w = 0.5
+    for k in range(11):                               # turning on the spot, odometry at 100 Hz
+        h.add(k * 0.01, 0.0, 0.0, w * k * 0.01, 0.0, w)
+    pose = h.at(0.055)
+    assert pose[2] == pytest.approx(w * 0.055, abs=1e-9)
+    assert h.at(0.1 + 0.05)[2] == pytest.approx(w * 0.15, abs=1e-9)     # extrapolated
+    assert h.at(-1.0) is None and h.at(5.0) is None
+    # a point 5 m ahead, seen at the stamp's pose, lands where it is; at the newest pose
+    # it would be 50 ms x 0.5 rad/s x 5 m = 12 cm off
+    scan = Scan(np.array([5.0]), 0.0, 0.01, 0.1, 30.0, 0.05)
+    truth = 5.0 * np.array([np.cos(w * 0.05), np.sin(w * 0.05)])
+    at_stamp = scan.points(h.at(scan.stamp))[0][0]
+    newest = scan.points(h.at(0.1))[0][0]
+    assert np.hypot(*(at_stamp - truth)) < 1e-6
+    assert np.hypot(*(newest - truth)) > 0.1
+
+
+def test_laser_mounting_pose():
+    pose = LaserPose(0.1, 0.0, np.pi).in_world(1.0, 2.0, np.pi / 2)
+    assert np.allclose(pose, (1.0, 2.1, 1.5 * np.pi))
+
+
+def test_the_local_map_marks_walls_clears_free_space_and_follows_the_robot():
+    m = LocalMap(LocalMapConfig(size=8.0, resolution=0.1))
+    wall = np.array([[2.0, -1.0, 2.1, 1.0]])
+    spec = LaserSpec(noise=0.0, fov=np.pi / 2, beams=91)
+    for k in range(3):
+        s = take(spec, [], [], wall)
+        m.integrate(np.zeros(2), s.angle_min, s.angle_increment,
+                    np.where(s.clear, np.inf, s.ranges), np.ones(len(s.ranges), bool))
+    assert m.certain_at(np.array([[2.02, 0.0]]))[0]
+    assert not m.certain_at(np.array([[1.0, 0.0]]))[0]
+    for k in range(5):                                 # the wall is gone: beams pass through
+        s = take(spec, [], [])
+        m.integrate(np.zeros(2), s.angle_min, s.angle_increment,
+                    np.where(s.clear, np.inf, s.ranges), np.zeros(len(s.ranges), bool))
+    assert not m.occupancy().any()
+    m.integrate(np.zeros(2), np.pi, 0.01, np.array([1.0]), np.array([True]))   # behind
+    m.follow(np.array([2.5, 0.0]))                     # near the edge: the grid re-centres
+    assert m.origin[0] == pytest.approx(-1.5)
+    assert m.occupancy().sum() == 1
+    assert m.field().clearance(np.array([-1.5, 0.0])) == pytest.approx(0.45, abs=0.06)
+
+
+def test_perception_keeps_walkers_out_of_the_grid_and_walls_in_it():
+    p = Perception()
+    wall = np.array([[6.0, -3.0, 6.2, 3.0]])
+    spec = LaserSpec(noise=0.01)
+    for k in range(30):
+        t = k * 0.1
+        walker = np.array([[3.0, -1.5 + 0.6 * t]])
+        p.process(take(spec, walker, [0.25], wall, stamp=t, seed=k), (0.0, 0.0, 0.0))
+    field = p.walls()
+    assert field is not None and field.clearance(np.array([5.9, 0.0])) < 0.1
+    assert field.clearance(np.array([3.0, 0.0])) > 2.5          # the walker left no wall
+    tracks = p.tracks(2.9)
+    moving = tracks.observed & (np.hypot(*tracks.velocities.T) > 0.3)
+    assert moving.sum() == 1
+    assert np.hypot(*(tracks.centers[moving][0] - [3.0, 0.24])) < 0.1
