@@ -17,3 +17,13 @@ fake_world:
     message_delay: 0.0
     cmd_loss: 0.0
     fault_seed: 0
+    perception: tracks
+    scan_preset: ''
+    scan_rate: 10.0
+    scan_fov: 270.0
+    scan_beams: 720
+    scan_range_min: 0.1
+    scan_range_max: 30.0
+    scan_noise: 0.01
+    scan_dropout: 0.0
+    laser_frame: laser

@@ -67,5 +67,18 @@ spsoipf_planner:
     max_tracks: 2000
     blocked_timeout: 20.0
     progress_distance: 0.3
+    laser_x: 0.0
+    laser_y: 0.0
+    laser_yaw: 0.0
+    scan_max_age: 0.5
+    scan_range_noise: 0.03
+    max_circle_diameter: 1.2
+    leg_merge_distance: 0.3
+    scan_measurement_noise: 0.05
+    scan_accel_noise: 0.5
+    scan_confirm_hits: 3
+    scan_hidden_timeout: 3.0
+    local_map_size: 12.0
+    local_map_resolution: 0.05
     stamped: false
     publish_swarm: true

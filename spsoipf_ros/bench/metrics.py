@@ -21,3 +21,69 @@ def trajectory_metrics(traj, control_period=0.1):
                 mean_abs_w=float(np.abs(w).mean()) if len(w) else 0.0,
                 tv_w=float(np.abs(np.diff(w)).sum()),
                 jerk=float(np.sqrt(np.mean(jerk ** 2))) if jerk.size else 0.0)
+
+
+GATE = 0.5
+"""Farthest [m] a track's centre may be from an obstacle's to be that obstacle's."""
+
+
+def tracking_metrics(frames, scenario, traj, laser, max_diameter=1.2, min_beams=3):
+    """How well the planner's laser tracks followed the truth.
+
+    frames: [(stamp [s], {id: (centre (2,), radius, velocity (2,))})], the confirmed tracks
+    the planner published; traj: (T, 6) the run's true trajectory rows; laser: the
+    simulated core.laser.LaserSpec. At each frame the truth is what the laser could have
+    tracked: obstacles no wider than ``max_diameter`` hit by ``min_beams`` beams or more
+    of a noise-free scan from the robot's true pose. Tracks and obstacles are matched by
+    least centre distance within GATE. Returns a dict: pos_rmse [m] and vel_rmse [m/s] of
+    matched pairs, missed (trackable obstacles with no track) and false (tracks moving
+    faster than 0.2 m/s near no obstacle at all) per frame, id_switches (an obstacle
+    matched to another id than at its previous match) and frames.
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    from spsoipf_ros.core.laser import LaserPose
+    from spsoipf_ros.core.scenario import obstacle_positions, obstacle_velocities
+    from spsoipf_ros.core.world import World
+
+    obs = scenario.obstacles
+    radii = np.array([o.radius for o in obs]).reshape(-1)
+    world = World(scenario)
+    err_p, err_v, missed, false, switches, last = [], [], 0, 0, 0, {}
+    for stamp, tracks in frames:
+        i = min(max(int(np.searchsorted(traj[:, 0], stamp)), 0), len(traj) - 1)
+        world.t, (world.x, world.y, world.yaw) = stamp, traj[i, 1:4]
+        _, hit = world.scan(replace_noise(laser), LaserPose(), None)
+        beams = np.bincount(hit[hit >= 0], minlength=len(obs))
+        trackable = np.flatnonzero((beams >= min_beams) & (2 * radii <= max_diameter))
+        truth = obstacle_positions(obs, stamp).reshape(-1, 2)
+        speeds = obstacle_velocities(obs, stamp).reshape(-1, 2)
+        ids = list(tracks)
+        c = np.array([tracks[k][0] for k in ids]).reshape(-1, 2)
+        u = np.array([tracks[k][2] for k in ids]).reshape(-1, 2)
+        d = np.hypot(*(c[:, None] - truth[None, trackable]).transpose(2, 0, 1))
+        rows, cols = linear_sum_assignment(np.where(d <= GATE, d, 1e6)) if d.size else ([], [])
+        matched = {}
+        for r, k in zip(rows, cols):
+            if d[r, k] <= GATE:
+                j = trackable[k]
+                matched[j] = ids[r]
+                err_p.append(d[r, k])
+                err_v.append(np.hypot(*(u[r] - speeds[j])))
+                if j in last and last[j] != ids[r]:
+                    switches += 1
+                last[j] = ids[r]
+        missed += len(trackable) - len(matched)
+        surface = np.hypot(*(c[:, None] - truth[None]).transpose(2, 0, 1)) - radii
+        near_any = surface.min(axis=1, initial=np.inf) <= GATE
+        false += int(np.sum(~near_any & (np.hypot(*u.T) > 0.2)))
+    n = max(len(frames), 1)
+    rms = lambda e: float(np.sqrt(np.mean(np.square(e)))) if e else float('nan')  # noqa
+    return dict(pos_rmse=rms(err_p), vel_rmse=rms(err_v), missed=missed / n,
+                false=false / n, id_switches=switches, frames=len(frames))
+
+
+def replace_noise(laser):
+    """The laser without noise or dropout (the truth's view)."""
+    from dataclasses import replace
+    return replace(laser, noise=0.0, dropout=0.0)

@@ -12,9 +12,12 @@ from spsoipf_ros.bench.plot import plot_runs, read_trajectory
 from spsoipf_ros.core.scenario import obstacle_positions
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
-COLUMNS = ('scenario', 'family', 'planner', 'seed', 'status', 'success', 'collision',
-           'timeout', 'time_s', 'path_length_m', 'optimal_length_m', 'min_clearance_m',
-           'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50', 'tick_ms_p99')
+TRACKING = ('pos_rmse', 'vel_rmse', 'missed', 'false', 'id_switches')
+"""Tracking quality of laser runs (bench.metrics.tracking_metrics), as columns track_*."""
+COLUMNS = ('scenario', 'family', 'planner', 'seed', 'perception', 'status', 'success',
+           'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
+           'min_clearance_m', 'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50',
+           'tick_ms_p99') + tuple(f'track_{k}' for k in TRACKING)
 
 
 def family(name):
@@ -37,8 +40,8 @@ def percentile(values, q):
     return float(np.percentile(values, q)) if len(values) else math.nan
 
 
-def result_rows(results, trajectory_dir):
-    """One dict per run with :data:`COLUMNS`."""
+def result_rows(results, trajectory_dir, perception='tracks'):
+    """One dict per run with :data:`COLUMNS` (track_* NaN unless a laser was simulated)."""
     optimal = {}
     rows = []
     for scn, planner, seed, out in results:
@@ -48,8 +51,10 @@ def result_rows(results, trajectory_dir):
         path = pathlib.Path(trajectory_dir) / f'{scn.name}__{planner}__s{seed}.csv'
         metrics = trajectory_metrics(read_trajectory(path)) if path.exists() else {}
         ticks = out.get('tick_ms', [])
+        tracking = out.get('tracking', {})
         rows.append(dict(
-            scenario=scn.name, family=family(scn.name), planner=planner, seed=seed,
+            scenario=scn.name, family=family(scn.name), planner=planner,
+            perception=perception, seed=seed,
             status=status, success=status == 'success', collision=status == 'collision',
             timeout=status == 'timeout', time_s=out.get('time', math.nan),
             path_length_m=metrics.get('path_length_m', math.nan),
@@ -58,7 +63,8 @@ def result_rows(results, trajectory_dir):
             else math.inf,
             mean_abs_w=metrics.get('mean_abs_w', math.nan), tv_w=metrics.get('tv_w', math.nan),
             jerk=metrics.get('jerk', math.nan), ticks=out.get('ticks', 0),
-            tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99)))
+            tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99),
+            **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING}))
     return rows
 
 
@@ -78,7 +84,7 @@ def read_csv(path):
             return v == 'True'
         if k in ('seed', 'ticks'):
             return int(v)
-        if k in ('scenario', 'family', 'planner', 'status'):
+        if k in ('scenario', 'family', 'planner', 'perception', 'status'):
             return v
         return float(v)
     with open(path) as f:
@@ -122,6 +128,30 @@ def summary_table(rows):
     return '\n'.join(lines)
 
 
+def tracking_table(rows):
+    """Markdown table per planner and family of the laser tracks' quality: position and
+    velocity RMSE of matched tracks (medians over runs), missed and false tracks per scan
+    and id switches (means)."""
+    groups = defaultdict(list)
+    for r in rows:
+        if math.isfinite(r['track_pos_rmse']):
+            groups[(r['planner'], r['family'])].append(r)
+            groups[(r['planner'], 'all')].append(r)
+    lines = ['| planner | family | runs | position RMSE [m] | velocity RMSE [m/s] | '
+             'missed / scan | false / scan | id switches / run |',
+             '|---|---|---:|---:|---:|---:|---:|---:|']
+    for (p, fam), rs in sorted(groups.items(), key=lambda g: (g[0][0], g[0][1] == 'all',
+                                                             g[0][1])):
+        lines.append(
+            f'| {p} | {f"**{fam}**" if fam == "all" else fam} | {len(rs)} | '
+            f'{_fmt(np.nanmedian([r["track_pos_rmse"] for r in rs]), 3)} | '
+            f'{_fmt(np.nanmedian([r["track_vel_rmse"] for r in rs]), 3)} | '
+            f'{_fmt(np.mean([r["track_missed"] for r in rs]), 3)} | '
+            f'{_fmt(np.mean([r["track_false"] for r in rs]), 3)} | '
+            f'{_fmt(np.mean([r["track_id_switches"] for r in rs]), 1)} |')
+    return '\n'.join(lines) if groups else ''
+
+
 def fault_table(rows):
     """Markdown fault matrix: per planner, fault and level (labels ``planner+fault=level``;
     plain labels are the fault-free baseline), runs, success, collisions, timeouts."""
@@ -155,19 +185,22 @@ def write_figures(results, out):
         plot_runs(scenarios[name], trajs, pathlib.Path(out) / f'{name}.png')
 
 
-def write_report(results, skipped, out, wall_s, jobs):
+def write_report(results, skipped, out, wall_s, jobs, perception='tracks'):
     """Write results.csv, summary.md and the figures into ``out``; returns the summary."""
     out = pathlib.Path(out)
-    rows = result_rows(results, out / 'trajectories')
+    rows = result_rows(results, out / 'trajectories', perception)
     write_csv(rows, out / 'results.csv')
     write_figures(results, out)
     errors = [f'- {scn.name} / {planner} / s{seed}: {o.get("status")} {o.get("reason", "")}'
               for scn, planner, seed, o in results
               if o.get('status') not in ('success', 'collision', 'timeout')]
     text = [f'# Benchmark summary\n\n{len(rows)} runs in {wall_s:.0f} s wall with {jobs} '
-            'jobs. Length / optimal and time are medians over the successful runs; '
-            'optimal is the shortest path among the static obstacles to the goal '
-            'tolerance.\n', summary_table(rows)]
+            f'jobs, perception `{perception}`. Length / optimal and time are medians over '
+            'the successful runs; optimal is the shortest path among the static obstacles '
+            'to the goal tolerance.\n', summary_table(rows)]
+    tracking = tracking_table(rows)
+    if tracking:
+        text.append('\n## Laser tracks against the truth\n' + tracking)
     if any('+' in r['planner'] for r in rows):
         text.append('\n## Fault matrix\n' + fault_table(rows))
     if errors:

@@ -1,7 +1,8 @@
 """The benchmark: planners x scenarios x seeds, each run the planner node driving the fake
 world in lockstep, J processes side by side, each in its own ROS domain.
 
-``spsoipf-bench SCENARIO_OR_DIR... [--planner NAME]... [--seeds N] [--jobs J] --out DIR``
+``spsoipf-bench SCENARIO_OR_DIR... [--planner NAME]... [--seeds N] [--jobs J]
+[--perception tracks|scan|both] [--fault NAME=L1,L2]... --out DIR``
 writes DIR/results.csv (one row per run), DIR/trajectories/<scenario>__<planner>__s<seed>.csv,
 DIR/summary.md and one figure per scenario, DIR/<scenario>.png.
 """
@@ -14,10 +15,12 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from spsoipf_ros.bench.planners import PLANNERS, planner_overrides
+from spsoipf_ros.core.closed_loop import PERCEPTIONS
 from spsoipf_ros.core.scenario import load_scenario
 
 _DOMAIN = {}
-FAULTS = ('odom_noise', 'track_noise', 'track_dropout', 'message_delay', 'cmd_loss')
+FAULTS = ('odom_noise', 'track_noise', 'track_dropout', 'message_delay', 'cmd_loss',
+          'scan_noise', 'scan_dropout')
 
 
 def collect(paths):
@@ -46,10 +49,12 @@ def _init_worker(domains):
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 
-def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault):
+def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception):
     from spsoipf_ros.ros.run_scenario import run
     t0 = time.monotonic()
-    world = {} if fault is None else {fault[0]: fault[1], 'fault_seed': seed}
+    world = {'perception': perception}
+    if fault is not None:
+        world.update({fault[0]: fault[1], 'fault_seed': seed})
     out = run(scenario_path, planner_overrides(planner), seed, trajectory_file,
               wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'), world_params=world)
     out['wall_s'] = time.monotonic() - t0
@@ -85,11 +90,12 @@ def label(planner, fault):
 
 
 def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600.0,
-            progress=True, faults=(None,)):
+            progress=True, faults=(None,), perception='tracks'):
     """Run every (scenario, planner, fault, seed); returns [(Scenario, label, seed,
     outcome)] with :func:`label`.
 
     scenarios: {path: Scenario}; faults: None (no fault) or (fake-world parameter, level);
+    perception: what the fake world tells the planner (core.closed_loop.PERCEPTIONS);
     the trajectories go to out/trajectories/. A run that raises is recorded with status
     'error' and the reason."""
     traj_dir = pathlib.Path(out) / 'trajectories'
@@ -106,7 +112,7 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
                              initargs=(domains,)) as pool:
         futures = {pool.submit(_run_one, str(path), planner, seed, str(
             traj_dir / f'{scn.name}__{label(planner, fault)}__s{seed}.csv'), wall_timeout,
-            fault): (scn, label(planner, fault), seed)
+            fault, perception): (scn, label(planner, fault), seed)
             for path, scn, planner, fault, seed in tasks}
         for n, fut in enumerate(as_completed(futures), 1):
             scn, planner, seed = futures[fut]
@@ -134,6 +140,9 @@ def main(argv=None):
     ap.add_argument('--domain-base', type=int, default=int(os.environ.get(
         'SPSOIPF_BENCH_DOMAIN', '120')), help='ROS domain of the first job; job i uses base+i')
     ap.add_argument('--no-progress', action='store_true')
+    ap.add_argument('--perception', choices=PERCEPTIONS, default='tracks',
+                    help='what the fake world tells the planner: obstacle tracks and the map '
+                    '(default), only a simulated laser (scan), or both')
     ap.add_argument('--fault', action='append', default=[], metavar='NAME=L1,L2',
                     help='also run with a fake-world fault at these levels (repeatable): '
                     + ', '.join(FAULTS))
@@ -167,9 +176,9 @@ def main(argv=None):
     from spsoipf_ros.bench.report import write_report
     t0 = time.monotonic()
     results = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
-                      progress=not a.no_progress, faults=faults)
+                      progress=not a.no_progress, faults=faults, perception=a.perception)
     summary = write_report(results, skipped, a.out, wall_s=time.monotonic() - t0,
-                           jobs=a.jobs)
+                           jobs=a.jobs, perception=a.perception)
     print(summary)
     return 0
 

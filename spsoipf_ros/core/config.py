@@ -16,12 +16,14 @@ OPTIMIZERS = ('swarm', 'grid', 'gradient')
 
 @dataclass(frozen=True)
 class Spec:
-    """One parameter: default, description and the closed range [low, high] it must lie in."""
+    """One parameter: default, description and the closed range [low, high] it must lie in
+    (numbers), or the values it may take (``choices``, strings)."""
 
     default: object
     description: str
     low: float = None
     high: float = None
+    choices: tuple = None
 
 
 _INF = math.inf

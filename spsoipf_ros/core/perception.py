@@ -46,6 +46,26 @@ def in_view(scan, origin, centers, radii):
 
 
 class Perception:
+    """What the laser shows: ``laser`` (core.laser.LaserPose) where it sits on the robot,
+    and the configurations of the segmentation, the tracker and the grid."""
+
+    @classmethod
+    def from_parameters(cls, v):
+        """From the planner node's parameter values (a dict, see ros/parameters.py)."""
+        return cls(LaserPose(v['laser_x'], v['laser_y'], v['laser_yaw']),
+                   SegmentationConfig(range_noise=v['scan_range_noise'],
+                                      max_diameter=v['max_circle_diameter'],
+                                      max_radius=v['max_circle_diameter'] / 2,
+                                      merge_distance=v['leg_merge_distance']),
+                   TrackerConfig(measurement_noise=v['scan_measurement_noise'],
+                                 accel_noise=v['scan_accel_noise'],
+                                 confirm_hits=v['scan_confirm_hits'],
+                                 timeout=v['track_timeout'],
+                                 hidden_timeout=max(v['scan_hidden_timeout'],
+                                                    v['track_timeout'])),
+                   LocalMapConfig(size=v['local_map_size'],
+                                  resolution=v['local_map_resolution']))
+
     def __init__(self, laser=LaserPose(), segmentation=SegmentationConfig(),
                  tracker=TrackerConfig(), local_map=LocalMapConfig()):
         self.laser = laser

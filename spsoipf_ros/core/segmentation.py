@@ -38,7 +38,7 @@ class SegmentationConfig:
     max_diameter: float = 1.2
     min_points: int = 3
     min_radius: float = 0.05
-    max_radius: float = 0.8
+    max_radius: float = 0.6
     merge_distance: float = 0.3
     merge_width: float = 0.25
 

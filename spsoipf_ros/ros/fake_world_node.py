@@ -1,24 +1,31 @@
 """The ``fake_world`` node: a scenario simulated for closed-loop tests and benchmarks.
 
-Integrates unicycle kinematics from ``cmd_vel``, publishes ``odom``, ``obstacles`` (the
-MarkerArray the planner reads), ``/clock`` and the run's outcome on ``~/outcome``
-(std_msgs/String holding JSON). ``~/reset`` (std_srvs/Trigger) starts the run again.
+Integrates unicycle kinematics from ``cmd_vel``, publishes ``odom``, by ``perception``
+``obstacles`` (the MarkerArray the planner reads) and ``map``, or a simulated laser's
+``scan`` (sensor_msgs/LaserScan, ray cast against obstacles and map cells), or both,
+``/clock`` and the run's outcome on ``~/outcome`` (std_msgs/String holding JSON).
+``~/reset`` (std_srvs/Trigger) starts the run again.
 In lockstep, simulated time advances ``lockstep_period`` per cmd_vel received (or after
 ``lockstep_timeout`` of wall time without one), so a run is as fast as the planner.
 """
 import json
+import math
 import time
+from dataclasses import replace
 
 import numpy as np
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.faults import Faults
+from spsoipf_ros.core.laser import PRESETS, LaserPose, LaserSpec
 from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.core.world import World
 from spsoipf_ros.ros import convert
@@ -31,8 +38,11 @@ class FakeWorldNode(Node):
     def __init__(self, **kwargs):
         super().__init__('fake_world', **kwargs)
         self.values = declare(self, FAKE_WORLD_NODE)
-        self.add_on_set_parameters_callback(validator(self.values, FAKE_WORLD_NODE,
-                                                      core=False))
+        check = validator(self.values, FAKE_WORLD_NODE, core=False)
+        problems = check([Parameter(k, value=v) for k, v in self.values.items()])
+        if not problems.successful:
+            raise ValueError(f'invalid parameters: {problems.reason}')
+        self.add_on_set_parameters_callback(check)
         if not self.values['scenario']:
             raise ValueError('parameter scenario: a scenario file is required')
         self.scenario = load_scenario(self.values['scenario'])
@@ -46,11 +56,17 @@ class FakeWorldNode(Node):
         self.pending = False           # lockstep: a cmd_vel arrived since the last advance
         self.waiting_since = time.monotonic()
         self.written = False
+        self.laser = laser_spec(v)
+        self.rng = np.random.default_rng(v['fault_seed'] + 1)        # laser noise
+        self.next_scan = 0.0                 # simulated time [s] of the next scan
+        self.tracks_out = v['perception'] != 'scan'
+        self.scan_out = v['perception'] != 'tracks'
+        self.scan_pub = self.create_publisher(LaserScan, 'scan', 10)
         self.odom_pub = self.create_publisher(Odometry, 'odom', 10)
         self.obstacle_pub = self.create_publisher(MarkerArray, 'obstacles', 10)
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)
         self.outcome_pub = self.create_publisher(String, '~/outcome', LATCHED)
-        if self.scenario.map is not None:       # latched, as map_server publishes it
+        if self.scenario.map is not None and self.tracks_out:    # latched, as map_server
             m = self.scenario.map
             self.map_pub = self.create_publisher(OccupancyGrid, 'map', LATCHED)
             self.map_pub.publish(convert.occupancy_grid(
@@ -80,6 +96,7 @@ class FakeWorldNode(Node):
         self.faults.clear()
         self.command, self.command_time, self.pending, self.written = (0.0, 0.0), None, \
             False, False
+        self.next_scan = 0.0
         self.publish_state()
         response.success, response.message = True, f'{self.scenario.name} reset'
         return response
@@ -118,13 +135,19 @@ class FakeWorldNode(Node):
         stamp = convert.sec_to_stamp(w.t)
         x, y, yaw = self.faults.odometry(w.x, w.y, w.yaw)
         obs = self.scenario.obstacles
-        centers, kept = self.faults.tracks(w.obstacles_at())
-        ids = np.flatnonzero(kept)
         messages = [(self.odom_pub, convert.odometry(x, y, yaw, w.v, w.w, v['frame_id'],
-                                                     v['child_frame_id'], stamp)),
-                    (self.obstacle_pub, convert.circle_markers(
-                        'obstacles', ids, centers[ids], [obs[i].radius for i in ids],
-                        v['frame_id'], stamp))]
+                                                     v['child_frame_id'], stamp))]
+        if self.tracks_out:
+            centers, kept = self.faults.tracks(w.obstacles_at())
+            ids = np.flatnonzero(kept)
+            messages.append((self.obstacle_pub, convert.circle_markers(
+                'obstacles', ids, centers[ids], [obs[i].radius for i in ids],
+                v['frame_id'], stamp)))
+        if self.scan_out and w.t >= self.next_scan - 1e-9:
+            scan, _ = w.scan(self.laser, LaserPose(), self.rng)
+            self.next_scan = w.t + 1.0 / self.laser.rate
+            messages.append((self.scan_pub, convert.scan_message(
+                scan, v['laser_frame'], 1.0 / self.laser.rate)))
         for batch in self.faults.send(w.t, messages):      # at once, or once delayed
             for pub, msg in batch:
                 pub.publish(msg)
@@ -144,6 +167,16 @@ class FakeWorldNode(Node):
                 self.values['trajectory_file']:
             self.world.write_trajectory(self.values['trajectory_file'])
             self.written = True
+
+
+def laser_spec(v):
+    """The simulated laser (core.laser.LaserSpec) of the fake world's parameter values."""
+    if v['scan_preset']:
+        spec = PRESETS[v['scan_preset']]
+    else:
+        spec = LaserSpec(v['scan_rate'], math.radians(v['scan_fov']), v['scan_beams'],
+                         v['scan_range_min'], v['scan_range_max'])
+    return replace(spec, noise=v['scan_noise'], dropout=v['scan_dropout'])
 
 
 def main(args=None):

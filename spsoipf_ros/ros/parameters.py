@@ -11,7 +11,9 @@ from rcl_interfaces.msg import (
     SetParametersResult,
 )
 
+from spsoipf_ros.core.closed_loop import PERCEPTIONS
 from spsoipf_ros.core.config import PARAMETERS, Spec, check_values
+from spsoipf_ros.core.laser import PRESETS
 
 PACKAGE = 'spsoipf_ros'
 
@@ -25,6 +27,29 @@ PLANNER_NODE = {
                                   '[s]', 0.0, 10.0),
     'max_tracks': Spec(2000, 'Tracks updated per obstacle message, the nearest to the robot '
                        '(chosen in numpy); 0 = all', 0, 1000000),
+    'laser_x': Spec(0.0, 'Laser position ahead of the base frame origin [m]', -10.0, 10.0),
+    'laser_y': Spec(0.0, 'Laser position left of the base frame origin [m]', -10.0, 10.0),
+    'laser_yaw': Spec(0.0, 'Laser yaw in the base frame [rad] (pi: mounted backwards)',
+                      -math.pi, math.pi),
+    'scan_max_age': Spec(0.5, 'A scan whose stamp is further than this from the clock, or '
+                         'outside the odometry history, is dropped [s]', 0.01, 10.0),
+    'scan_range_noise': Spec(0.03, 'Range noise of the laser, sigma [m] (segmentation '
+                             'breakpoints)', 0.0, 1.0),
+    'max_circle_diameter': Spec(1.2, 'Widest group of returns tracked as a circle; wider '
+                                'ones are walls [m]', 0.05, 10.0),
+    'leg_merge_distance': Spec(0.3, 'Narrow groups (legs) closer than this are one circle '
+                               '[m]; 0 = never', 0.0, 2.0),
+    'scan_measurement_noise': Spec(0.05, 'Kalman filter: noise of a circle centre [m]',
+                                   0.001, 1.0),
+    'scan_accel_noise': Spec(0.5, 'Kalman filter: white-acceleration spectral density '
+                             '[m^2/s^3]', 0.001, 100.0),
+    'scan_confirm_hits': Spec(3, 'Scans a laser track needs before it is confirmed', 1, 100),
+    'scan_hidden_timeout': Spec(3.0, 'A laser track out of the laser\'s view (behind the '
+                                'robot, occluded) coasts this long [s]', 0.0, 60.0),
+    'local_map_size': Spec(12.0, 'Side of the rolling occupancy grid round the robot [m]',
+                           1.0, 200.0),
+    'local_map_resolution': Spec(0.05, 'Cell size of the rolling occupancy grid [m]',
+                                 0.01, 1.0),
     'stamped': Spec(False, 'Publish cmd_vel as TwistStamped (ros2_control diff drive)'),
     'publish_swarm': Spec(True, 'Publish the swarm and the plan for RViz'),
 }
@@ -50,6 +75,21 @@ FAKE_WORLD_NODE = {
     'message_delay': Spec(0.0, 'Fault: delay of odometry and obstacle messages [s of '
                           'simulated time]', 0.0, 10.0),
     'cmd_loss': Spec(0.0, 'Fault: probability a cmd_vel is lost', 0.0, 1.0),
+    'perception': Spec('tracks', 'What the world tells the robot: tracks (obstacles as a '
+                       'MarkerArray, and the map), scan (only a simulated laser) or both',
+                       choices=PERCEPTIONS),
+    'scan_preset': Spec('', 'A laser to simulate by name (hokuyo: 270 deg, 720 beams, '
+                        '0.1-30 m, 10 Hz; lds01: TurtleBot3 LDS-01, 360 deg, 360 beams, '
+                        '0.12-3.5 m, 5 Hz); "" = the scan_* parameters',
+                        choices=('',) + tuple(PRESETS)),
+    'scan_rate': Spec(10.0, 'Scans a second [Hz]', 0.1, 100.0),
+    'scan_fov': Spec(270.0, 'Field of view of the laser [deg], centred ahead', 1.0, 360.0),
+    'scan_beams': Spec(720, 'Beams per scan', 2, 100000),
+    'scan_range_min': Spec(0.1, 'Nearest range the laser reads [m]', 0.0, 100.0),
+    'scan_range_max': Spec(30.0, 'Farthest range the laser reads [m]', 0.01, 1000.0),
+    'scan_noise': Spec(0.01, 'Gaussian range noise of the laser, sigma [m]', 0.0, 10.0),
+    'scan_dropout': Spec(0.0, 'Fault: fraction of beams returning nothing', 0.0, 1.0),
+    'laser_frame': Spec('laser', 'Frame of the scans (the laser sits at the robot centre)'),
     'fault_seed': Spec(0, 'Seed of the injected faults', 0, 2 ** 31 - 1),
 }
 
@@ -76,6 +116,8 @@ def declare(node, table):
 def check_node_value(table, name, value):
     """Reason why ``value`` is bad for a node-level parameter, or None."""
     spec = table[name]
+    if spec.choices is not None and value not in spec.choices:
+        return f'expected one of {", ".join(map(repr, spec.choices))}, got {value!r}'
     if isinstance(spec.default, bool) or isinstance(spec.default, str):
         return None if isinstance(value, type(spec.default)) else \
             f'expected {type(spec.default).__name__}, got {value!r}'

@@ -1,5 +1,6 @@
-"""The ``spsoipf_planner`` node: odometry, goal and obstacle tracks in; one SPSO-IPF epoch
-per control tick; a clamped ``cmd_vel`` out. Plumbing only: convert, cache, call, publish."""
+"""The ``spsoipf_planner`` node: odometry, goal, obstacle tracks and laser scans in; one
+SPSO-IPF epoch per control tick; a clamped ``cmd_vel`` out. Plumbing only: convert, cache,
+call, publish."""
 import time
 
 import numpy as np
@@ -9,19 +10,29 @@ from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
+from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
-from spsoipf_ros.core.map_field import MapField
+from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
+from spsoipf_ros.core.perception import Perception
+from spsoipf_ros.core.pose_history import PoseHistory
 from spsoipf_ros.core.tracking import TrackTable
+from spsoipf_ros.core.types import concat_tracks
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
 from spsoipf_ros.ros.qos import LATCHED
 
 STATUSES = ('idle', 'navigating', 'reached', 'stale_input', 'blocked')
+PERCEPTION_PARAMETERS = tuple(k for k in PLANNER_NODE if k.startswith((
+    'laser_', 'scan_', 'local_map_'))) + ('max_circle_diameter', 'leg_merge_distance',
+                                          'track_timeout')
+"""What the laser perception is built from (a change rebuilds it, forgetting its tracks)."""
+LOCAL_MAP_PERIOD = 0.5
+"""Least time [s] between two publications of ``~/local_map`` (for RViz)."""
 
 
 class PlannerNode(Node):
@@ -42,6 +53,9 @@ class PlannerNode(Node):
         self.status = None
         self.stopped = False         # a zero command has been sent since the last motion
         self.last_tick = None
+        self.poses = PoseHistory()   # odometry by its stamps, to place scans
+        self.scans = 0               # scans taken
+        self.local_map_sent = -float('inf')
 
         self.cmd_pub = self.create_publisher(
             TwistStamped if self.values['stamped'] else Twist, 'cmd_vel', 10)
@@ -49,6 +63,8 @@ class PlannerNode(Node):
         self.swarm_pub = self.create_publisher(MarkerArray, '~/swarm', 1)
         self.guide_pub = self.create_publisher(Path, '~/guidance', 1)
         self.status_pub = self.create_publisher(String, '~/status', LATCHED)
+        self.tracks_pub = self.create_publisher(MarkerArray, '~/tracks', 1)
+        self.local_map_pub = self.create_publisher(OccupancyGrid, '~/local_map', 1)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.create_subscription(Odometry, 'odom', self.on_odometry, qos_profile_sensor_data)
         self.create_subscription(PoseStamped, 'goal_pose', self.on_goal, 10)
@@ -56,6 +72,7 @@ class PlannerNode(Node):
                                  qos_profile_sensor_data, raw=True)   # read as CDR
         self.create_subscription(OccupancyGrid, 'map', self.on_map, LATCHED)
         self.create_subscription(Path, 'plan', self.on_plan, 10)
+        self.create_subscription(LaserScan, 'scan', self.on_scan, qos_profile_sensor_data)
         self.map_field = self.map_frame = None
         self.configure()
         self.set_status('idle')
@@ -74,6 +91,8 @@ class PlannerNode(Node):
                    'track_velocity_window'):
             self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'],
                                      v['static_speed'], v['track_velocity_window'])
+        if touched(*PERCEPTION_PARAMETERS):
+            self.perception = Perception.from_parameters(v)
         if touched('seed'):
             goal = getattr(self, 'nav', None) and self.nav.goal
             self.nav = Navigator(self.cfg, np.random.default_rng(v['seed']))
@@ -104,6 +123,8 @@ class PlannerNode(Node):
             self.get_logger().warn(f'odometry dropped: {exc}', throttle_duration_sec=2.0)
             return
         self.state, self.odom_frame, self.odom_received = state, frame, self.now()
+        stamp = convert.stamp_to_sec(msg.header.stamp) or self.odom_received
+        self.poses.add(stamp, state.x, state.y, state.yaw, state.v, state.w)
 
     def on_goal(self, msg):
         try:
@@ -136,6 +157,40 @@ class PlannerNode(Node):
         skewed = np.abs(stamps - now) > self.tracks.timeout       # clock skew: trust receipt
         self.tracks.update_many([u.keys[i] for i in keep], u.positions[keep],
                                 u.radii[keep], np.where(skewed, now, stamps))
+
+    def on_scan(self, msg):
+        """A laser scan, placed with the robot's pose at its stamp, into the perception."""
+        now = self.now()
+        try:
+            scan = convert.scan_from_message(msg)
+        except ValueError as exc:
+            self.get_logger().warn(f'scan dropped: {exc}', throttle_duration_sec=2.0)
+            return
+        age = self.values['scan_max_age']
+        if abs(scan.stamp - now) > age:
+            self.get_logger().warn(f'scan dropped: its stamp {scan.stamp:.3f} s is '
+                                   f'{scan.stamp - now:+.3f} s from the clock (more than '
+                                   f'scan_max_age {age} s)', throttle_duration_sec=2.0)
+            return
+        pose = self.poses.at(scan.stamp)
+        if pose is None:
+            self.get_logger().warn(f'scan dropped: no odometry at its stamp {scan.stamp:.3f} s',
+                                   throttle_duration_sec=2.0)
+            return
+        self.perception.process(scan, pose)
+        self.scans += 1
+        if self.odom_frame is None:
+            return
+        tracks = self.perception.tracker.tracks(now, confirmed_only=True)
+        self.tracks_pub.publish(convert.track_markers(
+            self.perception.tracker.track_ids(confirmed_only=True), tracks.centers,
+            tracks.radii, tracks.velocities, self.odom_frame, msg.header.stamp))
+        grid = self.perception.map
+        if now - self.local_map_sent >= LOCAL_MAP_PERIOD and grid.origin is not None:
+            self.local_map_sent = now
+            self.local_map_pub.publish(convert.occupancy_grid(
+                grid.occupancy(), grid.cfg.resolution, grid.origin, self.odom_frame,
+                msg.header.stamp, unknown=grid.logodds == 0))
 
     def on_plan(self, msg):
         try:
@@ -193,6 +248,8 @@ class PlannerNode(Node):
             self.get_logger().warn(f'time jumped back ({self.last_tick:.2f} -> {now:.2f} s): '
                                    'resetting timers and track estimates')
             self.tracks.clear()
+            self.perception.clear()
+            self.poses.clear()
             self.nav.reset()
             self.state = self.odom_received = None      # odometry of the old timeline
         self.last_tick = now
@@ -207,8 +264,12 @@ class PlannerNode(Node):
             self.nav.goal = None
             return self.halt('idle')
         self.tracks.expire(now)
-        decision = self.nav.tick(now, self.state, self.tracks.tracks(now),
-                                 self.tracks.tracks(now, self.cfg.static_time), self.walls())
+        still_for = self.cfg.static_time
+        seen = (self.tracks, self.perception)
+        decision = self.nav.tick(
+            now, self.state, concat_tracks(s.tracks(now) for s in seen),
+            concat_tracks(s.tracks(now, still_for) for s in seen),
+            combine(self.walls(), self.perception.walls()))
         if decision.status != 'navigating':
             if decision.reason:
                 self.get_logger().error(f'{decision.status}: {decision.reason}; goal dropped')

@@ -1,7 +1,8 @@
 """Planner and fake world in closed loop, in one process, in lockstep simulated time.
 
-``spsoipf-run SCENARIO [--seed N] [--out DIR] [-p name:=value ...]`` prints the outcome
-(JSON) and writes ``DIR/<scenario>.csv`` (trajectory) and ``DIR/<scenario>.png``.
+``spsoipf-run SCENARIO [--seed N] [--out DIR] [--perception tracks|scan|both]
+[-p name:=value ...]`` prints the outcome (JSON) and writes ``DIR/<scenario>.csv``
+(trajectory) and ``DIR/<scenario>.png``.
 ``run(...)`` is the same from Python: the tests and the benchmark call it.
 """
 import argparse
@@ -11,6 +12,7 @@ import pathlib
 import sys
 import time
 
+import numpy as np
 import rclpy
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray
@@ -19,8 +21,12 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from std_msgs.msg import String
+from visualization_msgs.msg import MarkerArray
 
+from spsoipf_ros.bench.metrics import tracking_metrics
+from spsoipf_ros.core.closed_loop import PERCEPTIONS
 from spsoipf_ros.core.scenario import load_scenario
+from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.parameters import default_params_file
 from spsoipf_ros.ros.planner_node import PlannerNode
@@ -44,8 +50,10 @@ def overrides(values):
 def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
         domain_id=None, world_params=None):
     """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
-    tick statistics (``ticks``, ``tick_ms``: list of per-tick milliseconds).
-    world_params: fake-world parameter overrides (e.g. the injected faults)."""
+    tick statistics (``ticks``, ``tick_ms``: list of per-tick milliseconds) and, when the
+    world simulates a laser, the tracking quality of the planner's laser tracks against the
+    truth (``tracking``: bench.metrics.tracking_metrics).
+    world_params: fake-world parameter overrides (the injected faults, ``perception``)."""
     scn = load_scenario(scenario_path)
     context = Context()
     rclpy.init(context=context, domain_id=domain_id)
@@ -75,6 +83,11 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         client.create_subscription(
             String, 'fake_world/outcome', lambda m: outcome.update(json.loads(m.data)),
             LATCHED)
+        frames = []
+        if world.scan_out:
+            client.create_subscription(MarkerArray, 'spsoipf_planner/tracks', lambda m: (
+                frames.append((convert.stamp_to_sec(m.markers[0].header.stamp),
+                               convert.tracks_from_markers(m))) if m.markers else None), 10)
         sender = GoalSender(client)
         deadline = time.monotonic() + wall_timeout
         while planner.state is None and time.monotonic() < deadline:   # odometry first
@@ -88,6 +101,10 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         if outcome.get('status', 'running') == 'running':
             outcome['status'] = 'wall_timeout'
         outcome.update(ticks=len(ticks), tick_ms=ticks)
+        if world.scan_out:
+            outcome['tracking'] = tracking_metrics(
+                frames, scn, np.array(world.world.rows), world.laser,
+                planner.values['max_circle_diameter'])
         return outcome
     finally:
         for n in nodes:
@@ -103,6 +120,9 @@ def main(args=None):
     ap.add_argument('--out', default='out', help='folder for the CSV and PNG')
     ap.add_argument('-p', dest='params', action='append', default=[],
                     metavar='NAME:=VALUE', help='planner parameter override')
+    ap.add_argument('--perception', choices=PERCEPTIONS, default='tracks',
+                    help='what the world tells the planner: obstacle tracks and the map '
+                    '(default), only a simulated laser, or both')
     a = ap.parse_args(argv)
     try:
         params = dict(p.split(':=', 1) for p in a.params)
@@ -118,7 +138,7 @@ def main(args=None):
     out.mkdir(parents=True, exist_ok=True)
     csv = out / f'{scn.name}.csv'
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-    result = run(a.scenario, params, a.seed, csv)
+    result = run(a.scenario, params, a.seed, csv, world_params={'perception': a.perception})
     ticks = sorted(result.pop('tick_ms'))
     if ticks:
         result['tick_ms_p50'] = round(ticks[len(ticks) // 2], 3)
