@@ -36,6 +36,8 @@ setup(
             'bench_vs_oracle = spsoipf_ros.bench.report:main',
             'spsoipf-bench-vs-oracle = spsoipf_ros.bench.report:main',
             'load_bench = spsoipf_ros.bench.load:main',
+            'scan_bench = spsoipf_ros.bench.scan_bench:main',
+            'spsoipf-scan-bench = spsoipf_ros.bench.scan_bench:main',
             'spsoipf-load-bench = spsoipf_ros.bench.load:main',
             'make_suite = spsoipf_ros.bench.make_suite:main',
             'spsoipf-make-suite = spsoipf_ros.bench.make_suite:main',

@@ -78,6 +78,7 @@ spsoipf_planner:
     scan_accel_noise: 0.5
     scan_confirm_hits: 3
     scan_hidden_timeout: 3.0
+    local_map: true
     local_map_size: 12.0
     local_map_resolution: 0.05
     stamped: false

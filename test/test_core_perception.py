@@ -195,8 +195,8 @@ def test_the_local_map_marks_walls_clears_free_space_and_follows_the_robot():
         s = take(spec, [], [], wall)
         m.integrate(np.zeros(2), s.angle_min, s.angle_increment,
                     np.where(s.clear, np.inf, s.ranges), np.ones(len(s.ranges), bool))
-    assert m.certain_at(np.array([[2.02, 0.0]]))[0]
-    assert not m.certain_at(np.array([[1.0, 0.0]]))[0]
+    assert m.lookup(m.certain(), np.array([[2.02, 0.0]]))[0]
+    assert not m.lookup(m.certain(), np.array([[1.0, 0.0]]))[0]
     for k in range(5):                                 # the wall is gone: beams pass through
         s = take(spec, [], [])
         m.integrate(np.zeros(2), s.angle_min, s.angle_increment,

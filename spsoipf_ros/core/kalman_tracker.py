@@ -215,13 +215,17 @@ class KalmanTracker:
             (self.hits[None] == self.hits[:, None]) & (self.ids[None] < self.ids[:, None]))
         return (inside & better).any(axis=1)
 
+    def drop(self, which):
+        """Drop the tracks where ``which`` (T,) bool holds."""
+        if np.any(which):
+            self._keep(~np.asarray(which, bool))
+
     def expire(self, now):
         """Drop tracks not seen within ``hidden_timeout`` of now [s] (scans drop those
         they should have seen sooner), and moving ones whose predicted position spread
         exceeds ``max_position_std``; returns how many."""
         stale = (np.abs(now - self.seen) > self.cfg.hidden_timeout) | self._lost(now)
-        if stale.any():
-            self._keep(~stale)
+        self.drop(stale)
         return int(stale.sum())
 
     def tracks(self, now, still_for=None, confirmed_only=False):

@@ -44,7 +44,7 @@ class LocalMap:
         self.cfg = cfg
         self.cells = int(round(cfg.size / cfg.resolution))
         self.origin = None               # (2,) lower-left corner [m]
-        self.logodds = np.zeros((self.cells, self.cells))    # row 0 = lowest y
+        self.logodds = np.zeros((self.cells, self.cells), np.float32)   # row 0 = lowest y
         self.version = 0                 # bumped whenever the occupied set may change
         self._field = None               # (version, MapField or None)
         c = ((np.arange(self.cells) + 0.5) * cfg.resolution).astype(np.float32)
@@ -86,13 +86,25 @@ class LocalMap:
         inside = (row >= 0) & (row < self.cells) & (col >= 0) & (col < self.cells)
         return row, col, inside
 
-    def certain_at(self, points):
-        """(K, 2) points -> (K,) bool, in a certainly occupied cell."""
+    def certain(self):
+        """(R, C) bool: cells certainly occupied, or next to one (a wall's returns scatter
+        over the cells beside its own by range noise)."""
+        c = self.logodds >= self.cfg.certain
+        out = c.copy()
+        out[1:] |= c[:-1]
+        out[:-1] |= c[1:]
+        wide = out.copy()
+        wide[:, 1:] |= out[:, :-1]
+        wide[:, :-1] |= out[:, 1:]
+        return wide
+
+    def lookup(self, grid, points):
+        """(K, 2) points -> (K,) the bool ``grid`` (R, C) at their cells (False outside)."""
         if self.origin is None:
             return np.zeros(len(points), bool)
         row, col, inside = self.cell_of(points)
         out = np.zeros(len(points), bool)
-        out[inside] = self.logodds[row[inside], col[inside]] >= self.cfg.certain
+        out[inside] = grid[row[inside], col[inside]]
         return out
 
     def integrate(self, origin, angle_min, angle_increment, ranges, marks):
@@ -111,18 +123,23 @@ class LocalMap:
         bearing *= np.float32(1.0 / angle_increment)
         beam = np.rint(bearing).astype(np.int32)
         np.minimum(beam, len(ranges), out=beam)
-        reach = np.append(ranges - cfg.resolution, -np.inf).astype(np.float32)
-        passed = np.hypot(x, y) < reach[beam]          # beam N (out of the scan): never
+        reach = np.maximum(np.append(ranges - cfg.resolution, -1.0), -1.0)
+        reach = np.where(reach > 0, reach * reach, -1.0).astype(np.float32)  # squared
+        x *= x
+        y *= y
+        x += y
+        passed = x < np.take(reach, beam)             # beam N (out of the scan): never
         ends = np.flatnonzero(marks & np.isfinite(ranges))
         a = angle_min + angle_increment * ends
         end_pts = np.column_stack([origin[0] + ranges[ends] * np.cos(a),
                                    origin[1] + ranges[ends] * np.sin(a)])
         row, col, inside = self.cell_of(end_pts)
-        hit = np.zeros(n * n, bool)
-        hit[(row * n + col)[inside]] = True
+        hit = (row * n + col)[inside]
+        passed[hit] = False
         grid = self.logodds.reshape(-1)
         before = grid >= cfg.occupied
-        grid += np.where(hit, cfg.hit, np.where(passed, cfg.miss, 0.0))
+        grid += passed * np.float32(cfg.miss)
+        grid[np.unique(hit)] += np.float32(cfg.hit)
         np.clip(grid, cfg.low, cfg.high, out=grid)
         if not np.array_equal(before, grid >= cfg.occupied):
             self.version += 1

@@ -5,9 +5,11 @@ and the pure closed loop.
 Per scan, with the robot's pose at the scan's stamp: returns into the odometry frame ->
 groups (core.segmentation) -> circle measurements, except groups lying on cells the grid
 already holds as certainly occupied (a wall seen in pieces past a walker is still a wall) ->
-constant-velocity Kalman tracks (core.kalman_tracker) -> the returns of no circle, and
-every beam's free space, into the grid (core.local_map). Circles never mark the grid: a
-track that stands still joins the static world as a disc, as MarkerArray tracks do.
+constant-velocity Kalman tracks (core.kalman_tracker), less those whose centre lies in
+the walls (a piece of wall that came and went past walkers, tracked as a circle) -> the
+returns of no circle, and every beam's free space, into the grid (core.local_map).
+Circles never mark the grid: a track that stands still joins the static world as a disc,
+as MarkerArray tracks do.
 """
 from dataclasses import dataclass
 
@@ -47,7 +49,9 @@ def in_view(scan, origin, centers, radii):
 
 class Perception:
     """What the laser shows: ``laser`` (core.laser.LaserPose) where it sits on the robot,
-    and the configurations of the segmentation, the tracker and the grid."""
+    and the configurations of the segmentation, the tracker and the grid; without
+    ``grid`` the returns that are no circle are left unused (a static map gives the
+    walls)."""
 
     @classmethod
     def from_parameters(cls, v):
@@ -64,11 +68,12 @@ class Perception:
                                  hidden_timeout=max(v['scan_hidden_timeout'],
                                                     v['track_timeout'])),
                    LocalMapConfig(size=v['local_map_size'],
-                                  resolution=v['local_map_resolution']))
+                                  resolution=v['local_map_resolution']), v['local_map'])
 
     def __init__(self, laser=LaserPose(), segmentation=SegmentationConfig(),
-                 tracker=TrackerConfig(), local_map=LocalMapConfig()):
+                 tracker=TrackerConfig(), local_map=LocalMapConfig(), grid=True):
         self.laser = laser
+        self.grid = grid                 # build the occupancy grid (else tracks only)
         self.segmentation = segmentation
         self.tracker = KalmanTracker(tracker)
         self.map = LocalMap(local_map)
@@ -82,15 +87,18 @@ class Perception:
         the scan's stamp; returns a ScanResult."""
         origin = self.laser.in_world(*pose)
         points, beams = scan.points(origin)
-        known = self.map.certain_at(points)
+        walls = self.map.certain()
+        known = self.map.lookup(walls, points)
         circ = circles(points, beams, scan, np.asarray(origin[:2]), self.segmentation, known)
         ids = self.tracker.update(scan.stamp, circ.centers, circ.radii,
                                   lambda c, r: in_view(scan, origin, c, r), circ.occluded)
+        self.tracker.drop(self.map.lookup(walls, self.tracker.x[:, :2]))     # in a wall
         ranges = np.where(scan.clear, np.inf, np.where(scan.returns, scan.ranges, 0.0))
         marks = np.zeros(len(ranges), bool)
         marks[beams[circ.member < 0]] = True
-        self.map.integrate(np.asarray(origin[:2]), scan.angle_min + origin[2],
-                           scan.angle_increment, ranges, marks)
+        if self.grid:
+            self.map.integrate(np.asarray(origin[:2]), scan.angle_min + origin[2],
+                               scan.angle_increment, ranges, marks)
         return ScanResult(points, circ, ids)
 
     def tracks(self, now, still_for=None):

@@ -46,6 +46,8 @@ PLANNER_NODE = {
     'scan_confirm_hits': Spec(3, 'Scans a laser track needs before it is confirmed', 1, 100),
     'scan_hidden_timeout': Spec(3.0, 'A laser track out of the laser\'s view (behind the '
                                 'robot, occluded) coasts this long [s]', 0.0, 60.0),
+    'local_map': Spec(True, 'Build a rolling occupancy grid from the laser returns that are '
+                      'no circle (false: the laser gives tracks only, a map the walls)'),
     'local_map_size': Spec(12.0, 'Side of the rolling occupancy grid round the robot [m]',
                            1.0, 200.0),
     'local_map_resolution': Spec(0.05, 'Cell size of the rolling occupancy grid [m]',

@@ -28,8 +28,8 @@ from spsoipf_ros.ros.qos import LATCHED
 
 STATUSES = ('idle', 'navigating', 'reached', 'stale_input', 'blocked')
 PERCEPTION_PARAMETERS = tuple(k for k in PLANNER_NODE if k.startswith((
-    'laser_', 'scan_', 'local_map_'))) + ('max_circle_diameter', 'leg_merge_distance',
-                                          'track_timeout')
+    'laser_', 'scan_', 'local_map'))) + ('max_circle_diameter', 'leg_merge_distance',
+                                         'track_timeout')
 """What the laser perception is built from (a change rebuilds it, forgetting its tracks)."""
 LOCAL_MAP_PERIOD = 0.5
 """Least time [s] between two publications of ``~/local_map`` (for RViz)."""
