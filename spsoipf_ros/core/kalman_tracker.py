@@ -5,7 +5,9 @@ State per track: (x, y, vx, vy) [m, m/s] with its 4 x 4 covariance, driven by wh
 acceleration of spectral density ``accel_noise`` [m^2/s^3]; a measurement is a centre
 with noise ``measurement_noise`` [m] per axis. Per scan: predict every track to the
 stamp, assign measurements to tracks minimising the Mahalanobis distances within the
-gate (chi-square, 2 degrees of freedom, and at most ``gate_distance`` [m]), update the
+gate (chi-square, 2 degrees of freedom, and at most ``gate_distance`` [m]), then pair
+what is left by distance within ``manoeuvre_gate`` [m] (a walker turning round leaves the
+prediction's gate; its velocity covariance is widened so the filter follows), update the
 assigned tracks, start a tentative track at each measurement left over whose centre
 does not lie inside a track (a second piece of a tracked object, split off by noise, is
 not a new object), drop what was not seen for too long. A track is confirmed after
@@ -18,15 +20,21 @@ back is still there; a moving track whose predicted position spreads beyond
 ``max_position_std`` [m] is lost (no longer placed usefully). Only moving tracks are
 predicted; the others stay where they were last seen, with the spread they had then.
 
-Standing still is told apart from moving slowly by displacement, not by the filter's
-velocity (whose spread, from the acceleration it allows, is 0.2-0.3 m/s at 10 Hz even
-for a pillar): a confirmed track that stays within ``still_radius`` [m] of where it was
-``still_window`` [s] ago stands still from then on, is given velocity zero and no velocity
-spread, and joins the static world as MarkerArray tracks do; moving off that radius makes
-it a moving track at once, with the filter's velocity. Until it has done either, its
-velocity counts as unknown (eq. 8's third case), not as the filter's first guess: three
-noisy centres of a pillar give it a speed, and a pillar predicted to charge the robot
-leaves the planner no safe command.
+Moving and standing still are told apart by evidence, not by the filter's velocity (whose
+spread, from the acceleration it allows, is 0.2-0.3 m/s at 10 Hz even for a pillar, and a
+fitted centre that shifts as the view changes, a box seen past its corner or two map
+cells seen apart and then together, is no motion): each hit is weighed under the
+constant-velocity filter and under a standing model (a position drifting by
+``standing_drift`` [m^2/s]); their log-likelihood ratio, summed with memory
+``evidence_memory`` per scan (each scan's ratio clipped to [-1, 1], so one jump of a
+fitted centre is no proof of motion, only a run of them), above ``moving_evidence``
+makes a confirmed track moving (its velocity is given), below minus
+``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
+static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
+within a few scans (the standing model lags ever more), a pillar whose fitted centre
+jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
+the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
+command.
 Two tracks whose centres lie inside each other's discs are one object seen twice: the
 one with fewer hits is dropped.
 """
@@ -47,8 +55,8 @@ class TrackerConfig:
     """See the module's docstring (partial_noise: of a partly hidden object's centre
     [m]). initial_speed: standard deviation [m/s] of a new
     track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
-    as it shrinks (partial views), radius_rise as it grows;
-    still_radius [m], still_window [s]: see the module's docstring."""
+    as it shrinks (partial views), radius_rise as it grows; standing_drift,
+    evidence_memory, moving_evidence, standing_evidence: see the module's docstring."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
@@ -57,13 +65,16 @@ class TrackerConfig:
     max_position_std: float = 0.5
     initial_speed: float = 1.0
     gate_distance: float = 1.0
+    manoeuvre_gate: float = 0.5
     confirm_hits: int = 3
     tentative_misses: int = 2
     timeout: float = 1.0
     radius_smoothing: float = 0.2
     radius_rise: float = 0.7
-    still_radius: float = 0.1
-    still_window: float = 1.0
+    standing_drift: float = 0.001
+    evidence_memory: float = 0.8
+    moving_evidence: float = 3.0
+    standing_evidence: float = 2.5
 
 
 class KalmanTracker:
@@ -85,9 +96,10 @@ class KalmanTracker:
         self.hits = np.zeros(0, int)
         self.misses = np.zeros(0, int)            # scans in a row without a hit
         self.since = np.zeros(0)                  # standing still since [s]; NaN: moving
-        self.anchor = np.zeros((0, 2))            # where it was at ``anchored`` [m]
-        self.anchored = np.zeros(0)               # [s]
-        self.moved = np.zeros(0, bool)            # has left its anchor since born
+        self.evidence = np.zeros(0)               # log-likelihood ratio, moving : standing
+        self.xs = np.zeros((0, 2))                # standing model: position [m], its
+        self.Ps = np.zeros(0)                     # variance per axis [m^2], and stamp [s]
+        self.static_stamp = np.zeros(0)
         self.x_seen = np.zeros((0, 4))            # state and covariance after the last hit
         self.P_seen = np.zeros((0, 4, 4))
         self.last_scan = None
@@ -102,7 +114,8 @@ class KalmanTracker:
 
     def _keep(self, keep):
         for name in ('ids', 'x', 'P', 'radius', 'stamp', 'seen', 'born', 'hits', 'misses',
-                     'since', 'anchor', 'anchored', 'moved', 'x_seen', 'P_seen'):
+                     'since', 'evidence', 'xs', 'Ps', 'static_stamp',
+                     'x_seen', 'P_seen'):
             setattr(self, name, getattr(self, name)[keep])
 
     def _predicted(self, t):
@@ -152,7 +165,15 @@ class KalmanTracker:
             rows, cols = linear_sum_assignment(cost)
             ok = gated[rows, cols]
             rows, cols = rows[ok], cols[ok]
+            turned = self._manoeuvres(rows, cols, d)
+            if len(turned[0]):                  # a fresh velocity for the turned ones
+                P[turned[0], 2:, 2:] += cfg.initial_speed ** 2 * np.eye(2)
+                S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)
+                Si = np.linalg.inv(S)
+                m2 = np.einsum('tci,tcij,tcj->tc', d, Si, d)
+                rows, cols = np.append(rows, turned[0]), np.append(cols, turned[1])
             assigned[cols] = rows
+            self._weigh(rows, cols, centers, noise, d, m2, S, t)
             K = P[rows][:, :, :2] @ Si[rows, cols]                  # (A, 4, 2)
             x[rows] += np.einsum('aij,aj->ai', K, d[rows, cols])
             I_KH = np.eye(4) - K @ np.eye(2, 4)
@@ -166,12 +187,9 @@ class KalmanTracker:
         hit = np.zeros(len(x), bool)
         hit[assigned[assigned >= 0]] = True
         self.misses = np.where(hit, 0, self.misses + 1)
-        off = hit & (np.hypot(*(self.x[:, :2] - self.anchor).T) > cfg.still_radius)
-        self.anchor[off], self.anchored[off] = self.x[off, :2], t
-        self.moved |= off
-        stayed = hit & ~off & self.confirmed & (t - self.anchored >= cfg.still_window)
-        self.since = np.where(off, np.nan, np.where(stayed & np.isnan(self.since),
-                                                    self.anchored, self.since))
+        standing = hit & self.confirmed & (self.evidence < -cfg.standing_evidence)
+        self.since = np.where(hit & (self.evidence > 0), np.nan, np.where(
+            standing & np.isnan(self.since), t, self.since))
         keep = np.where(self.confirmed, t - self.seen <= np.where(
             seeable, cfg.timeout, cfg.hidden_timeout), self.misses < cfg.tentative_misses)
         keep &= ~self._lost(t)
@@ -195,9 +213,9 @@ class KalmanTracker:
                           radius=radii[new], stamp=np.full(n, float(t)),
                           seen=np.full(n, float(t)), born=np.full(n, float(t)),
                           hits=np.ones(n, int), misses=np.zeros(n, int),
-                          since=np.full(n, np.nan), anchor=centers[new],
-                          anchored=np.full(n, float(t)), moved=np.zeros(n, bool))
-            fields.update(x_seen=fields['x'], P_seen=P0)
+                          since=np.full(n, np.nan), evidence=np.zeros(n))
+            fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new],
+                          Ps=noise[new], static_stamp=np.full(n, float(t)))
             for name, value in fields.items():
                 setattr(self, name, np.concatenate([getattr(self, name), value]))
             out[new] = np.arange(len(self.ids) - n, len(self.ids))
@@ -242,9 +260,45 @@ class KalmanTracker:
             rows &= self.confirmed
         return self._tracks(now, rows)
 
+    def _manoeuvres(self, rows, cols, d):
+        """Second pass of the assignment: tracks and measurements the gated one left
+        unmatched (``rows``, ``cols`` matched; ``d`` (T, C, 2) innovations), paired by
+        least distance within ``manoeuvre_gate`` [m] (a walker turning round, which a
+        constant-velocity prediction overshoots). -> (track rows, measurement cols)."""
+        free_t = np.setdiff1d(np.arange(d.shape[0]), rows)
+        free_c = np.setdiff1d(np.arange(d.shape[1]), cols)
+        if not len(free_t) or not len(free_c):
+            return np.zeros(0, int), np.zeros(0, int)
+        dist = np.hypot(d[free_t][:, free_c, 0], d[free_t][:, free_c, 1])
+        r, c = linear_sum_assignment(np.where(dist <= self.cfg.manoeuvre_gate, dist, BIG))
+        ok = dist[r, c] <= self.cfg.manoeuvre_gate
+        return free_t[r[ok]], free_c[c[ok]]
+
+    def _weigh(self, rows, cols, centers, noise, d, m2, S, t):
+        """Weigh the assigned measurements (tracks ``rows``, measurements ``cols``) under
+        the constant-velocity filter (innovations ``d``, Mahalanobis ``m2``, covariances
+        ``S``, all (T, C, ...)) against a standing model (the position alone, drifting by
+        ``standing_drift`` [m^2/s]), and update the standing model."""
+        cfg = self.cfg
+        det = np.linalg.det(S[rows, cols])
+        moving = -0.5 * m2[rows, cols] - 0.5 * np.log(det)
+        var = self.Ps[rows] + cfg.standing_drift * np.maximum(t - self.static_stamp[rows], 0)
+        ds = centers[cols] - self.xs[rows]
+        ss = var + noise[cols]
+        standing = -0.5 * np.einsum('ai,ai->a', ds, ds) / ss - np.log(ss)
+        self.evidence[rows] = cfg.evidence_memory * self.evidence[rows] + np.clip(
+            moving - standing, -1.0, 1.0)
+        gain = var / ss
+        self.xs[rows] += gain[:, None] * ds
+        self.Ps[rows] = (1 - gain) * var
+        self.static_stamp[rows] = t
+
     def _moving(self):
-        """(T,) bool: confirmed tracks that have moved and do not stand still now."""
-        return self.confirmed & self.moved & np.isnan(self.since)
+        """(T,) bool: confirmed tracks whose motion the constant-velocity model explains
+        better than standing (log-likelihood ratio above ``moving_evidence``) and that do
+        not stand still now."""
+        return self.confirmed & (self.evidence > self.cfg.moving_evidence) & \
+            np.isnan(self.since)
 
     def _position_std(self, P):
         """(T,) per-axis position standard deviation [m] of covariances (T, 4, 4)."""

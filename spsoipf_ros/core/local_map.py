@@ -1,6 +1,11 @@
 """A rolling occupancy grid round the robot, in the odometry frame, from laser returns.
 
-Log-odds per cell: a return adds ``hit``, a beam passing through a cell adds ``miss``
+Two layers of log-odds per cell: structure (the returns that are no circle) and objects
+(the returns of circles whose track does not move: a pillar, a box, a standing person are
+held as cells too, exactly as they are shaped, not only as a disc; a track that moves
+stops marking them and its cells clear as a wall's would). Only structure tells the
+segmentation what a wall is, so a standing person never turns into one. Per layer: a
+return adds ``hit``, a beam passing through a cell adds ``miss``
 (negative), both clamped to [``low``, ``high``]; a cell is occupied at ``occupied`` or
 more (one hit by default, so a wall seen once is a wall at once; two passes clear it), and
 certainly occupied at ``certain`` or more (seen in two scans at least). The
@@ -45,6 +50,7 @@ class LocalMap:
         self.cells = int(round(cfg.size / cfg.resolution))
         self.origin = None               # (2,) lower-left corner [m]
         self.logodds = np.zeros((self.cells, self.cells), np.float32)   # row 0 = lowest y
+        self.objects = np.zeros_like(self.logodds)     # the same for circles not moving
         self.version = 0                 # bumped whenever the occupied set may change
         self._field = None               # (version, MapField or None)
         c = ((np.arange(self.cells) + 0.5) * cfg.resolution).astype(np.float32)
@@ -55,6 +61,7 @@ class LocalMap:
     def clear(self):
         self.origin = None
         self.logodds[:] = 0.0
+        self.objects[:] = 0.0
         self.version += 1
 
     def follow(self, position):
@@ -68,14 +75,15 @@ class LocalMap:
         if np.all((offset > n * res / 4) & (offset < 3 * n * res / 4)):
             return
         shift = np.round((centre - self.origin) / res).astype(int)         # (cols, rows)
-        grid = np.zeros_like(self.logodds)
         dc, dr = shift
         src_r = slice(max(dr, 0), n + min(dr, 0))
         dst_r = slice(max(-dr, 0), n + min(-dr, 0))
         src_c = slice(max(dc, 0), n + min(dc, 0))
         dst_c = slice(max(-dc, 0), n + min(-dc, 0))
-        grid[dst_r, dst_c] = self.logodds[src_r, src_c]
-        self.logodds = grid
+        for name in ('logodds', 'objects'):
+            grid = np.zeros_like(self.logodds)
+            grid[dst_r, dst_c] = getattr(self, name)[src_r, src_c]
+            setattr(self, name, grid)
         self.origin = self.origin + shift * res
         self.version += 1
 
@@ -87,8 +95,8 @@ class LocalMap:
         return row, col, inside
 
     def certain(self):
-        """(R, C) bool: cells certainly occupied, or next to one (a wall's returns scatter
-        over the cells beside its own by range noise)."""
+        """(R, C) bool: cells certainly occupied by structure (not by circles), or next to
+        one (a wall's returns scatter over the cells beside its own by range noise)."""
         c = self.logodds >= self.cfg.certain
         out = c.copy()
         out[1:] |= c[:-1]
@@ -107,12 +115,13 @@ class LocalMap:
         out[inside] = grid[row[inside], col[inside]]
         return out
 
-    def integrate(self, origin, angle_min, angle_increment, ranges, marks):
+    def integrate(self, origin, angle_min, angle_increment, ranges, marks, objects=None):
         """One scan seen from the laser at ``origin`` (2,) [m]: N beams at world angles
         ``angle_min + i * angle_increment`` [rad] reaching ``ranges`` (N,) [m] (inf: saw
         nothing; 0: no reading), their end points marked occupied where ``marks`` (N,)
-        bool. A cell is passed when its centre lies in front of its nearest beam's return
-        by more than a cell."""
+        bool (structure) or ``objects`` (N,) bool (circles that do not move: the second
+        layer). A cell is passed when its centre lies in front of its nearest beam's
+        return by more than a cell."""
         cfg, n = self.cfg, self.cells
         self.follow(origin)
         shift = (self.origin - np.asarray(origin)).astype(np.float32)
@@ -129,24 +138,26 @@ class LocalMap:
         y *= y
         x += y
         passed = x < np.take(reach, beam)             # beam N (out of the scan): never
-        ends = np.flatnonzero(marks & np.isfinite(ranges))
-        a = angle_min + angle_increment * ends
-        end_pts = np.column_stack([origin[0] + ranges[ends] * np.cos(a),
-                                   origin[1] + ranges[ends] * np.sin(a)])
-        row, col, inside = self.cell_of(end_pts)
-        hit = (row * n + col)[inside]
-        passed[hit] = False
-        grid = self.logodds.reshape(-1)
-        before = grid >= cfg.occupied
-        grid += passed * np.float32(cfg.miss)
-        grid[np.unique(hit)] += np.float32(cfg.hit)
-        np.clip(grid, cfg.low, cfg.high, out=grid)
-        if not np.array_equal(before, grid >= cfg.occupied):
+        hits = []
+        for which in (marks, np.zeros(len(ranges), bool) if objects is None else objects):
+            ends = np.flatnonzero(which & np.isfinite(ranges))
+            a = angle_min + angle_increment * ends
+            row, col, inside = self.cell_of(np.column_stack(
+                [origin[0] + ranges[ends] * np.cos(a), origin[1] + ranges[ends] * np.sin(a)]))
+            hits.append(np.unique((row * n + col)[inside]))
+            passed[hits[-1]] = False
+        miss = passed * np.float32(cfg.miss)
+        before = self.occupancy()
+        for grid, hit in zip((self.logodds.reshape(-1), self.objects.reshape(-1)), hits):
+            grid += miss
+            grid[hit] += np.float32(cfg.hit)
+            np.clip(grid, cfg.low, cfg.high, out=grid)
+        if not np.array_equal(before, self.occupancy()):
             self.version += 1
 
     def occupancy(self):
-        """(R, C) occupied cells, row 0 at the bottom."""
-        return self.logodds >= self.cfg.occupied
+        """(R, C) occupied cells of either layer, row 0 at the bottom."""
+        return (self.logodds >= self.cfg.occupied) | (self.objects >= self.cfg.occupied)
 
     def field(self):
         """The occupied cells as a core.map_field.MapField (None while empty), rebuilt only

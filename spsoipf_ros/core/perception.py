@@ -6,10 +6,12 @@ Per scan, with the robot's pose at the scan's stamp: returns into the odometry f
 groups (core.segmentation) -> circle measurements, except groups lying on cells the grid
 already holds as certainly occupied (a wall seen in pieces past a walker is still a wall) ->
 constant-velocity Kalman tracks (core.kalman_tracker), less those whose centre lies in
-the walls (a piece of wall that came and went past walkers, tracked as a circle) -> the
-returns of no circle, and every beam's free space, into the grid (core.local_map).
-Circles never mark the grid: a track that stands still joins the static world as a disc,
-as MarkerArray tracks do.
+the walls (a piece of wall that came and went past walkers, tracked as a circle) -> every
+beam's free space, and the returns of wide groups (structure), into the grid
+(core.local_map). Circles whose track does not move, and the small groups too few to fit,
+mark the grid's second layer (which never makes a wall of what later walks off), circles
+that move never do; a track that stands still also joins the static world as a disc, as
+MarkerArray tracks do.
 """
 from dataclasses import dataclass
 
@@ -94,11 +96,14 @@ class Perception:
                                   lambda c, r: in_view(scan, origin, c, r), circ.occluded)
         self.tracker.drop(self.map.lookup(walls, self.tracker.x[:, :2]))     # in a wall
         ranges = np.where(scan.clear, np.inf, np.where(scan.returns, scan.ranges, 0.0))
-        marks = np.zeros(len(ranges), bool)
-        marks[beams[circ.member < 0]] = True
+        marks, objects = np.zeros(len(ranges), bool), np.zeros(len(ranges), bool)
+        marks[beams[circ.wide]] = True
+        moving = self.tracker.ids[self.tracker._moving()]
+        still = np.flatnonzero(~np.isin(ids, moving))             # circles not moving
+        objects[beams[np.isin(circ.member, still) | ((circ.member < 0) & ~circ.wide)]] = True
         if self.grid:
             self.map.integrate(np.asarray(origin[:2]), scan.angle_min + origin[2],
-                               scan.angle_increment, ranges, marks)
+                               scan.angle_increment, ranges, marks, objects)
         return ScanResult(points, circ, ids)
 
     def tracks(self, now, still_for=None):

@@ -61,14 +61,17 @@ def breakpoints(points, angles, ranges, cfg):
 @dataclass(frozen=True)
 class Circles:
     """Circle measurements of one scan: centers (C, 2) [m], radii (C,) [m], for each
-    return of the scan the circle it belongs to, -1 for none (static points): (K,) int,
+    return of the scan the circle it belongs to, -1 for none: member (K,) int, which
+    returns are structure (groups wider than a circle, or on known walls): wide (K,) bool,
     and which circles are partly hidden by something nearer (or by a beam with no
-    reading) next to them: occluded (C,) bool."""
+    reading) next to them: occluded (C,) bool. Returns of neither kind are small things
+    too small or scattered to fit (a walker's edge, a far pillar)."""
 
     centers: np.ndarray
     radii: np.ndarray
     member: np.ndarray
-    occluded: np.ndarray = None
+    wide: np.ndarray
+    occluded: np.ndarray
 
 
 def circles(points, beams, scan, origin, cfg, static=None):
@@ -78,20 +81,20 @@ def circles(points, beams, scan, origin, cfg, static=None):
     k = len(points)
     ranges = scan.ranges[beams]
     starts = breakpoints(points, scan.angles[beams], ranges, cfg)
-    ends = np.append(starts[1:], k) - 1
+    starts, ends = _split(ranges, starts, np.append(starts[1:], k) - 1, cfg)
     count = ends - starts + 1
     chord = np.hypot(*(points[ends] - points[starts]).T) if k else np.zeros(0)
     compact = (chord <= cfg.max_diameter) & (count >= 2)
     if static is not None and k:
         compact &= np.add.reduceat(static.astype(int), starts) * 2 < count
-    starts, ends = _split(ranges, starts[compact], ends[compact], cfg)
-    starts, ends, chord = _merge(points, starts, ends, cfg)
+    wide = np.repeat(~compact, count) if k else np.zeros(0, bool)
+    starts, ends, chord = _merge(points, starts[compact], ends[compact], cfg)
     count = ends - starts + 1
     keep = count >= cfg.min_points
     starts, ends, chord, count = starts[keep], ends[keep], chord[keep], count[keep]
     member = np.full(k, -1)
     if not len(starts):
-        return Circles(np.zeros((0, 2)), np.zeros(0), member, np.zeros(0, bool))
+        return Circles(np.zeros((0, 2)), np.zeros(0), member, wide, np.zeros(0, bool))
     group = np.repeat(np.arange(len(starts)), count)
     idx = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
     member[idx] = group
@@ -108,7 +111,7 @@ def circles(points, beams, scan, origin, cfg, static=None):
     span = np.clip(chord / 2, cfg.min_radius, cfg.max_radius)
     radius = np.where(fits, radius, span)
     center = np.where(fits[:, None], center, mean + 0.5 * span[:, None] * away)
-    return Circles(center, np.maximum(radius, cfg.min_radius), member,
+    return Circles(center, np.maximum(radius, cfg.min_radius), member, wide,
                    _occluded(scan, beams[starts], beams[ends], ranges, starts, count))
 
 
