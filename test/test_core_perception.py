@@ -219,7 +219,8 @@ def test_perception_keeps_walkers_out_of_the_grid_and_walls_in_it():
         p.process(take(spec, walker, [0.25], wall, stamp=t, seed=k), (0.0, 0.0, 0.0))
     field = p.walls()
     assert field is not None and field.clearance(np.array([5.9, 0.0])) < 0.1
-    assert field.clearance(np.array([3.0, 0.0])) > 2.5          # the walker left no wall
+    assert field.clearance(np.array([3.0, -1.0])) > 0.8         # the walker left no wall
+    assert field.clearance(np.array([2.75, 0.24])) < 0.1        # where it is now: seen
     tracks = p.tracks(2.9)
     moving = tracks.observed & (np.hypot(*tracks.velocities.T) > 0.3)
     assert moving.sum() == 1

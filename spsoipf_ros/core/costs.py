@@ -295,15 +295,23 @@ def barrier(p, b):
     """Collision barrier over the rollout against the obstacles' predicted positions.
 
     Zero when every step keeps ``safety_margin``; else 1 + the fraction of the horizon left
-    after the first violating step (earlier contact costs more) + the mean violation
-    relative to the margin (so, when every command collides, e.g. when the robot already
-    overlaps an obstacle, the one escaping fastest wins).
+    after the first violating step (earlier contact costs more) + the mean over the steps
+    of the violations summed over every obstacle and the walls, relative to the margin (so,
+    when every command collides, e.g. when the robot already overlaps an obstacle or an
+    uncertain track's grown disc, the one escaping fastest wins, and one driving into a
+    second obstacle meanwhile loses: with the nearest obstacle's violation alone, a deep
+    overlap with one hid the other).
     """
     margin = p.cfg.safety_margin
-    viol = np.maximum(0.0, margin - b.min_clearance)                     # (N, K)
-    hit = viol > 0
+    hit = b.min_clearance < margin                                       # (N, K)
     k = hit.shape[1]
     first = np.where(hit.any(axis=1), hit.argmax(axis=1), k)
+    viol = np.zeros(hit.shape)
+    if len(b.clearances):
+        viol = np.maximum(margin - b.clearances, 0.0).sum(axis=0)
+    if b.wall_clearance is not None:
+        viol += np.maximum(margin - b.wall_clearance, 0.0)
+    viol = np.where(b.active, viol, 0.0)
     return np.where(first < k, 1.0 + (k - first) / k, 0.0) + viol.mean(axis=1) / max(margin, 0.01)
 
 

@@ -51,6 +51,7 @@ class LocalMap:
         self.origin = None               # (2,) lower-left corner [m]
         self.logodds = np.zeros((self.cells, self.cells), np.float32)   # row 0 = lowest y
         self.objects = np.zeros_like(self.logodds)     # the same for circles not moving
+        self.now = np.zeros(self.logodds.shape, bool)   # moving circles' cells, this scan
         self.version = 0                 # bumped whenever the occupied set may change
         self._field = None               # (version, MapField or None)
         c = ((np.arange(self.cells) + 0.5) * cfg.resolution).astype(np.float32)
@@ -62,6 +63,7 @@ class LocalMap:
         self.origin = None
         self.logodds[:] = 0.0
         self.objects[:] = 0.0
+        self.now[:] = False
         self.version += 1
 
     def follow(self, position):
@@ -80,8 +82,8 @@ class LocalMap:
         dst_r = slice(max(-dr, 0), n + min(-dr, 0))
         src_c = slice(max(dc, 0), n + min(dc, 0))
         dst_c = slice(max(-dc, 0), n + min(-dc, 0))
-        for name in ('logodds', 'objects'):
-            grid = np.zeros_like(self.logodds)
+        for name in ('logodds', 'objects', 'now'):
+            grid = np.zeros_like(getattr(self, name))
             grid[dst_r, dst_c] = getattr(self, name)[src_r, src_c]
             setattr(self, name, grid)
         self.origin = self.origin + shift * res
@@ -115,13 +117,15 @@ class LocalMap:
         out[inside] = grid[row[inside], col[inside]]
         return out
 
-    def integrate(self, origin, angle_min, angle_increment, ranges, marks, objects=None):
+    def integrate(self, origin, angle_min, angle_increment, ranges, marks, objects=None,
+                  now=None):
         """One scan seen from the laser at ``origin`` (2,) [m]: N beams at world angles
         ``angle_min + i * angle_increment`` [rad] reaching ``ranges`` (N,) [m] (inf: saw
         nothing; 0: no reading), their end points marked occupied where ``marks`` (N,)
         bool (structure) or ``objects`` (N,) bool (circles that do not move: the second
-        layer). A cell is passed when its centre lies in front of its nearest beam's
-        return by more than a cell."""
+        layer), or ``now`` (N,) bool (moving circles: held for this scan only). A cell is
+        passed when its centre lies in front of its nearest beam's return by more than a
+        cell."""
         cfg, n = self.cfg, self.cells
         self.follow(origin)
         shift = (self.origin - np.asarray(origin)).astype(np.float32)
@@ -138,8 +142,11 @@ class LocalMap:
         y *= y
         x += y
         passed = x < np.take(reach, beam)             # beam N (out of the scan): never
+        before = self.occupancy()
         hits = []
-        for which in (marks, np.zeros(len(ranges), bool) if objects is None else objects):
+        none = np.zeros(len(ranges), bool)
+        for which in (marks, none if objects is None else objects, none if now is None
+                      else now):
             ends = np.flatnonzero(which & np.isfinite(ranges))
             a = angle_min + angle_increment * ends
             row, col, inside = self.cell_of(np.column_stack(
@@ -147,7 +154,8 @@ class LocalMap:
             hits.append(np.unique((row * n + col)[inside]))
             passed[hits[-1]] = False
         miss = passed * np.float32(cfg.miss)
-        before = self.occupancy()
+        self.now = np.zeros_like(self.now)
+        self.now.reshape(-1)[hits[2]] = True
         for grid, hit in zip((self.logodds.reshape(-1), self.objects.reshape(-1)), hits):
             grid += miss
             grid[hit] += np.float32(cfg.hit)
@@ -156,8 +164,9 @@ class LocalMap:
             self.version += 1
 
     def occupancy(self):
-        """(R, C) occupied cells of either layer, row 0 at the bottom."""
-        return (self.logodds >= self.cfg.occupied) | (self.objects >= self.cfg.occupied)
+        """(R, C) occupied cells of any layer, row 0 at the bottom."""
+        return (self.logodds >= self.cfg.occupied) | (self.objects >= self.cfg.occupied) \
+            | self.now
 
     def field(self):
         """The occupied cells as a core.map_field.MapField (None while empty), rebuilt only

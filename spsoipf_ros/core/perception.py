@@ -101,9 +101,11 @@ class Perception:
         moving = self.tracker.ids[self.tracker._moving()]
         still = np.flatnonzero(~np.isin(ids, moving))             # circles not moving
         objects[beams[np.isin(circ.member, still) | ((circ.member < 0) & ~circ.wide)]] = True
+        seen_moving = np.zeros(len(ranges), bool)
+        seen_moving[beams[(circ.member >= 0) & ~np.isin(circ.member, still)]] = True
         if self.grid:
             self.map.integrate(np.asarray(origin[:2]), scan.angle_min + origin[2],
-                               scan.angle_increment, ranges, marks, objects)
+                               scan.angle_increment, ranges, marks, objects, seen_moving)
         return ScanResult(points, circ, ids)
 
     def tracks(self, now, still_for=None):
