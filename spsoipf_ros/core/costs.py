@@ -300,18 +300,31 @@ def barrier(p, b):
     when every command collides, e.g. when the robot already overlaps an obstacle or an
     uncertain track's grown disc, the one escaping fastest wins, and one driving into a
     second obstacle meanwhile loses: with the nearest obstacle's violation alone, a deep
-    overlap with one hid the other).
+    overlap with one hid the other). With uncertain tracks, the same is added once more for
+    their discs not grown by their uncertainty (their predicted centres alone): when every
+    command collides with the grown discs, as with walkers the laser saw only lately,
+    those that would meet a walker's expected path lose first.
     """
+    cost = _barrier(p, b, b.clearances)
+    grown = p.radii[:, b.near].T - p.tracks.radii[b.near, None]         # (M', K)
+    if len(b.clearances) and np.any(grown > 0):
+        cost += _barrier(p, b, b.clearances + grown[:, None, :])
+    return cost
+
+
+def _barrier(p, b, clearances):
+    """:func:`barrier` for per-obstacle ``clearances`` (M', N, K) and the walls."""
     margin = p.cfg.safety_margin
-    hit = b.min_clearance < margin                                       # (N, K)
-    k = hit.shape[1]
-    first = np.where(hit.any(axis=1), hit.argmax(axis=1), k)
-    viol = np.zeros(hit.shape)
-    if len(b.clearances):
-        viol = np.maximum(margin - b.clearances, 0.0).sum(axis=0)
+    viol = np.maximum(margin - clearances, 0.0).sum(axis=0) if len(clearances) else \
+        np.zeros(b.x.shape)                                              # (N, K)
+    nearest = clearances.min(axis=0) if len(clearances) else np.full(b.x.shape, np.inf)
     if b.wall_clearance is not None:
         viol += np.maximum(margin - b.wall_clearance, 0.0)
+        nearest = np.minimum(nearest, b.wall_clearance)
+    hit = (nearest < margin) & b.active
     viol = np.where(b.active, viol, 0.0)
+    k = hit.shape[1]
+    first = np.where(hit.any(axis=1), hit.argmax(axis=1), k)
     return np.where(first < k, 1.0 + (k - first) / k, 0.0) + viol.mean(axis=1) / max(margin, 0.01)
 
 
