@@ -39,3 +39,24 @@ def spin_until(executor, predicate, timeout=10.0):
     while not predicate() and time.monotonic() < deadline:
         executor.spin_once(timeout_sec=0.02)
     return predicate()
+
+
+@contextlib.contextmanager
+def planner_rig(probe_factory, ready, **params):
+    """A planner node (with parameter overrides ``params``) and a probe node
+    (``probe_factory(context, executor)``, with a ``node``) in one executor, once
+    ``ready(probe)`` holds: (planner, probe, executor), torn down on exit."""
+    from rclpy.parameter import Parameter
+
+    from spsoipf_ros.ros.planner_node import PlannerNode
+    with ros_context() as (context, executor, domain):
+        planner = PlannerNode(context=context, parameter_overrides=[
+            Parameter(k, value=v) for k, v in params.items()])
+        executor.add_node(planner)
+        probe = probe_factory(context, executor)
+        assert spin_until(executor, lambda: ready(probe))
+        try:
+            yield planner, probe, executor
+        finally:
+            planner.destroy_node()
+            probe.node.destroy_node()

@@ -11,7 +11,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile
-from ros_fixtures import ros_context, spin_until
+from ros_fixtures import planner_rig, ros_context, spin_until
 from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
@@ -48,16 +48,9 @@ class Probe:
 
 @pytest.fixture
 def rig():
-    with ros_context() as (context, executor, domain):
-        planner = PlannerNode(context=context, parameter_overrides=[
-            Parameter('odom_timeout', value=0.3)])
-        executor.add_node(planner)
-        probe = Probe(context, executor)
-        assert spin_until(executor, lambda: probe.odom.get_subscription_count() > 0
-                          and probe.goal.get_subscription_count() > 0)
-        yield planner, probe, executor
-        planner.destroy_node()
-        probe.node.destroy_node()
+    with planner_rig(Probe, lambda p: p.odom.get_subscription_count() > 0
+                     and p.goal.get_subscription_count() > 0, odom_timeout=0.3) as rig:
+        yield rig
 
 
 def drive(executor, probe, predicate, timeout=5.0, odom=True):

@@ -8,15 +8,13 @@ import pytest
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
-from rclpy.parameter import Parameter
 from referee import referee
-from ros_fixtures import next_domain, ros_context, spin_until
+from ros_fixtures import next_domain, planner_rig, spin_until
 from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.laser import LaserSpec
 from spsoipf_ros.ros import convert
-from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.run_scenario import run
 from spsoipf_ros.ros.send_goal import goal_message
 
@@ -55,16 +53,9 @@ class Laser:
 
 @pytest.fixture
 def rig():
-    with ros_context() as (context, executor, domain):
-        planner = PlannerNode(context=context, parameter_overrides=[
-            Parameter('odom_timeout', value=5.0)])
-        executor.add_node(planner)
-        probe = Laser(context, executor)
-        assert spin_until(executor, lambda: probe.scan.get_subscription_count() > 0
-                          and probe.goal.get_subscription_count() > 0)
-        yield planner, probe, executor
-        planner.destroy_node()
-        probe.node.destroy_node()
+    with planner_rig(Laser, lambda p: p.scan.get_subscription_count() > 0
+                     and p.goal.get_subscription_count() > 0, odom_timeout=5.0) as rig:
+        yield rig
 
 
 def test_bad_scans_are_dropped_and_the_node_keeps_commanding_in_bounds(rig):
