@@ -87,6 +87,18 @@ def test_goal_in_another_frame_is_refused(rig):
     assert all(c == (0.0, 0.0) for c in probe.cmds)
 
 
+def test_a_refused_goal_leaves_the_active_one_driving(rig):
+    planner, probe, executor = rig
+    probe.send_odom()
+    probe.send_goal(5.0, 0.0)
+    assert drive(executor, probe, lambda: len(probe.cmds) > 5 and probe.cmds[-1][0] > 0)
+    probe.send_goal(-3.0, 2.0, frame='map')
+    n = len(probe.cmds)
+    assert drive(executor, probe, lambda: len(probe.cmds) > n + 5)
+    assert list(planner.nav.goal) == [5.0, 0.0] and planner.status == 'navigating'
+    assert all(v > 0 for v, _ in probe.cmds[n:])          # never stopped for it
+
+
 def test_parameters_change_at_runtime_and_bad_ones_are_refused(rig):
     planner, probe, executor = rig
     ok = planner.set_parameters([Parameter('particles', value=16)])[0]

@@ -135,6 +135,11 @@ class PlannerNode(Node):
         if not frame:
             self.get_logger().error('goal refused: it has no header.frame_id')
             return
+        if self.odom_frame is not None and frame != self.odom_frame:
+            self.get_logger().error(f'goal refused: its frame "{frame}" is not the odometry '
+                                    f'frame "{self.odom_frame}" (no tf here); the current '
+                                    'goal stands')
+            return
         self.nav.set_goal(goal)
         self.goal_frame = frame
         self.stopped = False
