@@ -1,5 +1,6 @@
 """The planner node's contract: parameters, stale input, frames, bounds, send_goal."""
 import os
+import signal
 import subprocess
 import sys
 import threading
@@ -204,3 +205,26 @@ def test_under_load_only_the_nearest_tracks_are_updated(rig):
     assert drive(executor, probe, lambda: len(planner.tracks) > 0)
     held = planner.tracks.tracks(planner.now())
     assert len(held) == 10 and held.centers[:, 0].max() == pytest.approx(12.0)
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
+def test_stopping_the_planner_leaves_the_robot_standing(sig):
+    with ros_context() as (context, executor, domain):
+        probe = Probe(context, executor)
+        env = dict(os.environ, ROS_DOMAIN_ID=str(domain))
+        proc = subprocess.Popen([sys.executable, '-c', 'import sys; from spsoipf_ros.ros.'
+                                 'planner_node import main; sys.exit(main())'], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            assert spin_until(executor, lambda: probe.goal.get_subscription_count() > 0, 20)
+            probe.send_odom()
+            probe.send_goal(5.0, 0.0)
+            assert drive(executor, probe, lambda: probe.cmds and probe.cmds[-1][0] > 0.1, 10)
+            proc.send_signal(sig)
+            assert drive(executor, probe, lambda: probe.cmds[-1] == (0.0, 0.0)
+                         and proc.poll() is not None, 10)
+        finally:
+            proc.kill()
+            out = proc.communicate(timeout=10)
+        assert proc.returncode == 0, out
+        assert probe.cmds[-1] == (0.0, 0.0)

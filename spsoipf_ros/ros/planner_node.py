@@ -284,6 +284,11 @@ class PlannerNode(Node):
         self.set_status('navigating')
         self.publish_views(decision, now, (time.perf_counter() - t0) * 1e3)
 
+    def on_shutdown(self):
+        """The node is stopping: leave the robot standing, not at its last command."""
+        self.publish_command(np.zeros(2))
+        self.get_logger().info('shutting down: zero velocity published')
+
     def halt(self, status, reason=None):
         if not self.stopped:
             self.publish_command(np.zeros(2))
