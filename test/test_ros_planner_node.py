@@ -79,6 +79,18 @@ def test_moves_towards_goal_within_bounds_then_stale_odometry_stops(rig):
     assert probe.cmds.count((0.0, 0.0)) == 1
 
 
+def test_after_an_odometry_gap_the_command_ramps_up_from_the_stop(rig):
+    planner, probe, executor = rig
+    probe.send_odom()
+    probe.send_goal(5.0, 0.0)
+    assert drive(executor, probe, lambda: len(probe.cmds) > 8 and probe.cmds[-1][0] > 0.5)
+    assert spin_until(executor, lambda: probe.cmds[-1] == (0.0, 0.0), 3.0)    # stale input
+    n = len(probe.cmds)
+    assert drive(executor, probe, lambda: len(probe.cmds) > n)                 # resumed
+    step = planner.cfg.max_linear_acceleration * planner.cfg.rollout_dt
+    assert probe.cmds[n][0] <= step + 1e-9, probe.cmds[n - 2:n + 2]
+
+
 def test_goal_in_another_frame_is_refused(rig):
     planner, probe, executor = rig
     probe.send_odom()

@@ -298,7 +298,10 @@ class PlannerNode(Node):
         self.set_status(status)
 
     def publish_command(self, command):
+        """Publish ``command`` (v, w) clamped to the limits; it becomes the command the next
+        tick ramps from, whichever path published it (plan, stop, halt, shutdown)."""
         command = self.cfg.limits.clamp(np.asarray(command, dtype=float))
+        self.nav.command = command
         if np.any(command != 0):
             self.stopped = False
         self.cmd_pub.publish(convert.twist(command, self.values['stamped'],
