@@ -120,7 +120,8 @@ def test_parameters_change_at_runtime_and_bad_ones_are_refused(rig):
                 [Parameter('min_linear_velocity', value=0.9)],
                 [Parameter('cost_terms', value=['attraction', 'teleport'])],
                 [Parameter('optimizer', value='annealing')],
-                [Parameter('control_frequency', value=0.0)]):
+                [Parameter('control_frequency', value=0.0)],
+                [Parameter('max_linear_velocity', value=0.0)]):
         result = planner.set_parameters(bad)[0]
         assert not result.successful and result.reason
     assert planner.cfg.max_linear_velocity == 0.8 and planner.cfg.min_linear_velocity == 0.0

@@ -31,7 +31,9 @@ PARAMETERS = {
     # robot and limits
     'robot_radius': Spec(0.2, 'Radius of the robot disc [m]', 0.0, 10.0),
     'min_linear_velocity': Spec(0.0, 'Lowest linear command v_min [m/s]', -5.0, 5.0),
-    'max_linear_velocity': Spec(0.8, 'Highest linear command v_max [m/s]', 0.0, 5.0),
+    'max_linear_velocity': Spec(0.8, 'Highest linear command v_max [m/s] (a robot that only '
+                                'turns is not supported: the speed and smoothness terms are '
+                                'relative to it)', 0.01, 5.0),
     'max_angular_velocity': Spec(math.pi / 6, 'Largest |w| command w_max [rad/s]', 1e-3, 10.0),
     'max_linear_acceleration': Spec(1.0, 'Rate limit on v [m/s^2]; 0 = unbounded', 0.0, 100.0),
     'max_angular_acceleration': Spec(1.5, 'Rate limit on w [rad/s^2]; 0 = unbounded',
