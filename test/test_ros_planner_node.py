@@ -7,6 +7,7 @@ import threading
 
 import pytest
 import yaml
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
@@ -89,6 +90,15 @@ def test_after_an_odometry_gap_the_command_ramps_up_from_the_stop(rig):
     assert drive(executor, probe, lambda: len(probe.cmds) > n)                 # resumed
     step = planner.cfg.max_linear_acceleration * planner.cfg.rollout_dt
     assert probe.cmds[n][0] <= step + 1e-9, probe.cmds[n - 2:n + 2]
+
+
+def test_diagnostics_report_at_the_control_rate_while_idle(rig):
+    planner, probe, executor = rig
+    seen = []
+    probe.node.create_subscription(DiagnosticArray, '/diagnostics', lambda m: seen.extend(
+        st.message for st in m.status), 10)
+    spin_until(executor, lambda: False, 1.0)          # no goal, no odometry: idle
+    assert len(seen) >= 5 and set(seen) == {'idle'}
 
 
 def test_goal_in_another_frame_is_refused(rig):

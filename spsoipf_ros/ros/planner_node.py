@@ -247,8 +247,15 @@ class PlannerNode(Node):
 
     # -- control loop ----------------------------------------------------------------
     def on_tick(self):
+        """One control tick; /diagnostics reports it whatever the state (idle, stale input,
+        blocked), as ROS diagnostics do."""
         t0 = time.perf_counter()
         now = self.now()
+        decision = self._tick(now)
+        self.publish_diagnostics(now, (time.perf_counter() - t0) * 1e3, decision)
+
+    def _tick(self, now):
+        """The tick's work; returns the Decision when it planned, else None."""
         if self.last_tick is not None and now < self.last_tick:
             self.get_logger().warn(f'time jumped back ({self.last_tick:.2f} -> {now:.2f} s): '
                                    'resetting timers and track estimates')
@@ -282,7 +289,8 @@ class PlannerNode(Node):
             return self.halt(decision.status)
         self.publish_command(decision.command)
         self.set_status('navigating')
-        self.publish_views(decision, now, (time.perf_counter() - t0) * 1e3)
+        self.publish_views(decision, now)
+        return decision
 
     def on_shutdown(self):
         """The node is stopping: leave the robot standing, not at its last command."""
@@ -313,7 +321,7 @@ class PlannerNode(Node):
             self.status = status
             self.status_pub.publish(String(data=status))
 
-    def publish_views(self, decision, now, tick_ms):
+    def publish_views(self, decision, now):
         stamp = convert.sec_to_stamp(now)
         step = decision.step
         if self.values['publish_swarm'] and step is not None:
@@ -323,12 +331,23 @@ class PlannerNode(Node):
         if self.values['publish_swarm'] and self.nav.guidance.path is not None:
             self.guide_pub.publish(convert.path(self.nav.guidance.path, self.odom_frame,
                                                 stamp))
-        info = {'tick_ms': f'{tick_ms:.3f}', 'mode': decision.mode,
-                'v': f'{decision.command[0]:.3f}', 'w': f'{decision.command[1]:.3f}'}
-        if step is not None:
-            info.update(cost=f'{step.cost:.4g}', **{k: str(v) for k, v in step.info.items()})
-        info.update({k: str(v) for k, v in decision.info.items()})
-        st = DiagnosticStatus(level=DiagnosticStatus.OK, name='spsoipf_planner: control loop',
+
+    def publish_diagnostics(self, now, tick_ms, decision=None):
+        """/diagnostics for a tick: its time, status, inputs held and, when it planned, the
+        command, its cost and the planner's scalars."""
+        stamp = convert.sec_to_stamp(now)
+        info = {'tick_ms': f'{tick_ms:.3f}', 'tracks': str(len(self.tracks)),
+                'laser_tracks': str(len(self.perception.tracker)), 'scans': str(self.scans)}
+        if decision is not None:
+            info.update(mode=decision.mode, v=f'{decision.command[0]:.3f}',
+                        w=f'{decision.command[1]:.3f}')
+            if decision.step is not None:
+                info.update(cost=f'{decision.step.cost:.4g}',
+                            **{k: str(v) for k, v in decision.step.info.items()})
+            info.update({k: str(v) for k, v in decision.info.items()})
+        level = DiagnosticStatus.WARN if self.status in ('stale_input', 'blocked') \
+            else DiagnosticStatus.OK
+        st = DiagnosticStatus(level=level, name='spsoipf_planner: control loop',
                               message=self.status, hardware_id='spsoipf_planner',
                               values=[KeyValue(key=k, value=v) for k, v in info.items()])
         self.diag_pub.publish(DiagnosticArray(header=Header(stamp=stamp),

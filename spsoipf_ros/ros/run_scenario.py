@@ -77,7 +77,8 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         ticks = []
         client.create_subscription(
             DiagnosticArray, '/diagnostics', lambda m: ticks.extend(
-                float(kv.value) for st in m.status for kv in st.values if kv.key == 'tick_ms'),
+                float(kv.value) for st in m.status if st.message == 'navigating'
+                for kv in st.values if kv.key == 'tick_ms'),
             10)
         outcome = {}
         client.create_subscription(
