@@ -130,3 +130,12 @@ def test_the_scatter_of_noisy_tracks_gives_their_uncertainty_and_clean_ones_none
     assert np.sqrt(np.mean(err ** 2)) < 1.5 * want_p       # no worse than the fit promises
     r = got.inflated_radii(np.array([0.0, 1.0]), 2.0)
     assert r.shape == (2, m) and np.all(r[1] > r[0]) and np.all(r[0] > 0.3)
+
+
+def test_a_track_not_seen_for_a_while_is_less_certain():
+    table = TrackTable(timeout=2.0)
+    for k in range(5):
+        table.update('w', [0.5 * k * 0.1, 0.0], 0.25, k * 0.1)
+    fresh = table.tracks(0.4).position_std[0]
+    stale = table.tracks(0.9).position_std[0]
+    assert stale > fresh + 0.1 and stale > 0.5 * 1.0 * 0.5 ** 2 * 0.99

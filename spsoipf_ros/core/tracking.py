@@ -6,6 +6,9 @@ from .types import Tracks
 
 MIN_STEP = 1e-6
 """Observations closer in time than this [s] count as the same stamp."""
+UNSEEN_ACCEL = 1.0
+"""Acceleration [m/s^2] an obstacle may have had since it was last seen (a walking person's
+turn or start): the spread of its predicted position grows with it."""
 HISTORY = 16
 """Observations kept per track [-]; a window holding more than this uses the newest ones."""
 _COLUMNS = {                      # per track: (shape of its entry, dtype, value of a new one)
@@ -174,9 +177,13 @@ class TrackTable:
 
     def tracks(self, now, still_for=None):
         """Tracks predicted to time ``now`` [s] at their estimated velocity; with
-        ``still_for`` [s], only those standing still for at least that long."""
+        ``still_for`` [s], only those standing still for at least that long. The spread of
+        a track not seen since its last stamp grows with that age a: its position std
+        becomes hypot(position_std, a velocity_std, a^2 UNSEEN_ACCEL / 2) (a walker missing
+        from a few messages is not as certain as one seen now)."""
         rows = slice(None) if still_for is None else now - self._since >= still_for
-        ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)[:, None]
-        return Tracks(self._pos[rows] + ahead * self._vel[rows], self._radius[rows],
-                      self._vel[rows], self._observed[rows], self._pos_std[rows],
-                      self._vel_std[rows])
+        ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)
+        std = np.sqrt(self._pos_std[rows] ** 2 + (ahead * self._vel_std[rows]) ** 2
+                      + (0.5 * UNSEEN_ACCEL * ahead ** 2) ** 2)
+        return Tracks(self._pos[rows] + ahead[:, None] * self._vel[rows], self._radius[rows],
+                      self._vel[rows], self._observed[rows], std, self._vel_std[rows])
