@@ -4,6 +4,7 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 
 import pytest
 import yaml
@@ -99,6 +100,24 @@ def test_diagnostics_report_at_the_control_rate_while_idle(rig):
         st.message for st in m.status), 10)
     spin_until(executor, lambda: False, 1.0)          # no goal, no odometry: idle
     assert len(seen) >= 5 and set(seen) == {'idle'}
+
+
+@pytest.mark.parametrize('hz', [5.0, 20.0, 30.0])
+def test_commands_respect_the_acceleration_limit_over_the_real_period(hz):
+    with planner_rig(Probe, lambda p: p.odom.get_subscription_count() > 0
+                     and p.goal.get_subscription_count() > 0, odom_timeout=0.5,
+                     control_frequency=hz) as (planner, probe, executor):
+        stamped = []
+        probe.node.create_subscription(Twist, 'cmd_vel', lambda m: stamped.append(
+            (time.monotonic(), m.linear.x, m.angular.z)), 10)
+        probe.send_odom()
+        probe.send_goal(5.0, 0.0)
+        assert drive(executor, probe, lambda: len(stamped) > 2 * hz, 5.0)
+    a_v = planner.cfg.max_linear_acceleration
+    for (t0, v0, _), (t1, v1, _) in zip(stamped, stamped[1:]):
+        # the node's period, measured on its clock, within this test's receive jitter
+        assert abs(v1 - v0) <= a_v * (t1 - t0) + a_v * 0.5 / hz + 1e-9, (hz, t1 - t0, v0, v1)
+    assert max(v for _, v, _ in stamped) > 0.3
 
 
 def test_goal_in_another_frame_is_refused(rig):

@@ -147,7 +147,7 @@ def _validate(state, goal, tracks, cfg):
 
 def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None,
          target_offset=0.0, map_field=None, cost_to_go=None, static_reach=math.inf,
-         pursue=None, follow=None):
+         pursue=None, follow=None, period=None):
     """Run one control tick.
 
     state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
@@ -160,7 +160,9 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     (core.static_world.CostToGo) for the attraction, or None; static_reach: the largest
     influence distance d0 of walls and still obstacles [m]; pursue: (2,) the point the
     pursuit manoeuvres drive to [m] (defaults to the target); follow: (P, 2) the guidance
-    path ahead of the robot [m] for the path-following manoeuvre, or None.
+    path ahead of the robot [m] for the path-following manoeuvre, or None; period: how long
+    [s] since the command in force was sent (the published command changes from it by at
+    most the acceleration limits times this; default ``rollout_dt``).
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
@@ -186,7 +188,8 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
         if cfg.manoeuvres else None
     best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
         problem, fixed, moves, swarm, rng)
-    command = limits.clamp(ramp(prev, best, limits, [cfg.rollout_dt])[0])
+    dt = cfg.rollout_dt if period is None else float(finite_array('period', period, ()))
+    command = limits.clamp(ramp(prev, best, limits, [max(dt, 0.0)])[0])
     info.update(tracks=len(tracks), tracks_relevant=relevant, tracks_considered=len(considered),
                 tracks_near=len(batch.near),
                 min_clearance=float(batch.min_clearance[i].min()),

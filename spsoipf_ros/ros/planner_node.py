@@ -54,6 +54,7 @@ class PlannerNode(Node):
         self.stopped = False         # a zero command has been sent since the last motion
         self.last_tick = None
         self.poses = PoseHistory()   # odometry by its stamps, to place scans
+        self.command_sent = None     # node-clock time [s] the last command went out
         self.scans = 0               # scans taken
         self.local_map_sent = -float('inf')
 
@@ -278,10 +279,13 @@ class PlannerNode(Node):
         self.tracks.expire(now)
         still_for = self.cfg.static_time
         seen = (self.tracks, self.perception)
+        nominal = 1.0 / self.values['control_frequency']
+        period = nominal if self.command_sent is None else \
+            min(max(now - self.command_sent, 0.0), 2.0 * nominal)
         decision = self.nav.tick(
             now, self.state, concat_tracks(s.tracks(now) for s in seen),
             concat_tracks(s.tracks(now, still_for) for s in seen),
-            combine(self.walls(), self.perception.walls()))
+            combine(self.walls(), self.perception.walls()), period)
         if decision.status != 'navigating':
             if decision.reason:
                 self.get_logger().error(f'{decision.status}: {decision.reason}; goal dropped')
@@ -310,6 +314,7 @@ class PlannerNode(Node):
         tick ramps from, whichever path published it (plan, stop, halt, shutdown)."""
         command = self.cfg.limits.clamp(np.asarray(command, dtype=float))
         self.nav.command = command
+        self.command_sent = self.now()
         if np.any(command != 0):
             self.stopped = False
         self.cmd_pub.publish(convert.twist(command, self.values['stamped'],
