@@ -89,7 +89,8 @@ def test_after_an_odometry_gap_the_command_ramps_up_from_the_stop(rig):
     assert spin_until(executor, lambda: probe.cmds[-1] == (0.0, 0.0), 3.0)    # stale input
     n = len(probe.cmds)
     assert drive(executor, probe, lambda: len(probe.cmds) > n)                 # resumed
-    step = planner.cfg.max_linear_acceleration * planner.cfg.rollout_dt
+    # from the stop, over at most two control periods (the ramp's longest step)
+    step = planner.cfg.max_linear_acceleration * 2.0 / planner.values['control_frequency']
     assert probe.cmds[n][0] <= step + 1e-9, probe.cmds[n - 2:n + 2]
 
 
