@@ -4,12 +4,11 @@ import signal
 import subprocess
 import sys
 import threading
-import time
 
 import pytest
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PoseStamped, Twist
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -103,22 +102,36 @@ def test_diagnostics_report_at_the_control_rate_while_idle(rig):
     assert len(seen) >= 5 and set(seen) == {'idle'}
 
 
+class StampedProbe(Probe):
+    """Probe for a planner with ``stamped``: cmd_vel as TwistStamped, kept with the stamps
+    (the node's clock when it published) in ``stamped``."""
+
+    def __init__(self, context, executor):
+        self.node = Node('probe', context=context)
+        executor.add_node(self.node)
+        self.cmds, self.stamped = [], []
+        self.odom = self.node.create_publisher(Odometry, 'odom', 10)
+        self.goal = self.node.create_publisher(PoseStamped, 'goal_pose', 10)
+        self.node.create_subscription(TwistStamped, 'cmd_vel', self.on_cmd, 10)
+
+    def on_cmd(self, m):
+        self.cmds.append((m.twist.linear.x, m.twist.angular.z))
+        self.stamped.append((convert.stamp_to_sec(m.header.stamp), m.twist.linear.x))
+
+
 @pytest.mark.parametrize('hz', [5.0, 20.0, 30.0])
 def test_commands_respect_the_acceleration_limit_over_the_real_period(hz):
-    with planner_rig(Probe, lambda p: p.odom.get_subscription_count() > 0
+    with planner_rig(StampedProbe, lambda p: p.odom.get_subscription_count() > 0
                      and p.goal.get_subscription_count() > 0, odom_timeout=0.5,
-                     control_frequency=hz) as (planner, probe, executor):
-        stamped = []
-        probe.node.create_subscription(Twist, 'cmd_vel', lambda m: stamped.append(
-            (time.monotonic(), m.linear.x, m.angular.z)), 10)
+                     control_frequency=hz, stamped=True) as (planner, probe, executor):
+        stamped = probe.stamped             # (node clock at publication, v)
         probe.send_odom()
         probe.send_goal(5.0, 0.0)
         assert drive(executor, probe, lambda: len(stamped) > 2 * hz, 5.0)
     a_v = planner.cfg.max_linear_acceleration
-    for (t0, v0, _), (t1, v1, _) in zip(stamped, stamped[1:]):
-        # the node's period, measured on its clock, within this test's receive jitter
-        assert abs(v1 - v0) <= a_v * (t1 - t0) + a_v * 0.5 / hz + 1e-9, (hz, t1 - t0, v0, v1)
-    assert max(v for _, v, _ in stamped) > 0.3
+    for (t0, v0), (t1, v1) in zip(stamped, stamped[1:]):
+        assert abs(v1 - v0) <= a_v * (t1 - t0) + 1e-3, (hz, t1 - t0, v0, v1)
+    assert max(v for _, v in stamped) > 0.3
 
 
 def test_goal_in_another_frame_is_refused(rig):
