@@ -69,3 +69,16 @@ def test_uncertain_tracks_are_grown_by_their_predicted_deviation_step_by_step():
     np.testing.assert_allclose(evaluate(off, targets)[0], evaluate(p, targets)[0])
     with pytest.raises(ValueError, match='tracks.velocity_std'):
         replace(p.tracks, velocity_std=-vel_std)
+
+
+def test_the_still_obstacle_d0_cap_waits_for_static_time():
+    cfg = PlannerConfig()
+    tracks = Tracks(np.array([[2.0, 0.0], [3.0, 1.0], [4.0, -1.0]]), np.full(3, 0.3),
+                    np.array([[0.01, 0.0], [0.0, 0.0], [0.5, 0.0]]),
+                    still_for=np.array([0.1, cfg.static_time, 0.0]))
+    p = Problem(cfg=cfg, pose=np.zeros(3), command=np.zeros(2), goal=np.array([5.0, 0.0]),
+                target=np.array([5.0, 0.0]), tracks=tracks, times=np.array([0.1]),
+                preferred_speed=0.5, static_reach=0.2)
+    # a walker pausing for one tick keeps its predictive d0; one standing for static_time,
+    # as the static world counts it, is capped; a moving one never
+    assert p.influence_cap.tolist() == [np.inf, 0.2, np.inf]

@@ -26,7 +26,7 @@ class Problem:
     map_field: static map walls (core.map_field.MapField) or None; cost_to_go: the
     guidance's distance to the goal through the static world
     (core.static_world.CostToGo) or None; static_reach: the largest d0 [m] of the map's
-    walls and of the tracks standing still (slower than ``static_speed``).
+    walls and of the tracks standing still (for ``static_time`` or more).
     """
 
     cfg: object
@@ -64,11 +64,11 @@ class Problem:
 
     @cached_property
     def influence_cap(self):
-        """(M,) the largest d0 per obstacle [m]: ``static_reach`` for those standing still,
-        else inf."""
-        still = self.tracks.observed & (np.hypot(*self.tracks.velocities.T)
-                                        < self.cfg.static_speed)
-        return np.where(still, self.static_reach, np.inf)
+        """(M,) the largest d0 per obstacle [m]: ``static_reach`` for those that have stood
+        still for ``static_time`` (the static world's own rule), else inf: a walker
+        pausing for a tick keeps its predictive d0."""
+        return np.where(self.tracks.still_for >= self.cfg.static_time, self.static_reach,
+                        np.inf)
 
     @cached_property
     def radii(self):

@@ -59,7 +59,8 @@ class Tracks:
     observed: (M,) bool, True where the velocity is known (measured or estimated),
     False where it is a placeholder (zeros) and d0 falls back to eq. 8's other cases;
     position_std: (M,) [m] and velocity_std: (M,) [m/s], the standard deviations of the
-    estimated centre and velocity (per axis; zeros: exact).
+    estimated centre and velocity (per axis; zeros: exact); still_for: (M,) [s], how long
+    each has stood still (zeros: moving, or not known to stand).
     """
 
     centers: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
@@ -68,6 +69,7 @@ class Tracks:
     observed: np.ndarray = None
     position_std: np.ndarray = None
     velocity_std: np.ndarray = None
+    still_for: np.ndarray = None
 
     def __post_init__(self):
         c = finite_array('tracks.centers', self.centers)
@@ -90,7 +92,7 @@ class Tracks:
         object.__setattr__(self, 'radii', r)
         object.__setattr__(self, 'velocities', u)
         object.__setattr__(self, 'observed', obs)
-        for name in ('position_std', 'velocity_std'):
+        for name in ('position_std', 'velocity_std', 'still_for'):
             std = np.zeros(m) if getattr(self, name) is None else finite_array(
                 f'tracks.{name}', getattr(self, name), (m,))
             if np.any(std < 0):
@@ -104,7 +106,7 @@ class Tracks:
         """Tracks at ``index`` (an integer index array or a boolean mask)."""
         return Tracks(self.centers[index], self.radii[index], self.velocities[index],
                       self.observed[index], self.position_std[index],
-                      self.velocity_std[index])
+                      self.velocity_std[index], self.still_for[index])
 
     def inflated_radii(self, t, gain):
         """Radii grown by ``gain`` standard deviations of the predicted centre at times t
@@ -124,4 +126,5 @@ def concat_tracks(parts):
     if len(parts) == 1:
         return parts[0]
     return Tracks(*(np.concatenate([getattr(t, name) for t in parts]) for name in (
-        'centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std')))
+        'centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std',
+        'still_for')))
