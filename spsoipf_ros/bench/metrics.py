@@ -4,7 +4,14 @@ The definitions follow the scenario format's outcome rules (``../shared/docs``):
 is measured from the rows up to the run's end, the angular command's total variation over
 all rows; ``check_runs.py`` recomputes the same from the same files.
 """
+from dataclasses import replace
+
 import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from spsoipf_ros.core.laser import LaserPose
+from spsoipf_ros.core.scenario import obstacle_positions, obstacle_velocities
+from spsoipf_ros.core.world import World
 
 
 def trajectory_metrics(traj, control_period=0.1):
@@ -40,12 +47,6 @@ def tracking_metrics(frames, scenario, traj, laser, max_diameter=1.2, min_beams=
     faster than 0.2 m/s near no obstacle at all) per frame, id_switches (an obstacle
     matched to another id than at its previous match) and frames.
     """
-    from scipy.optimize import linear_sum_assignment
-
-    from spsoipf_ros.core.laser import LaserPose
-    from spsoipf_ros.core.scenario import obstacle_positions, obstacle_velocities
-    from spsoipf_ros.core.world import World
-
     obs = scenario.obstacles
     radii = np.array([o.radius for o in obs]).reshape(-1)
     world = World(scenario)
@@ -85,5 +86,4 @@ def tracking_metrics(frames, scenario, traj, laser, max_diameter=1.2, min_beams=
 
 def replace_noise(laser):
     """The laser without noise or dropout (the truth's view)."""
-    from dataclasses import replace
     return replace(laser, noise=0.0, dropout=0.0)

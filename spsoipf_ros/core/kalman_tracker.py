@@ -92,7 +92,6 @@ class KalmanTracker:
         self.radius = np.zeros(0)
         self.stamp = np.zeros(0)                  # time [s] the state is for
         self.seen = np.zeros(0)                   # last hit [s]
-        self.born = np.zeros(0)                   # first hit [s]
         self.hits = np.zeros(0, int)
         self.misses = np.zeros(0, int)            # scans in a row without a hit
         self.since = np.zeros(0)                  # standing still since [s]; NaN: moving
@@ -113,7 +112,7 @@ class KalmanTracker:
         return self.hits >= self.cfg.confirm_hits
 
     def _keep(self, keep):
-        for name in ('ids', 'x', 'P', 'radius', 'stamp', 'seen', 'born', 'hits', 'misses',
+        for name in ('ids', 'x', 'P', 'radius', 'stamp', 'seen', 'hits', 'misses',
                      'since', 'evidence', 'xs', 'Ps', 'static_stamp',
                      'x_seen', 'P_seen'):
             setattr(self, name, getattr(self, name)[keep])
@@ -211,7 +210,7 @@ class KalmanTracker:
             P0[:, 2, 2] = P0[:, 3, 3] = cfg.initial_speed ** 2
             fields = dict(ids=ids, x=np.column_stack([centers[new], np.zeros((n, 2))]), P=P0,
                           radius=radii[new], stamp=np.full(n, float(t)),
-                          seen=np.full(n, float(t)), born=np.full(n, float(t)),
+                          seen=np.full(n, float(t)),
                           hits=np.ones(n, int), misses=np.zeros(n, int),
                           since=np.full(n, np.nan), evidence=np.zeros(n))
             fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new],
