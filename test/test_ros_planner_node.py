@@ -26,19 +26,27 @@ from spsoipf_ros.ros.send_goal import goal_message
 
 
 class Probe:
-    """A test node that publishes odometry and goals and records cmd_vel and status."""
+    """A test node that publishes odometry and goals and records cmd_vel and status; with
+    ``stamped``, cmd_vel is TwistStamped and ``stamped`` also keeps (stamp [s], v), the
+    stamp being the planner's clock when it published."""
 
-    def __init__(self, context, executor):
+    def __init__(self, context, executor, stamped=False):
         self.node = Node('probe', context=context)
         executor.add_node(self.node)
-        self.cmds, self.statuses = [], []
+        self.cmds, self.statuses, self.stamped = [], [], []
         self.odom = self.node.create_publisher(Odometry, 'odom', 10)
         self.goal = self.node.create_publisher(PoseStamped, 'goal_pose', 10)
-        self.node.create_subscription(Twist, 'cmd_vel',
-                                      lambda m: self.cmds.append((m.linear.x, m.angular.z)), 10)
+        self.node.create_subscription(TwistStamped if stamped else Twist, 'cmd_vel',
+                                      self.on_cmd, 10)
         self.node.create_subscription(
             String, 'spsoipf_planner/status', lambda m: self.statuses.append(m.data),
             QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+
+    def on_cmd(self, m):
+        if isinstance(m, TwistStamped):
+            self.stamped.append((convert.stamp_to_sec(m.header.stamp), m.twist.linear.x))
+            m = m.twist
+        self.cmds.append((m.linear.x, m.angular.z))
 
     def send_odom(self, x=0.0, y=0.0, yaw=0.0, frame='odom'):
         self.odom.publish(convert.odometry(x, y, yaw, 0.0, 0.0, frame, 'base_link',
@@ -102,26 +110,10 @@ def test_diagnostics_report_at_the_control_rate_while_idle(rig):
     assert len(seen) >= 5 and set(seen) == {'idle'}
 
 
-class StampedProbe(Probe):
-    """Probe for a planner with ``stamped``: cmd_vel as TwistStamped, kept with the stamps
-    (the node's clock when it published) in ``stamped``."""
-
-    def __init__(self, context, executor):
-        self.node = Node('probe', context=context)
-        executor.add_node(self.node)
-        self.cmds, self.stamped = [], []
-        self.odom = self.node.create_publisher(Odometry, 'odom', 10)
-        self.goal = self.node.create_publisher(PoseStamped, 'goal_pose', 10)
-        self.node.create_subscription(TwistStamped, 'cmd_vel', self.on_cmd, 10)
-
-    def on_cmd(self, m):
-        self.cmds.append((m.twist.linear.x, m.twist.angular.z))
-        self.stamped.append((convert.stamp_to_sec(m.header.stamp), m.twist.linear.x))
-
-
 @pytest.mark.parametrize('hz', [5.0, 20.0, 30.0])
 def test_commands_respect_the_acceleration_limit_over_the_real_period(hz):
-    with planner_rig(StampedProbe, lambda p: p.odom.get_subscription_count() > 0
+    with planner_rig(lambda c, e: Probe(c, e, stamped=True),
+                     lambda p: p.odom.get_subscription_count() > 0
                      and p.goal.get_subscription_count() > 0, odom_timeout=0.5,
                      control_frequency=hz, stamped=True) as (planner, probe, executor):
         stamped = probe.stamped             # (node clock at publication, v)

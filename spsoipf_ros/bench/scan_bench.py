@@ -41,7 +41,7 @@ def time_simulated(walkers, grid, repeats, seed=0):
         r = p.process(scan, (0.0, 0.0, 0.0))
         if k >= 10:
             times.append(time.perf_counter() - t0)
-            found.append(len(r.circles.radii))
+            found.append(len(r.radii))
     ms = np.array(times) * 1e3
     return float(np.median(ms)), float(np.percentile(ms, 99)), float(np.mean(found))
 

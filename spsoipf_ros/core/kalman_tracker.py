@@ -97,8 +97,7 @@ class KalmanTracker:
         self.since = np.zeros(0)                  # standing still since [s]; NaN: moving
         self.evidence = np.zeros(0)               # log-likelihood ratio, moving : standing
         self.xs = np.zeros((0, 2))                # standing model: position [m], its
-        self.Ps = np.zeros(0)                     # variance per axis [m^2], and stamp [s]
-        self.static_stamp = np.zeros(0)
+        self.Ps = np.zeros(0)                     # variance per axis [m^2] at ``seen``
         self.x_seen = np.zeros((0, 4))            # state and covariance after the last hit
         self.P_seen = np.zeros((0, 4, 4))
         self.last_scan = None
@@ -113,8 +112,7 @@ class KalmanTracker:
 
     def _keep(self, keep):
         for name in ('ids', 'x', 'P', 'radius', 'stamp', 'seen', 'hits', 'misses',
-                     'since', 'evidence', 'xs', 'Ps', 'static_stamp',
-                     'x_seen', 'P_seen'):
+                     'since', 'evidence', 'xs', 'Ps', 'x_seen', 'P_seen'):
             setattr(self, name, getattr(self, name)[keep])
 
     def _predicted(self, t):
@@ -213,8 +211,7 @@ class KalmanTracker:
                           seen=np.full(n, float(t)),
                           hits=np.ones(n, int), misses=np.zeros(n, int),
                           since=np.full(n, np.nan), evidence=np.zeros(n))
-            fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new],
-                          Ps=noise[new], static_stamp=np.full(n, float(t)))
+            fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new])
             for name, value in fields.items():
                 setattr(self, name, np.concatenate([getattr(self, name), value]))
             out[new] = np.arange(len(self.ids) - n, len(self.ids))
@@ -281,7 +278,7 @@ class KalmanTracker:
         cfg = self.cfg
         det = np.linalg.det(S[rows, cols])
         moving = -0.5 * m2[rows, cols] - 0.5 * np.log(det)
-        var = self.Ps[rows] + cfg.standing_drift * np.maximum(t - self.static_stamp[rows], 0)
+        var = self.Ps[rows] + cfg.standing_drift * np.maximum(t - self.seen[rows], 0)
         ds = centers[cols] - self.xs[rows]
         ss = var + noise[cols]
         standing = -0.5 * np.einsum('ai,ai->a', ds, ds) / ss - np.log(ss)
@@ -290,9 +287,8 @@ class KalmanTracker:
         gain = var / ss
         self.xs[rows] += gain[:, None] * ds
         self.Ps[rows] = (1 - gain) * var
-        self.static_stamp[rows] = t
 
-    def _moving(self):
+    def moving(self):
         """(T,) bool: confirmed tracks whose motion the constant-velocity model explains
         better than standing (log-likelihood ratio above ``moving_evidence``) and that do
         not stand still now."""
@@ -306,11 +302,11 @@ class KalmanTracker:
     def _lost(self, now):
         """(T,) bool: moving tracks predicted to now [s] with a position spread beyond
         ``max_position_std`` (coasted too long to say where they are)."""
-        return self._moving() & (self._position_std(self._predicted(now)[1])
+        return self.moving() & (self._position_std(self._predicted(now)[1])
                                  > self.cfg.max_position_std)
 
     def _tracks(self, now, rows):
-        moving = self._moving()
+        moving = self.moving()
         x, P = self._predicted(now)
         x = np.where(moving[:, None], x, self.x_seen)[rows]   # the others stay as seen
         P = np.where(moving[:, None, None], P, self.P_seen)[rows]

@@ -13,24 +13,12 @@ mark the grid's second layer (which never makes a wall of what later walks off),
 that move never do; a track that stands still also joins the static world as a disc, as
 MarkerArray tracks do.
 """
-from dataclasses import dataclass
-
 import numpy as np
 
 from .kalman_tracker import KalmanTracker, TrackerConfig
 from .laser import LaserPose
 from .local_map import LocalMap, LocalMapConfig
 from .segmentation import SegmentationConfig, circles
-
-
-@dataclass(frozen=True)
-class ScanResult:
-    """What one scan gave: its returns (K, 2) [m] in the odometry frame, the circle
-    measurements (core.segmentation.Circles) and the track id each went to (C,)."""
-
-    points: np.ndarray
-    circles: object
-    track_ids: np.ndarray
 
 
 def in_view(scan, origin, centers, radii):
@@ -86,7 +74,7 @@ class Perception:
 
     def process(self, scan, pose):
         """Take ``scan`` (core.laser.Scan) seen with the robot at ``pose`` (x, y, yaw) at
-        the scan's stamp; returns a ScanResult."""
+        the scan's stamp; returns its circle measurements (core.segmentation.Circles)."""
         origin = self.laser.in_world(*pose)
         points, beams = scan.points(origin)
         walls = self.map.certain()
@@ -96,17 +84,18 @@ class Perception:
                                   lambda c, r: in_view(scan, origin, c, r), circ.occluded)
         self.tracker.drop(self.map.lookup(walls, self.tracker.x[:, :2]))     # in a wall
         ranges = np.where(scan.clear, np.inf, np.where(scan.returns, scan.ranges, 0.0))
-        marks, objects = np.zeros(len(ranges), bool), np.zeros(len(ranges), bool)
-        marks[beams[circ.wide]] = True
-        moving = self.tracker.ids[self.tracker._moving()]
-        still = np.flatnonzero(~np.isin(ids, moving))             # circles not moving
-        objects[beams[np.isin(circ.member, still) | ((circ.member < 0) & ~circ.wide)]] = True
-        seen_moving = np.zeros(len(ranges), bool)
-        seen_moving[beams[(circ.member >= 0) & ~np.isin(circ.member, still)]] = True
+        still = np.flatnonzero(~np.isin(ids, self.tracker.ids[self.tracker.moving()]))
+        held = np.isin(circ.member, still)               # returns of circles not moving
+        loose = (circ.member < 0) & ~circ.wide           # returns too few to fit
+        layers = []
+        for which in (circ.wide, held | loose, (circ.member >= 0) & ~held):
+            beam = np.zeros(len(ranges), bool)
+            beam[beams[which]] = True
+            layers.append(beam)
         if self.grid:
             self.map.integrate(np.asarray(origin[:2]), scan.angle_min + origin[2],
-                               scan.angle_increment, ranges, marks, objects, seen_moving)
-        return ScanResult(points, circ, ids)
+                               scan.angle_increment, ranges, *layers)
+        return circ
 
     def tracks(self, now, still_for=None):
         """Every track, tentative ones included (core.types.Tracks), predicted to now [s]."""
