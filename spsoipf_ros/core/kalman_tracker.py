@@ -50,6 +50,24 @@ CHI2_GATE = 13.8
 BIG = 1e9
 
 
+_COLUMNS = {                      # per track: (shape of its entry, dtype)
+    'ids': ((), int),
+    'x': ((4,), float),                     # state at ``stamp``
+    'P': ((4, 4), float),
+    'radius': ((), float),
+    'stamp': ((), float),                   # time [s] the state is for
+    'seen': ((), float),                    # last hit [s]
+    'hits': ((), int),
+    'misses': ((), int),                    # scans in a row without a hit
+    'since': ((), float),                   # standing still since [s]; NaN: not standing
+    'evidence': ((), float),                # log-likelihood ratio, moving : standing
+    'xs': ((2,), float),                    # standing model: position [m] and its
+    'Ps': ((), float),                      # variance per axis [m^2] at ``seen``
+    'x_seen': ((4,), float),                # state and covariance after the last hit
+    'P_seen': ((4, 4), float),
+}
+
+
 @dataclass(frozen=True)
 class TrackerConfig:
     """See the module's docstring (partial_noise: of a partly hidden object's centre
@@ -86,20 +104,8 @@ class KalmanTracker:
         self.clear()
 
     def clear(self):
-        self.ids = np.zeros(0, int)
-        self.x = np.zeros((0, 4))                 # (T, 4) state at ``stamp``
-        self.P = np.zeros((0, 4, 4))
-        self.radius = np.zeros(0)
-        self.stamp = np.zeros(0)                  # time [s] the state is for
-        self.seen = np.zeros(0)                   # last hit [s]
-        self.hits = np.zeros(0, int)
-        self.misses = np.zeros(0, int)            # scans in a row without a hit
-        self.since = np.zeros(0)                  # standing still since [s]; NaN: moving
-        self.evidence = np.zeros(0)               # log-likelihood ratio, moving : standing
-        self.xs = np.zeros((0, 2))                # standing model: position [m], its
-        self.Ps = np.zeros(0)                     # variance per axis [m^2] at ``seen``
-        self.x_seen = np.zeros((0, 4))            # state and covariance after the last hit
-        self.P_seen = np.zeros((0, 4, 4))
+        for name, (shape, dtype) in _COLUMNS.items():
+            setattr(self, name, np.zeros((0, *shape), dtype))
         self.last_scan = None
 
     def __len__(self):
@@ -111,8 +117,7 @@ class KalmanTracker:
         return self.hits >= self.cfg.confirm_hits
 
     def _keep(self, keep):
-        for name in ('ids', 'x', 'P', 'radius', 'stamp', 'seen', 'hits', 'misses',
-                     'since', 'evidence', 'xs', 'Ps', 'x_seen', 'P_seen'):
+        for name in _COLUMNS:
             setattr(self, name, getattr(self, name)[keep])
 
     def _predicted(self, t):
