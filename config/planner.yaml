@@ -24,6 +24,8 @@ spsoipf_planner:
     rollout_dt: 0.1
     safety_margin: 0.05
     track_uncertainty_gain: 1.0
+    braking_check: true
+    braking_margin: 0.02
     max_obstacles: 0
     attraction_gain: 1.0
     attraction_switch_distance: 2.0
@@ -36,6 +38,8 @@ spsoipf_planner:
     max_obstacle_speed: 0.0
     fixed_influence_distance: 0.0
     proximity_distance: 1.0
+    people_distance: 0.5
+    evasion_horizon: 2.0
     line_of_sight_epsilon: 0.01
     guidance: true
     guidance_lookahead: 1.5
@@ -49,7 +53,8 @@ spsoipf_planner:
     external_plan_timeout: 2.0
     static_speed: 0.05
     static_time: 0.3
-    cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier]
+    cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier, people,
+                 evasion]
     attraction_weight: 1.0
     repulsion_weight: 1.0
     kinematic_weight: 1.0
@@ -59,6 +64,8 @@ spsoipf_planner:
     barrier_weight: 1000.0
     goal_distance_weight: 1.0
     proximity_weight: 1.0
+    people_weight: 1.0
+    evasion_weight: 2.0
     control_frequency: 10.0
     odom_timeout: 0.5
     track_timeout: 1.0

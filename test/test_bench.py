@@ -78,3 +78,39 @@ def test_an_oracle_run_through_an_obstacle_does_not_count():
     around[:, 2] = 1.0                       # 1 m to the side: clear
     around[-1, 1:3] = scn.goal
     assert arrival_time(scn, around) == pytest.approx(t[-1])
+
+
+def test_people_metrics_contact_speed_and_intimate_time_match_the_referee(tmp_path):
+    # a walker passes a standing robot 0.30 m edge to edge (in its intimate zone for
+    # 2 * sqrt(0.9^2 - 0.75^2) / 1 m/s = 0.995 s); then the robot drives into a rock at
+    # 0.5 m/s: a moving contact, as the referee reads it too
+    import numpy as np
+
+    from spsoipf_ros.bench.metrics import people_metrics
+    from spsoipf_ros.core.scenario import parse_scenario
+    data = {'name': 'passing', 'robot': {'start': [0, 0, 0], 'radius': 0.2},
+            'goal': [5.0, 0.0], 'obstacles': [
+                {'id': 'walker', 'center': [-3.0, 0.75], 'radius': 0.25, 'velocity': [1.0, 0]},
+                {'id': 'rock', 'center': [1.0, 0.0], 'radius': 0.3}]}
+    scn = parse_scenario(data)
+    t = np.round(np.arange(0, 7.5, 0.02), 2)
+    x = np.where(t < 6.0, 0.0, 0.5 * (t - 6.0))
+    v = np.where(t < 6.0, 0.0, 0.5)
+    traj = np.column_stack([t, x, np.zeros_like(t), np.zeros_like(t), v, np.zeros_like(t)])
+    traj = traj[:int(np.argmax(x > 1.0 - 0.5)) + 1]           # ends at the contact
+    m = people_metrics(scn, traj, collided=True)
+    assert m['contact_speed'] == pytest.approx(0.5) and m['moving_contact']
+    assert m['min_moving_clearance_m'] == pytest.approx(0.30, abs=1e-3)
+    assert m['intimate_s'] == pytest.approx(0.995, abs=0.03)
+    assert people_metrics(scn, traj[:100], collided=False)['moving_contact'] is False
+    import yaml
+    (tmp_path / 'passing.yaml').write_text(yaml.safe_dump(data))
+    runs = tmp_path / 'runs'
+    runs.mkdir()
+    np.savetxt(runs / 'passing__mine__s0.csv', traj, delimiter=',', header='t,x,y,yaw,v,w',
+               comments='', fmt='%.6f')
+    judged = referee([tmp_path / 'passing.yaml'], runs, tmp_path)
+    if judged is None:
+        pytest.skip('the shared referee is not on this machine')
+    assert judged[0]['collision'] and judged[0]['moving_contact']
+    assert judged[0]['contact_speed'] == pytest.approx(m['contact_speed'], abs=1e-6)

@@ -22,9 +22,21 @@ def test_reaches_goal_without_collision(scenario_dir, name):
 def test_walker_is_actually_avoided(scenario_dir):
     # the same crossing with the walker ignored would collide: the avoidance is real
     scn = load_scenario(scenario_dir / 'crossing_walker.yaml')
-    blind = PlannerConfig(cost_terms=['attraction', 'speed', 'heading'])
+    blind = PlannerConfig(cost_terms=['attraction', 'speed', 'heading'], braking_check=False)
     world, _ = run(scn, blind, seed=0)
     assert world.status == 'collision'
+
+
+def test_braking_check_alone_keeps_a_blind_objective_from_driving_into_the_walker(
+        scenario_dir):
+    # the objective blind to the walker, the braking check on: the robot never touches
+    # it while driving (it waits for it to pass and then goes on)
+    scn = load_scenario(scenario_dir / 'crossing_walker.yaml')
+    blind = PlannerConfig(cost_terms=['attraction', 'speed', 'heading'])
+    world, decisions = run(scn, blind, seed=0)
+    assert world.status == 'success', world.status
+    assert world.min_clearance > 0
+    assert any(d.step.info.get('braking') != 'kept' for d in decisions if d.step)
 
 
 def test_gradient_steering_shows_gnron_only_with_the_classic_field(scenario_dir):

@@ -2,6 +2,7 @@
 # distance, no goal factor in the repulsion (so it shows the GNRON failure).
 spsoipf_planner:
   ros__parameters:
+    braking_check: false
     guidance: false
     optimizer: gradient
     repulsion_goal_power: 0.0

@@ -3,6 +3,7 @@
 # goal distance, obstacle proximity and speed, inadmissible (colliding) commands barred.
 spsoipf_planner:
   ros__parameters:
+    braking_check: false
     manoeuvres: false
     optimizer: grid
     guidance: false

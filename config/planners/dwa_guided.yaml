@@ -3,6 +3,7 @@
 # global planner.
 spsoipf_planner:
   ros__parameters:
+    braking_check: false
     manoeuvres: false
     optimizer: grid
     grid_v: 11

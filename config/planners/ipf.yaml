@@ -2,5 +2,6 @@
 # predictive d0), no swarm, no search.
 spsoipf_planner:
   ros__parameters:
+    braking_check: false
     guidance: false
     optimizer: gradient

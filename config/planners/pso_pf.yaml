@@ -2,6 +2,7 @@
 # influence distance, without the smoothness and kinematic terms.
 spsoipf_planner:
   ros__parameters:
+    braking_check: false
     manoeuvres: false
     guidance: false
     cost_terms: [attraction, repulsion, speed, heading, barrier]

@@ -3,7 +3,8 @@
 ``spsoipf-make-suite --out DIR [--family NAME]... [--count 10] [--seed 0]`` writes
 ``<family>_NN.yaml``: ``static_clutter`` (static discs between start and goal, every
 field solvable for the robot disc), ``crossing_crowd`` (walkers crossing the straight line
-to the goal at staggered times) and ``barn`` (BARN-like cluttered maps, 5-25 % filled).
+to the goal at staggered times), ``barn`` (BARN-like cluttered maps, 5-25 % filled) and
+``dense_crowd`` (14-24 walkers up to 1 m/s, crossing and pacing, some turning).
 The default is the first two; the same seed gives the same files.
 """
 import argparse
@@ -23,7 +24,7 @@ default safety margin, so a field is passable without grazing."""
 
 
 def _r(x):
-    return [round(float(v), 3) for v in x] if np.ndim(x) else round(float(x), 3)
+    return [_r(v) for v in x] if np.ndim(x) else round(float(x), 3)
 
 
 def _scenario(name, description, obstacles, time_limit):
@@ -65,6 +66,32 @@ def crossing_crowd(rng, name, index=0, count=1):
     return _scenario(name, f'{n} walkers crossing the line to the goal', obstacles, 60.0)
 
 
+def dense_crowd(rng, name, index=0, count=1):
+    """14-24 walkers (radius 0.25 m) at 0.3-1.0 m/s, some faster than the robot: a third
+    pace back and forth across the corridor (|y| <= 3 m) at x in [2, 8] m, half
+    of them turning (their beat bends at the line to the goal), the rest cross y = 0 at x
+    in [2, 8] m at times 1-14 s, from either side, a quarter of them at an angle."""
+    n = int(rng.integers(14, 25))
+    obstacles = []
+    for i in range(n):
+        x, speed = rng.uniform(2.0, 8.0), rng.uniform(0.3, 1.0)
+        side = rng.choice([-1.0, 1.0])
+        if i < n // 3:
+            bend = rng.uniform(-1.5, 1.5) if rng.uniform() < 0.5 else 0.0
+            beat = [[x - bend, -side * 3.0], [x, 0.0], [x + bend, side * 3.0]] if bend \
+                else [[x, -side * 3.0], [x, side * 3.0]]
+            obstacles.append(dict(id=f'pacer{i}', radius=0.25, waypoints=_r(beat),
+                                  speed=_r(speed)))
+            continue
+        t, angle = rng.uniform(1.0, 14.0), rng.uniform(-0.6, 0.6) if rng.uniform() < 0.25 \
+            else 0.0
+        u = speed * np.array([np.sin(angle), -side * np.cos(angle)])
+        obstacles.append(dict(id=f'walker{i}', center=_r(np.array([x, 0.0]) - u * t),
+                              radius=0.25, velocity=_r(u)))
+    return _scenario(name, f'{n} walkers crossing and pacing across the line to the goal, '
+                     'up to 1 m/s', obstacles, 60.0)
+
+
 BLOB_SIGMA = 1.5
 """Smoothing [cells] of the noise a BARN field is thresholded from: obstacles come in
 clusters, as the cellular automaton of BARN (Perille et al. 2020) makes them."""
@@ -100,7 +127,8 @@ def barn(rng, name, index=0, count=1):
                 map=dict(resolution=res, origin=[round(v, 3) for v in origin], rows=rows))
 
 
-FAMILIES = {'static_clutter': static_clutter, 'crossing_crowd': crossing_crowd, 'barn': barn}
+FAMILIES = {'static_clutter': static_clutter, 'crossing_crowd': crossing_crowd, 'barn': barn,
+            'dense_crowd': dense_crowd}
 DEFAULT_FAMILIES = ('static_clutter', 'crossing_crowd')
 
 

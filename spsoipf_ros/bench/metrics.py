@@ -4,6 +4,7 @@ The definitions follow the scenario format's outcome rules (``../shared/docs``):
 is measured from the rows up to the run's end, the angular command's total variation over
 all rows; ``check_runs.py`` recomputes the same from the same files.
 """
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -28,6 +29,33 @@ def trajectory_metrics(traj, control_period=0.1):
                 mean_abs_w=float(np.abs(w).mean()) if len(w) else 0.0,
                 tv_w=float(np.abs(np.diff(w)).sum()),
                 jerk=float(np.sqrt(np.mean(jerk ** 2))) if jerk.size else 0.0)
+
+
+INTIMATE = 0.45
+"""Clearance [m] to a person within which a robot is in their intimate zone (Hall's
+proxemics, 0-45 cm, as social-navigation benchmarks count it), edge to edge."""
+MOVING_CONTACT = 0.05
+"""Command speed [m/s] above which a collision is a moving contact (the referee's)."""
+
+
+def people_metrics(scenario, traj, collided):
+    """Passive safety and social distance of a run: traj (T, 6) rows; collided: the run
+    ended in a collision (at its last row, where the world stops). Returns a dict of
+    contact_speed (|v| in force at the collision [m/s], NaN without one), moving_contact
+    (above MOVING_CONTACT), min_moving_clearance_m (least edge-to-edge distance to an
+    obstacle that moves [m], inf with none) and intimate_s (time within INTIMATE of one
+    [s])."""
+    speed = abs(float(traj[-1, 4])) if collided and len(traj) else math.nan
+    moving = [o for o in scenario.obstacles if o.moving]
+    least, close = math.inf, 0.0
+    if moving and len(traj):
+        radii = np.array([o.radius for o in moving]) + scenario.robot_radius
+        gaps = np.array([np.min(np.hypot(*(obstacle_positions(moving, t) - xy).T) - radii)
+                         for t, xy in zip(traj[:, 0], traj[:, 1:3])])
+        least = float(gaps.min())
+        close = float(np.sum(np.diff(traj[:, 0])[gaps[:-1] < INTIMATE]))
+    return dict(contact_speed=speed, moving_contact=bool(speed > MOVING_CONTACT),
+                min_moving_clearance_m=least, intimate_s=close)
 
 
 GATE = 0.5

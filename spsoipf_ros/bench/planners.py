@@ -6,7 +6,8 @@ import yaml
 
 from spsoipf_ros.ros.parameters import default_params_file
 
-PLANNERS = ('spsoipf', 'spsoipf_local', 'pso', 'ipf', 'pso_pf', 'apf', 'dwa', 'dwa_guided')
+PLANNERS = ('spsoipf', 'spsoipf_local', 'spsoipf_unchecked', 'pso', 'ipf', 'pso_pf', 'apf', 'dwa',
+            'dwa_guided')
 
 
 def planner_file(name):

@@ -7,7 +7,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from spsoipf_ros.bench.metrics import trajectory_metrics
+from spsoipf_ros.bench.metrics import people_metrics, trajectory_metrics
 from spsoipf_ros.bench.plot import plot_runs, read_trajectory
 from spsoipf_ros.core.scenario import obstacle_positions
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
@@ -16,7 +16,8 @@ TRACKING = ('pos_rmse', 'vel_rmse', 'missed', 'false', 'id_switches')
 """Tracking quality of laser runs (bench.metrics.tracking_metrics), as columns track_*."""
 COLUMNS = ('scenario', 'family', 'planner', 'seed', 'perception', 'status', 'success',
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
-           'min_clearance_m', 'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50',
+           'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
+           'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50',
            'tick_ms_p99') + tuple(f'track_{k}' for k in TRACKING)
 
 
@@ -49,7 +50,10 @@ def result_rows(results, trajectory_dir, perception='tracks'):
             optimal[scn.name] = optimal_length(scn)
         status = out.get('status', 'error')
         path = pathlib.Path(trajectory_dir) / f'{scn.name}__{planner}__s{seed}.csv'
-        metrics = trajectory_metrics(read_trajectory(path)) if path.exists() else {}
+        traj = read_trajectory(path) if path.exists() else None
+        metrics = trajectory_metrics(traj) if traj is not None else {}
+        if traj is not None:
+            metrics.update(people_metrics(scn, traj, status == 'collision'))
         ticks = out.get('tick_ms', [])
         tracking = out.get('tracking', {})
         rows.append(dict(
@@ -63,6 +67,10 @@ def result_rows(results, trajectory_dir, perception='tracks'):
             else math.inf,
             mean_abs_w=metrics.get('mean_abs_w', math.nan), tv_w=metrics.get('tv_w', math.nan),
             jerk=metrics.get('jerk', math.nan), ticks=out.get('ticks', 0),
+            contact_speed=metrics.get('contact_speed', math.nan),
+            moving_contact=metrics.get('moving_contact', False),
+            min_moving_clearance_m=metrics.get('min_moving_clearance_m', math.nan),
+            intimate_s=metrics.get('intimate_s', math.nan),
             tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99),
             **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING}))
     return rows
@@ -80,7 +88,7 @@ def write_csv(rows, path):
 def read_csv(path):
     """results.csv -> list of dicts with numbers and booleans parsed."""
     def parse(k, v):
-        if k in ('success', 'collision', 'timeout'):
+        if k in ('success', 'collision', 'timeout', 'moving_contact'):
             return v == 'True'
         if k in ('seed', 'ticks'):
             return int(v)
@@ -97,15 +105,18 @@ def _fmt(x, digits=2):
 
 
 def summary_table(rows):
-    """Markdown table per planner and family: runs, success, collisions, timeouts, path over
-    optimal and time (medians over successful runs), smoothness and tick time."""
+    """Markdown table per planner and family: runs, success, collisions (and those while
+    driving, bench.metrics.MOVING_CONTACT), timeouts, path over optimal and time (medians
+    over successful runs), time in a moving obstacle's intimate zone, smoothness and tick
+    time."""
     groups = defaultdict(list)
     for r in rows:
         groups[(r['planner'], r['family'])].append(r)
         groups[(r['planner'], 'all')].append(r)
-    lines = ['| planner | family | runs | success | collisions | timeouts | '
-             'length / optimal | time [s] | tv_w [rad/s] | jerk [m/s^3] | tick p50 [ms] |',
-             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|']
+    lines = ['| planner | family | runs | success | collisions | moving contacts | timeouts | '
+             'length / optimal | time [s] | intimate [s] | tv_w [rad/s] | jerk [m/s^3] | '
+             'tick p50 [ms] |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|']
     planners = list(dict.fromkeys(r['planner'] for r in rows))
     families = sorted({r['family'] for r in rows}) + ['all']
     for p in planners:
@@ -119,9 +130,11 @@ def summary_table(rows):
             name = f'**{fam}**' if fam == 'all' else fam
             lines.append(
                 f'| {p} | {name} | {len(rs)} | {len(ok) / len(rs):.0%} | '
-                f'{sum(r["collision"] for r in rs)} | {sum(r["timeout"] for r in rs)} | '
+                f'{sum(r["collision"] for r in rs)} | {sum(r["moving_contact"] for r in rs)} | '
+                f'{sum(r["timeout"] for r in rs)} | '
                 f'{_fmt(np.median(ratio) if ratio else None, 3)} | '
                 f'{_fmt(np.median([r["time_s"] for r in ok]) if ok else None)} | '
+                f'{_fmt(np.nanmean([r["intimate_s"] for r in rs]))} | '
                 f'{_fmt(np.mean([r["tv_w"] for r in rs]))} | '
                 f'{_fmt(np.mean([r["jerk"] for r in rs]))} | '
                 f'{_fmt(np.nanmedian([r["tick_ms_p50"] for r in rs]))} |')
@@ -159,12 +172,13 @@ def fault_table(rows):
     for r in rows:
         planner, _, fault = r['planner'].partition('+')
         groups[(planner, fault or 'none')].append(r)
-    lines = ['| planner | fault | runs | success | collisions | timeouts | time [s] |',
-             '|---|---|---:|---:|---:|---:|---:|']
+    lines = ['| planner | fault | runs | success | collisions | moving contacts | timeouts | '
+             'time [s] |', '|---|---|---:|---:|---:|---:|---:|---:|']
     for (planner, fault), rs in groups.items():
         ok = [r['time_s'] for r in rs if r['success']]
         lines.append(f'| {planner} | {fault} | {len(rs)} | {len(ok) / len(rs):.0%} | '
-                     f'{sum(r["collision"] for r in rs)} | {sum(r["timeout"] for r in rs)} | '
+                     f'{sum(r["collision"] for r in rs)} | '
+                     f'{sum(r["moving_contact"] for r in rs)} | {sum(r["timeout"] for r in rs)} | '
                      f'{_fmt(np.median(ok) if ok else None)} |')
     return '\n'.join(lines)
 

@@ -66,6 +66,12 @@ PARAMETERS = {
                                    'deviations of their predicted centres, as the scatter '
                                    'of their observations about the fitted tracks gives '
                                    'them (0: off) [-]', 0.0, 10.0),
+    'braking_check': Spec(True, 'Publish only commands the robot can brake from (held one '
+                          'period, then ramped to zero at the acceleration limits) keeping '
+                          'braking_margin from every predicted obstacle, grown by its '
+                          'uncertainty, and the walls; else the best-scoring one that can, '
+                          'else the hardest braking (passive safety)'),
+    'braking_margin': Spec(0.02, 'Clearance the braking check keeps [m]', 0.0, 1.0),
     'max_obstacles': Spec(0, 'Nearest tracks considered per tick; 0 = all', 0, 100000),
     # potentials
     'attraction_gain': Spec(1.0, 'eps of eq. 2 [1/m^2]', 1e-6, 1e6),
@@ -84,6 +90,12 @@ PARAMETERS = {
                                      '[m]', 0.0, 100.0),
     'proximity_distance': Spec(1.0, 'Clearance beyond which the proximity term is 0 [m]',
                                1e-3, 100.0),
+    'people_distance': Spec(0.5, 'Clearance to a moving obstacle beyond which the people '
+                            'term is 0 [m]', 1e-3, 10.0),
+    'evasion_horizon': Spec(2.0, 'How long after the rollout horizon the evasion term '
+                            'looks for an obstacle reaching the robot standing where the '
+                            'rollout ends [s]',
+                            0.1, 30.0),
     'line_of_sight_epsilon': Spec(0.01, 'eps0 of eq. 10 [m^2]', 1e-9, 10.0),
     # global guidance, progress and recovery
     'guidance': Spec(True, 'Attract along a shortest path through the static world instead '
@@ -123,7 +135,7 @@ PARAMETERS = {
                               'path) counts as progress [m]', 0.01, 10.0),
     # cost terms
     'cost_terms': Spec(['attraction', 'repulsion', 'kinematic', 'speed', 'smoothness',
-                        'heading', 'barrier'],
+                        'heading', 'barrier', 'people', 'evasion'],
                        'Cost terms summed into the objective, from: ' + ', '.join(COST_TERMS)),
     'attraction_weight': Spec(1.0, 'Weight of the attractive potential', 0.0, 1e9),
     'repulsion_weight': Spec(1.0, 'Weight of the repulsive potential', 0.0, 1e9),
@@ -135,6 +147,9 @@ PARAMETERS = {
     'barrier_weight': Spec(1000.0, 'Weight of the collision barrier', 0.0, 1e12),
     'goal_distance_weight': Spec(1.0, 'Weight of the plain goal distance (mere PSO)', 0.0, 1e9),
     'proximity_weight': Spec(1.0, 'Weight of the obstacle-proximity term (DWA)', 0.0, 1e9),
+    'people_weight': Spec(1.0, 'Weight of the distance kept to moving obstacles', 0.0, 1e9),
+    'evasion_weight': Spec(2.0, 'Weight of the time to collision with the robot at rest at '
+                           'the rollout end', 0.0, 1e9),
 }
 
 

@@ -71,6 +71,22 @@ class Problem:
                         np.inf)
 
     @cached_property
+    def start_clearance(self):
+        """Clearance of the robot where it stands now to the nearest obstacle (grown by its
+        uncertainty now) or wall [m]; inf with none."""
+        cfg, tracks, q = self.cfg, self.tracks, self.pose[:2]
+        c = np.hypot(*(tracks.centers - q).T) - tracks.inflated_radii(
+            0.0, cfg.track_uncertainty_gain) - cfg.robot_radius
+        walls = self.map_field.clearance(q[None])[0] - cfg.robot_radius \
+            if self.map_field is not None else np.inf
+        return float(min(c.min(initial=np.inf), walls))
+
+    @cached_property
+    def moving(self):
+        """(M,) True for the obstacles that have not stood still for ``static_time``."""
+        return self.tracks.still_for < self.cfg.static_time
+
+    @cached_property
     def radii(self):
         """(K, M) the obstacles' radii at the rollout times, grown by
         ``track_uncertainty_gain`` standard deviations of their predicted centres [m]."""
@@ -140,9 +156,11 @@ class Batch:
         terms that are on."""
         p = self.problem
         cfg = p.cfg
-        reach = np.full(len(p.tracks), cfg.safety_margin)
+        reach = np.full(len(p.tracks), max(cfg.safety_margin, cfg.braking_margin))
         if 'proximity' in cfg.cost_terms:
             reach = np.maximum(reach, cfg.proximity_distance)
+        if 'people' in cfg.cost_terms:
+            reach = np.maximum(reach, np.where(p.moving, cfg.people_distance, 0.0))
         if 'repulsion' in cfg.cost_terms:
             base, slope = p.influence
             top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
@@ -336,8 +354,55 @@ def proximity(p, b):
     return (1.0 - c / d) ** 2
 
 
+def people(p, b):
+    """Distance kept to people, as a costmap's inflation around them: :func:`proximity`
+    over the obstacles that move (not still for ``static_time``) alone, D =
+    ``people_distance``; walls and standing obstacles cost nothing here."""
+    d = p.cfg.people_distance
+    moving = p.moving[b.near]
+    if not moving.any():
+        return np.zeros(len(b.targets))
+    c = np.where(b.active, b.clearances[moving].min(axis=0), np.inf).min(axis=1)
+    return (1.0 - np.clip(c, 0.0, d) / d) ** 2
+
+
+def struck_at_rest(p, points, t):
+    """(N,) (1 - s / T)^2 for the soonest s in [0, T] after times t (N,) [s] at which a
+    moving obstacle's predicted disc (constant velocity, grown as at t, plus the safety
+    margin) would touch the robot standing at points (N, 2) [m] from then on; the window
+    T = ``horizon`` + ``evasion_horizon`` - t ends at the same instant for every point
+    (a rollout that ends early, at the goal, looks as far ahead as one that does not);
+    0 where none would."""
+    cfg, tracks = p.cfg, p.tracks
+    idx = np.flatnonzero(np.any(tracks.velocities != 0.0, axis=1))
+    if not idx.size:
+        return np.zeros(len(points))
+    u = tracks.velocities[idx]                                            # (M', 2)
+    d = tracks.centers[idx] + t[:, None, None] * u - points[:, None, :]   # (N, M', 2)
+    reach = tracks.inflated_radii(t, cfg.track_uncertainty_gain)[:, idx] \
+        + cfg.robot_radius + cfg.safety_margin                           # (N, M')
+    a = np.sum(u * u, axis=-1)
+    half_b = np.sum(d * u, axis=-1)
+    c = np.sum(d * d, axis=-1) - reach ** 2
+    disc = half_b ** 2 - a * c
+    with np.errstate(invalid='ignore', divide='ignore'):
+        s = np.where(c <= 0, 0.0, np.where((half_b < 0) & (disc >= 0),
+                                           (-half_b - np.sqrt(np.maximum(disc, 0.0))) / a,
+                                           np.inf))
+    window = cfg.horizon + cfg.evasion_horizon - t
+    return (1.0 - np.minimum(s.min(axis=1), window) / window) ** 2
+
+
+def evasion(p, b):
+    """Time to collision with the robot at rest where the rollout ends
+    (:func:`struck_at_rest`). When standing is not enough (a walker heading at a
+    standing robot, at its goal or not) a command that ends out of its way wins over
+    waiting."""
+    return struck_at_rest(p, b.end[:, :2], p.times[b.end_index])
+
+
 TERMS = {f.__name__: f for f in (attraction, goal_distance, repulsion, kinematic, speed,
-                                 smoothness, heading, barrier, proximity)}
+                                 smoothness, heading, barrier, proximity, people, evasion)}
 
 
 def evaluate(problem, targets, sequences=None):

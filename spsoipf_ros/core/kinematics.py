@@ -68,6 +68,18 @@ def ramp(current, target, limits, t):
     return current + clip(delta, -step, step)
 
 
+def braking_sequences(commands, limits, dt, steps):
+    """(C, K, 2): each of (C, 2) ``commands`` held over the first rollout step of dt [s],
+    then braked to (0, 0) at the acceleration limits over the remaining K - 1 steps (an
+    unbounded limit stops within one step)."""
+    commands = np.asarray(commands, dtype=float)
+    t = dt * np.arange(1, steps)                                       # (K - 1,)
+    rate = np.array([limits.acc_v, limits.acc_w])
+    brake = np.maximum(np.abs(commands[:, None, :]) - rate * t[:, None], 0.0) \
+        * np.sign(commands[:, None, :])                                  # (C, K - 1, 2)
+    return np.concatenate([commands[:, None, :], brake], axis=1)
+
+
 def pursuit(pose, current, target, v, limits, dt, steps, aligned, gain, lookahead=0.0):
     """Commands that drive a pose to a target point, or along a path, and stop at its end:
     (E, K, 2).

@@ -7,8 +7,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .braking import safe_command
 from .costs import Problem, evaluate
-from .kinematics import pursuit, ramp, wrap_angle
+from .kinematics import braking_sequences, pursuit, ramp, rollout, wrap_angle
 from .potentials import attractive_force, repulsive_force, repulsive_force_from_clearance
 from .swarm import (
     Swarm,
@@ -186,18 +187,28 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     follow = None if follow is None else finite_array('follow', follow, (None, 2))
     moves = manoeuvres(state, pursue, prev, cfg, problem.preferred_speed, steps, follow) \
         if cfg.manoeuvres else None
-    best, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
+    _, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
         problem, fixed, moves, swarm, rng)
-    dt = cfg.rollout_dt if period is None else float(finite_array('period', period, ()))
-    command = limits.clamp(ramp(prev, best, limits, [max(dt, 0.0)])[0])
+    dt = max(cfg.rollout_dt if period is None else float(finite_array('period', period, ())),
+             0.0)
+    published = limits.clamp(ramp(prev, batch.targets, limits, [dt])[:, 0])
+    j = i
+    if cfg.braking_check:
+        command, j, braking = safe_command(problem, published, total, i, dt,
+                                           batch.min_clearance.min(axis=1))
+        info.update(braking)
+    else:
+        command = published[i]
+    path = batch.poses[j] if j >= 0 else rollout(problem.pose, braking_sequences(
+        command[None], limits, cfg.rollout_dt, steps), cfg.rollout_dt)[0]
     info.update(tracks=len(tracks), tracks_relevant=relevant, tracks_considered=len(considered),
                 tracks_near=len(batch.near),
                 min_clearance=float(batch.min_clearance[i].min()),
                 preferred_speed=problem.preferred_speed)
-    return StepResult(command=command, target=best, swarm=swarm, path=batch.poses[i],
-                      ends=batch.end[:, :2],
-                      cost=float(total[i]), terms={k: float(v[i]) for k, v in parts.items()},
-                      info=info)
+    k = j if j >= 0 else i                  # the braking has no score: the chosen's
+    return StepResult(command=command, target=batch.targets[j] if j >= 0 else command,
+                      swarm=swarm, path=path, ends=batch.end[:, :2], cost=float(total[k]),
+                      terms={name: float(v[k]) for name, v in parts.items()}, info=info)
 
 
 def _swarm(problem, fixed, moves, swarm, rng):

@@ -1,0 +1,68 @@
+"""Passive safety: publish only commands the robot can still brake from without touching
+anything it can foresee (Bouraine, Fraichard & Salhi 2012: if a collision happens, the
+robot is at rest).
+
+A command passes when the braking manoeuvre from it (the command held for one period,
+then both components ramped to zero at the acceleration limits) keeps ``braking_margin``
+of clearance from every obstacle's predicted disc (grown by its uncertainty, as the
+barrier's) and from the map's walls, at every rollout step on which the robot still
+moves and its clearance shrinks (so a robot already within the margin, of a track's
+grown disc say, may still back or turn away). A disc turning in place covers no new
+ground, so once v is 0 the check ends.
+The check sits after the optimiser, as Nav2's collision monitor sits after its
+controller: when the chosen command fails, the best-scoring one that passes is taken,
+else the hardest braking.
+"""
+import numpy as np
+
+from .costs import Batch, struck_at_rest
+from .kinematics import braking_sequences, ramp
+
+CANDIDATES = 32
+"""Best-scoring distinct commands checked when the chosen one fails."""
+
+
+def passes(problem, commands):
+    """(C,) True where braking from each of (C, 2) ``commands`` keeps the margin, with the
+    braking rollouts' Batch (for their poses)."""
+    cfg = problem.cfg
+    seq = braking_sequences(commands, cfg.limits, cfg.rollout_dt, len(problem.times))
+    batch = Batch(problem, np.zeros((0, 2)), seq)
+    clear = batch.min_clearance                                          # (C, K)
+    before = np.concatenate([np.full((len(clear), 1), problem.start_clearance),
+                             clear[:, :-1]], axis=1)
+    bad = (np.abs(seq[..., 0]) > 0.0) & (clear < cfg.braking_margin) & (clear < before)
+    return ~bad.any(axis=1), batch
+
+
+def safe_command(problem, published, scores, chosen, period, plan_clearance):
+    """The command to publish: the chosen one if braking from it passes, else the
+    best-scoring of ``published`` (N, 2) (each candidate's first command as it would be
+    published) by ``scores`` (N,) that passes, else the hardest braking from the command
+    in force over ``period`` [s] -- unless braking would not avoid a contact it can
+    foresee (it touches while moving, or an obstacle strikes the robot where it comes to
+    rest, :func:`struck_at_rest`) while the chosen rollout keeps the safety margin
+    (``plan_clearance`` (N,) [m], each rollout's least clearance): then the chosen is kept
+    (committed), as braking would only choose who moves at contact.
+    Returns (command (2,), index into published or -1 for the braking, info)."""
+    cfg = problem.cfg
+    order = np.argsort(scores, kind='stable')
+    order = np.concatenate([[chosen], order[order != chosen]])
+    _, first = np.unique(np.round(published[order], 6), axis=0, return_index=True)
+    picked = order[np.sort(first)][:CANDIDATES]
+    picked = np.concatenate([[chosen], picked[picked != chosen]])
+    stop = cfg.limits.clamp(ramp(problem.command, np.zeros(2), cfg.limits,
+                                 [period])[0])
+    ok, batch = passes(problem, np.vstack([published[picked], stop]))
+    if ok[0]:
+        return published[chosen], chosen, dict(braking='kept')
+    hits = np.flatnonzero(ok[:-1])
+    if hits.size:
+        j = int(picked[hits[0]])
+        return published[j], j, dict(braking='replaced', braking_rejected=int(hits[0]))
+    futile = not ok[-1] or struck_at_rest(problem, batch.poses[-1:, -1, :2],
+                                          problem.times[-1:])[0] > 0
+    if futile and plan_clearance[chosen] >= cfg.safety_margin:
+        return published[chosen], chosen, dict(braking='committed',
+                                               braking_rejected=len(picked))
+    return stop, -1, dict(braking='brake', braking_rejected=len(picked))

@@ -1,0 +1,102 @@
+"""Passive safety: the braking check after the optimiser, and the evasion term."""
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from spsoipf_ros.core.braking import passes
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.costs import Problem, evaluate
+from spsoipf_ros.core.kinematics import braking_sequences
+from spsoipf_ros.core.planner import plan
+from spsoipf_ros.core.types import RobotState, Tracks
+
+BLIND = ['attraction', 'speed', 'heading']
+"""An objective that ignores obstacles: what the check alone does shows."""
+
+
+def problem(cfg, pose, command, tracks):
+    times = cfg.rollout_dt * np.arange(1, int(round(cfg.horizon / cfg.rollout_dt)) + 1)
+    return Problem(cfg=cfg, pose=np.asarray(pose, float), command=np.asarray(command, float),
+                   goal=np.array([5.0, 0.0]), target=np.array([5.0, 0.0]), tracks=tracks,
+                   times=times, preferred_speed=cfg.max_linear_velocity)
+
+
+def test_braking_sequence_holds_one_step_then_ramps_to_rest():
+    lim = PlannerConfig().limits                       # 1 m/s^2, 1.5 rad/s^2
+    seq = braking_sequences(np.array([[0.8, -0.4], [-0.2, 0.0]]), lim, 0.1, 12)
+    assert np.allclose(seq[:, 0], [[0.8, -0.4], [-0.2, 0.0]])
+    assert np.allclose(seq[0, 1:4, 0], [0.7, 0.6, 0.5])
+    assert np.allclose(seq[0, 1:4, 1], [-0.25, -0.1, 0.0])
+    assert np.allclose(seq[1, 1:, 0], [-0.1] + [0.0] * 10)
+    assert np.all(seq[0, 8:] == 0.0)
+
+
+def test_walker_crossing_just_ahead_fails_the_check_at_speed_not_at_rest():
+    # robot at 0.8 m/s towards +x; a walker crossing 0.7 m ahead: braking from full speed
+    # stops the robot 0.36 m on, in the walker's way while still moving; from rest, fine
+    cfg = PlannerConfig()
+    walker = Tracks([[0.75, 1.0]], [0.25], [[0.0, -1.0]])
+    ok, _ = passes(problem(cfg, [0, 0, 0], [0.8, 0.0], walker),
+                   np.array([[0.8, 0.0], [0.0, 0.0]]))
+    assert ok.tolist() == [False, True]
+
+
+def test_check_rejects_the_command_the_unchecked_optimiser_takes():
+    state = RobotState(0.0, 0.0, 0.0, 0.8, 0.0)
+    walker = Tracks([[0.75, 1.0]], [0.25], [[0.0, -1.0]])
+    blind = PlannerConfig(cost_terms=BLIND, braking_check=False)
+    unchecked = plan(state, [5.0, 0.0], walker, blind, np.random.default_rng(0))
+    checked = plan(state, [5.0, 0.0], walker, blind.with_values(braking_check=True),
+                   np.random.default_rng(0))
+    p = problem(blind, [0, 0, 0], [0.8, 0.0], walker)
+    assert not passes(p, unchecked.command[None])[0][0]
+    assert checked.info['braking'] in ('replaced', 'brake')
+    assert checked.command[0] < unchecked.command[0]
+    assert passes(p, checked.command[None])[0][0]
+
+
+def test_robot_within_the_margin_may_still_back_away():
+    # already inside an uncertain track's grown disc: moving away passes, closing in fails
+    cfg = PlannerConfig(min_linear_velocity=-0.3)
+    rock = Tracks([[0.6, 0.0]], [0.3], [[0.0, 0.0]], position_std=[0.1])
+    ok, _ = passes(problem(cfg, [0, 0, 0], [0.0, 0.0], rock),
+                   np.array([[-0.1, 0.0], [0.1, 0.0]]))
+    assert ok.tolist() == [True, False]
+
+
+def test_evasion_prefers_driving_out_of_the_way_of_a_walker_heading_at_a_standing_robot():
+    # a walker walking straight at the robot: standing costs, more the nearer the walker;
+    # an arc that ends off its line costs nothing; the term ends where its window does
+    cfg = PlannerConfig()
+    costs = []
+    for distance in (3.0, 2.5, 2.0, 8.0):
+        walker = Tracks([[distance, 0.0]], [0.25], [[-0.8, 0.0]])
+        p = problem(cfg, [0, 0, 0], [0.0, 0.0], walker)
+        total, parts, _ = evaluate(p, np.array([[0.0, 0.0], [0.8, 0.52]]))
+        costs.append(parts['evasion'] / cfg.evasion_weight)
+    (stand3, arc3), (stand25, _), (stand2, _), (stand8, _) = costs
+    assert 0 < stand3 < stand25 < stand2 <= 1
+    assert arc3 == 0.0
+    assert stand8 == 0.0                   # beyond horizon + evasion_horizon
+
+
+@settings(max_examples=40, deadline=None)
+@given(v=st.floats(-2, 2), w=st.floats(-2, 2), n=st.integers(1, 8),
+       seed=st.integers(0, 2 ** 16), acc=st.sampled_from([0.0, 1.0]))
+def test_checked_command_always_finite_and_within_bounds(v, w, n, seed, acc):
+    # obstacles all round the robot, some overlapping it, some fast: whatever the check
+    # does, the command is finite, within the limits and the acceleration bounds
+    rng = np.random.default_rng(seed)
+    tracks = Tracks(rng.uniform(-2, 2, (n, 2)), rng.uniform(0.1, 0.8, n),
+                    rng.uniform(-1.5, 1.5, (n, 2)), position_std=rng.uniform(0, 0.3, n))
+    cfg = PlannerConfig(max_linear_acceleration=acc, particles=16)
+    state = RobotState(0.0, 0.0, 0.3, v, w)
+    step = plan(state, [4.0, 1.0], tracks, cfg, rng)
+    lim = cfg.limits
+    assert np.all(np.isfinite(step.command))
+    assert lim.v_min <= step.command[0] <= lim.v_max
+    assert abs(step.command[1]) <= lim.w_max
+    if acc:
+        prev = lim.clamp(np.array([v, w]))
+        assert abs(step.command[0] - prev[0]) <= acc * cfg.rollout_dt + 1e-9
+    assert step.info['braking'] in ('kept', 'replaced', 'committed', 'brake')
