@@ -48,6 +48,7 @@ spsoipf_planner:
     guidance_margin: 0.1
     guidance_replan_period: 5.0
     guidance_deviation: 1.0
+    guidance_budget: 0.2
     guidance_cost_to_go: true
     static_reach_from_path: true
     external_plan_timeout: 2.0
@@ -88,5 +89,6 @@ spsoipf_planner:
     local_map: true
     local_map_size: 12.0
     local_map_resolution: 0.05
+    guidance_in_background: true
     stamped: false
     publish_swarm: true

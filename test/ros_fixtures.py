@@ -42,16 +42,17 @@ def spin_until(executor, predicate, timeout=10.0):
 
 
 @contextlib.contextmanager
-def planner_rig(probe_factory, ready, **params):
-    """A planner node (with parameter overrides ``params``) and a probe node
-    (``probe_factory(context, executor)``, with a ``node``) in one executor, once
-    ``ready(probe)`` holds: (planner, probe, executor), torn down on exit."""
+def planner_rig(probe_factory, ready, node_kwargs=None, **params):
+    """A planner node (with parameter overrides ``params``, and ``node_kwargs`` for
+    PlannerNode) and a probe node (``probe_factory(context, executor)``, with a ``node``)
+    in one executor, once ``ready(probe)`` holds: (planner, probe, executor), torn down on
+    exit."""
     from rclpy.parameter import Parameter
 
     from spsoipf_ros.ros.planner_node import PlannerNode
     with ros_context() as (context, executor, domain):
         planner = PlannerNode(context=context, parameter_overrides=[
-            Parameter(k, value=v) for k, v in params.items()])
+            Parameter(k, value=v) for k, v in params.items()], **(node_kwargs or {}))
         executor.add_node(planner)
         probe = probe_factory(context, executor)
         assert spin_until(executor, lambda: ready(probe))

@@ -6,7 +6,7 @@ import pytest
 
 from spsoipf_ros.core.closed_loop import run
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.guidance import CELLS_PER_SECOND, MIN_REPLAN, Guidance, world_from
+from spsoipf_ros.core.guidance import MIN_REPLAN, Guidance, world_from
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.scenario import load_scenario, parse_scenario
 from spsoipf_ros.core.tracking import TrackTable
@@ -130,7 +130,8 @@ def test_a_costly_search_waits_for_its_budget():
     g = Guidance(CFG.with_values(guidance_window=15.0))
     goal = np.array([500.0, 3.0])
     assert g.update(0.0, np.zeros(2), goal, world_from(cluttered))
-    wait = g.searched / CELLS_PER_SECOND
+    share = g.cfg.guidance_budget
+    wait = g.cost * (1 - share) / share
     assert wait > 2 * MIN_REPLAN                                   # 300 x 300 cells: ~1 s
     fewer = Tracks(cluttered.centers[1:], cluttered.radii[1:])
     assert not g.update(0.9 * wait, np.zeros(2), goal, world_from(fewer))

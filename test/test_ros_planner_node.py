@@ -276,3 +276,21 @@ def test_stopping_the_planner_leaves_the_robot_standing(sig):
             out = proc.communicate(timeout=10)
         assert proc.returncode == 0, out
         assert probe.cmds[-1] == (0.0, 0.0)
+
+
+def test_a_slow_guidance_search_does_not_hold_the_control_loop():
+    # the injected search takes 0.6 s: meanwhile the node keeps publishing commands
+    # (towards the goal itself), then adopts the path; stopping the node joins the worker
+    import guidance_doubles
+    with planner_rig(Probe, lambda p: p.odom.get_subscription_count() > 0
+                     and p.goal.get_subscription_count() > 0,
+                     node_kwargs={'guidance_search': guidance_doubles.slow_search}) as rig:
+        planner, probe, executor = rig
+        probe.send_odom()
+        probe.send_goal(5.0, 0.0)
+        assert drive(executor, probe, lambda: planner.nav.guidance.path is not None, 10.0)
+        before = len(probe.cmds)
+        assert before >= 5 and max(v for v, _ in probe.cmds) > 0
+        assert planner.nav.guidance.path[-1].tolist() == [5.0, 0.0]
+        assert drive(executor, probe, lambda: len(probe.cmds) > before + 3)
+    assert not planner.worker._proc.is_alive()

@@ -18,7 +18,8 @@ COLUMNS = ('scenario', 'family', 'planner', 'seed', 'perception', 'status', 'suc
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
            'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
            'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50',
-           'tick_ms_p99') + tuple(f'track_{k}' for k in TRACKING)
+           'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99') \
+    + tuple(f'track_{k}' for k in TRACKING)
 
 
 def family(name):
@@ -72,6 +73,8 @@ def result_rows(results, trajectory_dir, perception='tracks'):
             min_moving_clearance_m=metrics.get('min_moving_clearance_m', math.nan),
             intimate_s=metrics.get('intimate_s', math.nan),
             tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99),
+            tick_ms_max=max(ticks, default=math.nan),
+            tick_late_ms_p99=percentile(out.get('tick_late_ms', []), 99),
             **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING}))
     return rows
 
@@ -139,6 +142,32 @@ def summary_table(rows):
                 f'{_fmt(np.mean([r["jerk"] for r in rs]))} | '
                 f'{_fmt(np.nanmedian([r["tick_ms_p50"] for r in rs]))} |')
     return '\n'.join(lines)
+
+
+def timing_table(rows):
+    """Markdown table per planner and family of the control tick: its time (p50 and p99
+    per run: the median over runs, and the worst run's p99; the longest tick of all) and
+    how late ticks started against their period (p99 per run: median and worst)."""
+    groups = defaultdict(list)
+    for r in rows:
+        if r['ticks']:
+            groups[(r['planner'], r['family'])].append(r)
+            groups[(r['planner'], 'all')].append(r)
+    lines = ['| planner | family | runs | tick p50 [ms] | tick p99 [ms] | worst run p99 [ms] '
+             '| longest [ms] | late p99 [ms] | worst run late p99 [ms] |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|']
+    for (p, fam), rs in sorted(groups.items(), key=lambda g: (g[0][0], g[0][1] == 'all',
+                                                             g[0][1])):
+        def col(key):
+            return [r[key] for r in rs]
+        lines.append(
+            f'| {p} | {f"**{fam}**" if fam == "all" else fam} | {len(rs)} | '
+            f'{_fmt(np.nanmedian(col("tick_ms_p50")))} | '
+            f'{_fmt(np.nanmedian(col("tick_ms_p99")))} | {_fmt(np.nanmax(col("tick_ms_p99")))} '
+            f'| {_fmt(np.nanmax(col("tick_ms_max")))} | '
+            f'{_fmt(np.nanmedian(col("tick_late_ms_p99")))} | '
+            f'{_fmt(np.nanmax(col("tick_late_ms_p99")))} |')
+    return '\n'.join(lines) if groups else ''
 
 
 def tracking_table(rows):
@@ -212,6 +241,9 @@ def write_report(results, skipped, out, wall_s, jobs, perception='tracks'):
             f'jobs, perception `{perception}`. Length / optimal and time are medians over '
             'the successful runs; optimal is the shortest path among the static obstacles '
             'to the goal tolerance.\n', summary_table(rows)]
+    timing = timing_table(rows)
+    if timing:
+        text.append('\n## Control tick\n' + timing)
     tracking = tracking_table(rows)
     if tracking:
         text.append('\n## Laser tracks against the truth\n' + tracking)

@@ -2,7 +2,7 @@
 world in lockstep, J processes side by side, each in its own ROS domain.
 
 ``spsoipf-bench SCENARIO_OR_DIR... [--planner NAME]... [--seeds N] [--jobs J]
-[--perception tracks|scan|both] [--fault NAME=L1,L2]... --out DIR``
+[--perception tracks|scan|both] [--realtime] [--fault NAME=L1,L2]... --out DIR``
 writes DIR/results.csv (one row per run), DIR/trajectories/<scenario>__<planner>__s<seed>.csv,
 DIR/summary.md and one figure per scenario, DIR/<scenario>.png.
 """
@@ -49,14 +49,16 @@ def _init_worker(domains):
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 
-def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception):
+def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception,
+             realtime):
     from spsoipf_ros.ros.run_scenario import run
     t0 = time.monotonic()
     world = {'perception': perception}
     if fault is not None:
         world.update({fault[0]: fault[1], 'fault_seed': seed})
     out = run(scenario_path, planner_overrides(planner), seed, trajectory_file,
-              wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'), world_params=world)
+              wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'), world_params=world,
+              realtime=realtime)
     out['wall_s'] = time.monotonic() - t0
     return out
 
@@ -90,12 +92,13 @@ def label(planner, fault):
 
 
 def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600.0,
-            progress=True, faults=(None,), perception='tracks'):
+            progress=True, faults=(None,), perception='tracks', realtime=False):
     """Run every (scenario, planner, fault, seed); returns [(Scenario, label, seed,
     outcome)] with :func:`label`.
 
     scenarios: {path: Scenario}; faults: None (no fault) or (fake-world parameter, level);
     perception: what the fake world tells the planner (core.closed_loop.PERCEPTIONS);
+    realtime: the world runs at wall-clock rate instead of in lockstep;
     the trajectories go to out/trajectories/. A run that raises is recorded with status
     'error' and the reason."""
     traj_dir = pathlib.Path(out) / 'trajectories'
@@ -112,7 +115,7 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
                              initargs=(domains,)) as pool:
         futures = {pool.submit(_run_one, str(path), planner, seed, str(
             traj_dir / f'{scn.name}__{label(planner, fault)}__s{seed}.csv'), wall_timeout,
-            fault, perception): (scn, label(planner, fault), seed)
+            fault, perception, realtime): (scn, label(planner, fault), seed)
             for path, scn, planner, fault, seed in tasks}
         for n, fut in enumerate(as_completed(futures), 1):
             scn, planner, seed = futures[fut]
@@ -143,6 +146,10 @@ def main(argv=None):
     ap.add_argument('--perception', choices=PERCEPTIONS, default='tracks',
                     help='what the fake world tells the planner: obstacle tracks and the map '
                     '(default), only a simulated laser (scan), or both')
+    ap.add_argument('--realtime', action='store_true',
+                    help='run the world at wall-clock rate, not in lockstep with the planner '
+                    '(a run takes its simulated time; tick lateness then means what it would '
+                    'on a robot); use at most one job per core')
     ap.add_argument('--fault', action='append', default=[], metavar='NAME=L1,L2',
                     help='also run with a fake-world fault at these levels (repeatable): '
                     + ', '.join(FAULTS))
@@ -176,7 +183,8 @@ def main(argv=None):
     from spsoipf_ros.bench.report import write_report
     t0 = time.monotonic()
     results = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
-                      progress=not a.no_progress, faults=faults, perception=a.perception)
+                      progress=not a.no_progress, faults=faults, perception=a.perception,
+                      realtime=a.realtime)
     summary = write_report(results, skipped, a.out, wall_s=time.monotonic() - t0,
                            jobs=a.jobs, perception=a.perception)
     print(summary)

@@ -46,16 +46,15 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     (committed), as braking would only choose who moves at contact.
     Returns (command (2,), index into published or -1 for the braking, info)."""
     cfg = problem.cfg
+    if passes(problem, published[chosen][None])[0][0]:   # the common case: one rollout
+        return published[chosen], chosen, dict(braking='kept')
     order = np.argsort(scores, kind='stable')
-    order = np.concatenate([[chosen], order[order != chosen]])
+    order = order[order != chosen]
     _, first = np.unique(np.round(published[order], 6), axis=0, return_index=True)
-    picked = order[np.sort(first)][:CANDIDATES]
-    picked = np.concatenate([[chosen], picked[picked != chosen]])
+    picked = np.concatenate([[chosen], order[np.sort(first)][:CANDIDATES - 1]])
     stop = cfg.limits.clamp(ramp(problem.command, np.zeros(2), cfg.limits,
                                  [period])[0])
     ok, batch = passes(problem, np.vstack([published[picked], stop]))
-    if ok[0]:
-        return published[chosen], chosen, dict(braking='kept')
     hits = np.flatnonzero(ok[:-1])
     if hits.size:
         j = int(picked[hits[0]])

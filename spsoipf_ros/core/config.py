@@ -115,6 +115,10 @@ PARAMETERS = {
                                    'sooner) [s]', 0.05, 600.0),
     'guidance_deviation': Spec(1.0, 'Replan when the robot is this far off the path [m]',
                                0.05, 100.0),
+    'guidance_budget': Spec(0.2, 'Share of a core the guidance search may take: after a '
+                            'search of T seconds the next waits T (1 - share) / share, but '
+                            'for a new goal, obstacles coming or going, or a stall [-]',
+                            0.01, 1.0),
     'guidance_cost_to_go': Spec(True, 'Attract down the guidance\'s cost-to-go field; false: '
                                 'towards the farthest path point in sight, scored by the '
                                 'distance through it and along the rest of the path'),

@@ -11,10 +11,10 @@ from .static_world import StaticWorld, route
 MIN_REPLAN = 0.25
 """Least time [s] between replans but for a new goal, obstacles coming or going, or a
 replan asked for."""
-CELLS_PER_SECOND = 100_000
-"""Search budget: after a replan that searched C cells, the next waits at least
-C / CELLS_PER_SECOND [s] (about a fifth of the time on these machines: a 20 m window full
-of still obstacles costs ~0.5 s a replan; an uncluttered one nothing)."""
+SECONDS_PER_CELL = 2e-6
+"""What a search costs per cell on these machines [s] (a 20 m window full of still
+obstacles, ~250 000 cells, ~0.5 s): the search time the budget counts for a search run
+inline, whose wall time would make the closed loop irreproducible."""
 DRIFT = 0.1
 """How far [m] a still obstacle may have moved (or grown) since the last replan before it
 replans: the barrier sees every track where it is, the path need not follow each step of
@@ -49,13 +49,32 @@ def drift(before, after, path=None, tight=0.0):
     return float(np.max(d + np.abs(after.radii - before.radii[i])))
 
 
+def search(cfg, position, goal, world):
+    """The guidance search: a shortest path for the robot disc (keeping the safety margin,
+    preferring the guidance margin) from position (2,) to goal (2,) [m] through the static
+    ``world``, at ``guidance_resolution`` and, if the cells close the way, at half of it.
+    Returns (path (P, 2) or None, its cost-to-go field or None, cells searched). A pure
+    function of its arguments (it runs inline or in a worker process)."""
+    path, res, searched, field = None, cfg.guidance_resolution, 0, None
+    tight = cfg.robot_radius + cfg.safety_margin            # what the barrier allows
+    for cell in (res, res / 2):          # a finer search for gaps the cells close
+        path, _, field = route(world, position, goal, tight, cell, iterations=30,
+                               window=cfg.guidance_window,
+                               prefer=cfg.robot_radius + cfg.guidance_margin)
+        searched += 0 if field is None else field.distance.size
+        if path is not None:
+            break
+    return path, field if path is not None else None, searched
+
+
 class Guidance:
     """The path (P, 2) [m] from where the robot was when it was planned to the goal, and
     the cost-to-go field it was taken from. A new goal, or a replan asked for, replans at
-    once; else no sooner than the search budget allows (``CELLS_PER_SECOND``): at once when
-    obstacles came or went, and, after ``MIN_REPLAN``, when ``guidance_replan_period`` has
-    passed, there is no path, still obstacles moved by ``DRIFT``, or the robot strayed
-    ``guidance_deviation`` from the path."""
+    once; else no sooner than the search budget allows (``guidance_budget``: after a
+    search of T seconds, T (1 - share) / share): at once when obstacles came or went,
+    and, after ``MIN_REPLAN``, when ``guidance_replan_period`` has passed, there is no
+    path, still obstacles moved by ``DRIFT``, or the robot strayed ``guidance_deviation``
+    from the path."""
 
     def __init__(self, cfg):
         self.cfg = cfg
@@ -64,42 +83,39 @@ class Guidance:
     def reset(self):
         self.path, self.arc, self.goal, self.planned_at = None, None, None, -math.inf
         self.world = self.field = self._room = None
-        self.searched = 0               # cells the last replan searched
+        self.cost = 0.0                 # seconds the last search took (or was counted)
+
+    def due(self, now, position, goal, world, force=False):
+        """True when a replan is due at now [s] for the robot at position (2,) heading to
+        goal (2,) in the static ``world`` (see the class); force: asked for."""
+        cfg = self.cfg
+        if force or self.goal is None or not np.allclose(goal, self.goal, atol=1e-3):
+            return True
+        since = now - self.planned_at
+        if since < self.cost * (1.0 - cfg.guidance_budget) / cfg.guidance_budget:
+            return False
+        moved = drift(self.world, world, self.path, cfg.robot_radius + cfg.safety_margin)
+        return math.isinf(moved) or not (since < MIN_REPLAN or (
+            since < cfg.guidance_replan_period and self.path is not None
+            and moved <= DRIFT and self.deviation(position) <= cfg.guidance_deviation))
 
     def update(self, now, position, goal, world, force=False):
-        """Replan if needed; returns True if it replanned. now [s]; position, goal (2,)."""
-        cfg = self.cfg
+        """Replan inline if due; returns True if it replanned. now [s]; position, goal (2,)."""
         goal = np.asarray(goal, dtype=float)
-        since = now - self.planned_at
-        if not (force or self.goal is None or not np.allclose(goal, self.goal, atol=1e-3)):
-            if since < self.searched / CELLS_PER_SECOND:
-                return False
-            moved = drift(self.world, world, self.path, cfg.robot_radius + cfg.safety_margin)
-            if not math.isinf(moved) and (since < MIN_REPLAN or (
-                    since < cfg.guidance_replan_period and self.path is not None
-                    and moved <= DRIFT
-                    and self.deviation(position) <= cfg.guidance_deviation)):
-                return False
-        path, res, self.searched = None, cfg.guidance_resolution, 0
-        tight = cfg.robot_radius + cfg.safety_margin            # what the barrier allows
-        for cell in (res, res / 2):          # a finer search for gaps the cells close
-            path, _, field = route(world, position, goal, tight, cell, iterations=30,
-                                   window=cfg.guidance_window,
-                                   prefer=cfg.robot_radius + cfg.guidance_margin)
-            self.searched += 0 if field is None else field.distance.size
-            if path is not None:
-                break
-        self.adopt(now, path, world, goal, field if path is not None else None)
+        if not self.due(now, position, goal, world, force):
+            return False
+        path, field, searched = search(self.cfg, position, goal, world)
+        self.adopt(now, path, world, goal, field, searched * SECONDS_PER_CELL)
         return True
 
-    def adopt(self, now, path, world, goal=None, field=None):
+    def adopt(self, now, path, world, goal=None, field=None, cost=0.0):
         """Follow ``path`` (P, 2) [m] (ours, or an external global planner's; None: no path)
         planned at now [s] in ``world``; ``goal`` (2,) is the goal it was planned for (None:
         not ours); ``field`` the cost-to-go (core.static_world.CostToGo) it was taken from,
-        if any."""
+        if any; cost: what its search took [s], for the budget."""
         path = None if path is None else np.asarray(path, dtype=float)
         self.path, self.goal, self.planned_at, self.world = path, goal, now, world
-        self.field = field
+        self.field, self.cost = field, cost
         self.arc = None if path is None else np.concatenate(
             [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
         self._room = None               # clearance of the path points, when first asked

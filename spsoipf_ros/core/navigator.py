@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .guidance import Guidance, world_from
+from .guidance_worker import Request
 from .kinematics import ramp
 from .planner import FOLLOW_LOOKAHEAD, StepResult, bearing_to, goal_reached, plan
 
@@ -38,9 +39,14 @@ class Decision:
 
 
 class Navigator:
-    def __init__(self, cfg, rng):
-        self.cfg, self.rng = cfg, rng
+    """worker: a core.guidance_worker.GuidanceWorker to run the guidance searches in (the
+    tick then never waits for one, but for the first plan of a new goal, for at most one
+    period), or None to run them inline (reproducible: the pure closed loop)."""
+
+    def __init__(self, cfg, rng, worker=None):
+        self.cfg, self.rng, self.worker = cfg, rng, worker
         self.guidance = Guidance(cfg)
+        self.asked = None               # the goal (2,) of the last search handed to the worker
         self.goal = None
         self.external = None            # (path (P, 2), time received [s]) from outside
         self.reset()
@@ -51,6 +57,7 @@ class Navigator:
         self.progress = None            # (best measure [m], time [s], replanned, rotating)
         self.inside = 0                 # ticks in a row within the goal tolerance
         self.guidance.reset()
+        self.asked = None
 
     def reconfigure(self, cfg):
         self.cfg = cfg
@@ -74,6 +81,27 @@ class Navigator:
         self.progress = None
         self.inside = 0
         self.guidance.reset()
+        self.asked = None
+
+    def _guide(self, now, position, goal, world, force=False, wait=0.0):
+        """Replan the guidance when due: inline, or through the worker, adopting the newest
+        search it finished for this goal; the first search for a goal is waited for up to
+        ``wait`` [s]. Returns True when the path changed."""
+        g = self.guidance
+        if self.worker is None:
+            return g.update(now, position, goal, world, force)
+        new = self.asked is None or not np.allclose(goal, self.asked, atol=1e-3)
+        if force or new or (self.worker.idle and g.due(now, position, goal, world)):
+            self.worker.submit(Request(now, np.array(position), np.array(goal), world,
+                                       self.cfg))
+            self.asked = np.array(goal)
+        first = g.goal is None and new
+        done = self.worker.take(None if first else now, wait if first else 0.0)
+        if done is None or not np.allclose(done.request.goal, goal, atol=1e-3):
+            return False
+        g.adopt(done.request.stamp, done.path, done.request.world, done.request.goal,
+                done.field, done.seconds)
+        return True
 
     def _stop(self, status, mode, reason=''):
         self.command = np.zeros(2)
@@ -103,7 +131,8 @@ class Navigator:
             if self.external is not None:         # gone stale: plan our own again
                 self.external = None
                 self.guidance.reset()
-            replanned = self.guidance.update(now, state.position, goal, world)
+            replanned = self._guide(now, state.position, goal, world,
+                                    wait=cfg.rollout_dt if period is None else period)
             target, left, sighted = self.guidance.aims(state.position, goal)
         field = self.guidance.field if cfg.guidance and not external else None
         measure = float(field(state.position)) if field is not None else \
@@ -113,14 +142,14 @@ class Navigator:
         stalled = now - self.progress[1]
         info = dict(guided=bool((cfg.guidance or external) and self.guidance.path is not None),
                     external_plan=external, replanned=replanned, stalled_s=stalled,
-                    path_left_m=measure)
+                    path_left_m=measure, guidance_age_s=now - self.guidance.planned_at)
         if stalled > cfg.blocked_timeout:
             return self._stop('blocked', 'stop', f'no progress of {cfg.progress_distance} m '
                               f'towards the goal in {cfg.blocked_timeout} s')
         if cfg.guidance and not external and stalled > cfg.blocked_timeout / 3 \
                 and not self.progress[2]:
             self.progress[2] = True
-            self.guidance.update(now, state.position, goal, world, True)
+            self._guide(now, state.position, goal, world, True)
             target, left, sighted = self.guidance.aims(state.position, goal)
             field = self.guidance.field
             info['replanned'] = True

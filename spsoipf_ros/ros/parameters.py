@@ -52,6 +52,10 @@ PLANNER_NODE = {
                            1.0, 200.0),
     'local_map_resolution': Spec(0.05, 'Cell size of the rolling occupancy grid [m]',
                                  0.01, 1.0),
+    'guidance_in_background': Spec(True, 'Run the guidance search in a worker process, so '
+                                   'the control tick never waits for one (false: inline, '
+                                   'as the pure closed loop does); takes effect at the next '
+                                   'start'),
     'stamped': Spec(False, 'Publish cmd_vel as TwistStamped (ros2_control diff drive)'),
     'publish_swarm': Spec(True, 'Publish the swarm and the plan for RViz'),
 }

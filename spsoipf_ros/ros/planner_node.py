@@ -15,6 +15,8 @@ from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
+from spsoipf_ros.core.guidance import search
+from spsoipf_ros.core.guidance_worker import GuidanceWorker
 from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.perception import Perception
@@ -36,7 +38,10 @@ LOCAL_MAP_PERIOD = 0.5
 
 
 class PlannerNode(Node):
-    def __init__(self, **kwargs):
+    """guidance_search: the search the guidance worker runs (core.guidance.search; a test
+    double in tests); other keyword arguments go to rclpy's Node."""
+
+    def __init__(self, guidance_search=search, **kwargs):
         super().__init__('spsoipf_planner', **kwargs)
         self.values = {**declare(self, PARAMETERS), **declare(self, PLANNER_NODE)}
         problems = validator(self.values, PLANNER_NODE)(
@@ -75,6 +80,8 @@ class PlannerNode(Node):
         self.create_subscription(Path, 'plan', self.on_plan, 10)
         self.create_subscription(LaserScan, 'scan', self.on_scan, qos_profile_sensor_data)
         self.map_field = self.map_frame = None
+        self.worker = GuidanceWorker(guidance_search, self.get_logger().error) \
+            if self.values['guidance_in_background'] else None
         self.configure()
         self.set_status('idle')
 
@@ -96,7 +103,7 @@ class PlannerNode(Node):
             self.perception = Perception.from_parameters(v)
         if touched('seed'):
             goal = getattr(self, 'nav', None) and self.nav.goal
-            self.nav = Navigator(self.cfg, np.random.default_rng(v['seed']))
+            self.nav = Navigator(self.cfg, np.random.default_rng(v['seed']), self.worker)
             self.nav.goal = goal
         self.nav.reconfigure(self.cfg)
         if touched('control_frequency'):
@@ -107,8 +114,9 @@ class PlannerNode(Node):
     def on_parameters_set(self, params):
         for p in params:
             self.values[p.name] = p.value
-        if any(p.name == 'stamped' for p in params):
-            self.get_logger().warn('stamped takes effect at the next start')
+        for p in params:
+            if p.name in ('stamped', 'guidance_in_background'):
+                self.get_logger().warn(f'{p.name} takes effect at the next start')
         self.configure({p.name for p in params})
         self.get_logger().info('parameters set: ' + ', '.join(
             f'{p.name}={p.value}' for p in params))
@@ -252,8 +260,11 @@ class PlannerNode(Node):
         blocked), as ROS diagnostics do."""
         t0 = time.perf_counter()
         now = self.now()
+        until = self.timer.time_until_next_call()      # rcl already moved the schedule on
+        late = 0.0 if until is None else \
+            max(0.0, 1.0 / self.values['control_frequency'] - until * 1e-9)
         decision = self._tick(now)
-        self.publish_diagnostics(now, (time.perf_counter() - t0) * 1e3, decision)
+        self.publish_diagnostics(now, (time.perf_counter() - t0) * 1e3, decision, late * 1e3)
 
     def _tick(self, now):
         """The tick's work; returns the Decision when it planned, else None."""
@@ -296,6 +307,11 @@ class PlannerNode(Node):
         self.publish_views(decision, now)
         return decision
 
+    def destroy_node(self):
+        if self.worker is not None:
+            self.worker.close()
+        return super().destroy_node()
+
     def on_shutdown(self):
         """The node is stopping: leave the robot standing, not at its last command."""
         self.publish_command(np.zeros(2))
@@ -337,11 +353,13 @@ class PlannerNode(Node):
             self.guide_pub.publish(convert.path(self.nav.guidance.path, self.odom_frame,
                                                 stamp))
 
-    def publish_diagnostics(self, now, tick_ms, decision=None):
-        """/diagnostics for a tick: its time, status, inputs held and, when it planned, the
-        command, its cost and the planner's scalars."""
+    def publish_diagnostics(self, now, tick_ms, decision=None, late_ms=0.0):
+        """/diagnostics for a tick: its time, how late it started against the timer's
+        schedule (node clock), status, inputs held and, when it planned, the command, its
+        cost and the planner's scalars."""
         stamp = convert.sec_to_stamp(now)
-        info = {'tick_ms': f'{tick_ms:.3f}', 'tracks': str(len(self.tracks)),
+        info = {'tick_ms': f'{tick_ms:.3f}', 'tick_late_ms': f'{late_ms:.3f}',
+                'tracks': str(len(self.tracks)),
                 'laser_tracks': str(len(self.perception.tracker)), 'scans': str(self.scans)}
         if decision is not None:
             info.update(mode=decision.mode, v=f'{decision.command[0]:.3f}',

@@ -47,13 +47,21 @@ def overrides(values):
     return [Parameter(k, value=v) for k, v in values.items()]
 
 
+REALTIME_RATE = 100.0
+"""Rate [Hz] of the fake world's clock, odometry and obstacles in real time (not
+lockstep): the planner's timer runs on that clock, so it is the tick timing's grain."""
+
+
 def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
-        domain_id=None, world_params=None):
+        domain_id=None, world_params=None, realtime=False):
     """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
-    tick statistics (``ticks``, ``tick_ms``: list of per-tick milliseconds) and, when the
+    tick statistics (``ticks``; ``tick_ms``, ``tick_late_ms``: per tick, its time and how
+    late it started against its timer's schedule [ms]) and, when the
     world simulates a laser, the tracking quality of the planner's laser tracks against the
     truth (``tracking``: bench.metrics.tracking_metrics).
-    world_params: fake-world parameter overrides (the injected faults, ``perception``)."""
+    world_params: fake-world parameter overrides (the injected faults, ``perception``);
+    realtime: the world runs on at wall-clock rate (``REALTIME_RATE``) whatever the
+    planner does, as a robot would, instead of waiting for each command (lockstep)."""
     scn = load_scenario(scenario_path)
     context = Context()
     rclpy.init(context=context, domain_id=domain_id)
@@ -65,8 +73,10 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         params.update(planner_params or {})
         world_values = node_file_parameters('fake_world.yaml', 'fake_world')
         world_values.update(world_params or {})
-        world_values.update(scenario=str(scenario_path), lockstep=True,
+        world_values.update(scenario=str(scenario_path), lockstep=not realtime,
                             trajectory_file=str(trajectory_file))
+        if realtime:
+            world_values.update(publish_rate=REALTIME_RATE)
         world = FakeWorldNode(context=context, parameter_overrides=overrides(world_values))
         planner = PlannerNode(context=context, parameter_overrides=overrides(params))
         client = Node('spsoipf_run', context=context)
@@ -74,11 +84,11 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         executor = SingleThreadedExecutor(context=context)
         for n in nodes:
             executor.add_node(n)
-        ticks = []
+        ticks = {'tick_ms': [], 'tick_late_ms': []}
         client.create_subscription(
-            DiagnosticArray, '/diagnostics', lambda m: ticks.extend(
-                float(kv.value) for st in m.status if st.message == 'navigating'
-                for kv in st.values if kv.key == 'tick_ms'),
+            DiagnosticArray, '/diagnostics', lambda m: [
+                ticks[kv.key].append(float(kv.value)) for st in m.status
+                if st.message == 'navigating' for kv in st.values if kv.key in ticks],
             10)
         outcome = {}
         client.create_subscription(
@@ -101,7 +111,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
                 world.stand_still_to_the_end()     # (reached on noisy odometry may be short)
         if outcome.get('status', 'running') == 'running':
             outcome['status'] = 'wall_timeout'
-        outcome.update(ticks=len(ticks), tick_ms=ticks)
+        outcome.update(ticks=len(ticks['tick_ms']), **ticks)
         if world.scan_out:
             outcome['tracking'] = tracking_metrics(
                 frames, scn, np.array(world.world.rows), world.laser,
@@ -140,6 +150,7 @@ def main(args=None):
     csv = out / f'{scn.name}.csv'
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     result = run(a.scenario, params, a.seed, csv, world_params={'perception': a.perception})
+    result.pop('tick_late_ms')
     ticks = sorted(result.pop('tick_ms'))
     if ticks:
         result['tick_ms_p50'] = round(ticks[len(ticks) // 2], 3)

@@ -1,0 +1,191 @@
+"""Guidance searches off the control path, in a worker process.
+
+A thread would share the interpreter lock with the control tick: measured on these
+machines (docs/benchmark.md), a search running in a thread beside the tick took its p99
+from 7 to 10.5 ms and its worst from 7 to 38 ms. A process does not: the tick hands it
+the static world and goes on; a reader thread (blocked in the pipe, so without the lock)
+takes the result when it comes.
+
+Requests coalesce: while a search runs, a newer request replaces the one queued. A search
+that raises is reported as no path, with the error logged; a process that dies is started
+again on the next request and logged; :meth:`GuidanceWorker.close` stops and joins it.
+"""
+import multiprocessing
+import threading
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .guidance import search as guidance_search
+
+
+@dataclass
+class Request:
+    """One search: for ``goal`` (2,) from ``position`` (2,) [m] through ``world``
+    (core.static_world.StaticWorld) with ``cfg`` (PlannerConfig), asked at ``stamp`` [s]
+    (the navigator's clock)."""
+
+    stamp: float
+    position: np.ndarray
+    goal: np.ndarray
+    world: object
+    cfg: object
+
+
+@dataclass
+class Result:
+    """A finished search: its request, (path (P, 2) or None, field or None), the wall time
+    it took [s] and the error it raised ('' if none)."""
+
+    request: Request
+    path: object
+    field: object
+    seconds: float
+    error: str = ''
+
+
+def _serve(conn, search):
+    """The worker process: search each request received until None or the pipe closes."""
+    while True:
+        try:
+            request = conn.recv()
+        except (EOFError, OSError):
+            return
+        if request is None:
+            return
+        t0 = time.perf_counter()
+        try:
+            path, field, _ = search(request.cfg, request.position, request.goal, request.world)
+            error = ''
+        except Exception as exc:          # a bad search is a result, not the worker's end
+            path, field, error = None, None, f'{type(exc).__name__}: {exc}'
+        conn.send(Result(request, path, field, time.perf_counter() - t0, error))
+
+
+class GuidanceWorker:
+    """A process running guidance searches. search: the function run there,
+    (cfg, position, goal, world) -> (path, field, cells), picklable by reference
+    (core.guidance.search; a test double in tests); log: called with a message when a
+    search fails or the process had to be restarted."""
+
+    def __init__(self, search=guidance_search, log=print):
+        self._search, self._log = search, log
+        self._cond = threading.Condition()
+        self._busy = self._queued = self._done = self._proc = self._conn = None
+        self.restarts = 0
+        self._closed = self._launching = False
+        self._launch()
+
+    def _launch(self):
+        """With the lock held (or from the constructor): start the process from a thread,
+        so that no caller waits for it (the first start of the fork server, which imports
+        the core, takes about a second); requests wait queued meanwhile."""
+        self._launching = True
+        threading.Thread(target=self._start, daemon=True).start()
+
+    def _start(self):
+        """Start the process (forked from a fork server that was started fresh with the
+        core imported, so no process with DDS threads is forked and a second worker starts
+        in milliseconds), then hand it what is queued."""
+        ctx = multiprocessing.get_context('forkserver')
+        ctx.set_forkserver_preload(['spsoipf_ros.core.guidance'])
+        conn, child = ctx.Pipe()
+        proc = ctx.Process(target=_serve, args=(child, self._search), daemon=True,
+                           name='spsoipf-guidance')
+        proc.start()
+        child.close()
+        threading.Thread(target=self._read, args=(conn,), daemon=True).start()
+        with self._cond:
+            self._proc, self._conn, self._launching = proc, conn, False
+            if self._closed:
+                conn.send(None)
+            elif self._queued is not None:
+                self._send(self._queued)
+            self._cond.notify_all()
+
+    def _read(self, conn):
+        while True:
+            try:
+                result = conn.recv()
+            except (EOFError, OSError):
+                return                     # closed, or the process died: see _alive
+            if result.error:
+                self._log(f'guidance search failed: {result.error}')
+            with self._cond:
+                self._done, self._busy = result, None
+                if self._queued is not None:
+                    self._send(self._queued)
+                self._cond.notify_all()
+
+    def _send(self, request):
+        """With the lock held: hand ``request`` to the process."""
+        self._busy, self._queued = request, None
+        self._conn.send(request)
+
+    def _alive(self):
+        """With the lock held: restart a process that died, handing its work back to the
+        new one (queued until it is up)."""
+        if self._launching or self._proc.is_alive():
+            return
+        self.restarts += 1
+        self._log(f'guidance worker died (exit code {self._proc.exitcode}); restarted')
+        self._conn.close()
+        lost, self._busy = self._busy, None
+        self._queued = self._queued or lost
+        self._launch()
+
+    @property
+    def idle(self):
+        """True when no search runs or waits."""
+        with self._cond:
+            return self._busy is None and self._queued is None
+
+    def submit(self, request):
+        """Search ``request`` (a Request) as soon as the process is free; a request still
+        queued is replaced."""
+        with self._cond:
+            if self._closed:
+                raise RuntimeError('guidance worker: closed')
+            self._alive()
+            if self._busy is None and not self._launching:
+                self._send(request)
+            else:
+                self._queued = request
+
+    def take(self, now=None, wait=0.0):
+        """The newest finished Result, once (None if none): waiting for one up to ``wait``
+        [s]; with ``now`` [s], only once now has reached its request's stamp plus the time
+        the search took (so a run faster than real time sees it no sooner than a robot
+        would)."""
+        with self._cond:
+            self._alive()
+            if self._done is None and wait > 0:
+                self._cond.wait_for(lambda: self._done is not None, wait)
+            done = self._done
+            if done is None or (now is not None
+                                and now < done.request.stamp + done.seconds):
+                return None
+            self._done = None
+            return done
+
+    def close(self, timeout=2.0):
+        """Stop the process and join it (terminated if it does not stop in ``timeout``)."""
+        with self._cond:
+            if self._closed:
+                return
+            self._closed = True
+            if self._launching:               # let the start finish, then stop it
+                self._cond.wait_for(lambda: not self._launching, timeout)
+            proc = self._proc
+            try:
+                self._conn.send(None)
+            except (OSError, ValueError, AttributeError):
+                pass
+        if proc is None:
+            return
+        proc.join(timeout)
+        if proc.is_alive():
+            proc.terminate()
+            proc.join(timeout)
+        self._conn.close()

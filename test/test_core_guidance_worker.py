@@ -1,0 +1,112 @@
+"""The guidance worker process: the caller never waits, requests coalesce, failures and
+deaths are survived, close joins; the navigator adopts its results when they come."""
+import time
+
+import guidance_doubles
+import numpy as np
+
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.guidance_worker import GuidanceWorker, Request
+from spsoipf_ros.core.navigator import Navigator
+from spsoipf_ros.core.types import RobotState, Tracks
+
+CFG = PlannerConfig()
+
+
+def request(stamp, goal, world=None):
+    return Request(stamp, np.zeros(2), np.array(goal, float), world, CFG)
+
+
+def wait_for(worker, seconds=10.0, now=None):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < seconds:
+        done = worker.take(now, wait=0.05)
+        if done is not None:
+            return done
+    return None
+
+
+def test_a_slow_search_does_not_hold_the_caller_and_newer_requests_coalesce():
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    try:
+        worker.submit(request(0.0, [1.0, 1.0]))       # once the process is up (queued till)
+        assert wait_for(worker).request.goal.tolist() == [1.0, 1.0]
+        for k in range(3):                    # the second is superseded by the third
+            worker.submit(request(float(k), [5.0, k]))
+        assert worker.take() is None and not worker.idle     # back before any finished
+        first, last = wait_for(worker), wait_for(worker)
+        assert first.request.goal.tolist() == [5.0, 0.0]
+        assert last.request.goal.tolist() == [5.0, 2.0]
+        assert last.seconds >= 0.6 and last.path[-1].tolist() == [5.0, 2.0]
+        assert worker.idle
+    finally:
+        worker.close()
+
+
+def test_a_result_counts_no_sooner_than_its_search_took_on_the_callers_clock():
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    try:
+        worker.submit(request(10.0, [5.0, 0.0]))
+        time.sleep(1.5)
+        assert worker.take(now=10.3) is None          # a run faster than real time
+        done = worker.take(now=10.7)
+        assert done is not None and done.request.stamp == 10.0
+    finally:
+        worker.close()
+
+
+def test_failed_search_is_logged_and_a_dead_worker_is_restarted(tmp_path):
+    logged = []
+    worker = GuidanceWorker(guidance_doubles.failing_search, log=logged.append)
+    try:
+        worker.submit(request(0.0, [1.0, 0.0]))
+        done = wait_for(worker)
+        assert done.path is None and 'no luck' in done.error
+        assert any('no luck' in m for m in logged)
+    finally:
+        worker.close()
+    logged = []
+    worker = GuidanceWorker(guidance_doubles.dying_search, log=logged.append)
+    try:
+        worker.submit(request(0.0, [1.0, 0.0], str(tmp_path)))
+        time.sleep(1.0)                               # it died on this one
+        done = wait_for(worker)                       # restarted, handed it again
+        assert done is not None and done.path[-1].tolist() == [1.0, 0.0]
+        assert worker.restarts == 1 and any('exit code 3' in m for m in logged)
+    finally:
+        worker.close()
+    assert not worker._proc.is_alive()
+
+
+def test_close_joins_the_process_even_mid_search():
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    worker.submit(request(0.0, [1.0, 0.0]))
+    worker.close()
+    assert not worker._proc.is_alive()
+
+
+def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
+    # a rock between robot and goal, so a search is needed; the double answers straight
+    # after 0.6 s: the ticks meanwhile aim at the goal itself, then follow the path
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    nav = Navigator(CFG, np.random.default_rng(0), worker)
+    nav.set_goal([6.0, 0.0])
+    rock = Tracks([[3.0, 0.0]], [0.5])
+    try:
+        state = RobotState(0.0, 0.0, 0.0)
+        t, adopted, unguided = 0.0, None, 0
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 5.0 and adopted is None:
+            d = nav.tick(t, state, Tracks(), rock, period=0.1)
+            assert d.mode == 'plan'
+            if d.info['guided']:
+                adopted = t
+            else:
+                unguided += 1
+            t += 0.1
+            time.sleep(0.05)
+        assert adopted is not None and adopted >= 0.6          # not before it was done
+        assert unguided >= 6                # planned on meanwhile, straight at the goal
+        assert nav.guidance.path[-1].tolist() == [6.0, 0.0]
+    finally:
+        worker.close()
