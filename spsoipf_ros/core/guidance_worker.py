@@ -75,6 +75,7 @@ class GuidanceWorker:
         self._busy = self._queued = self._done = self._proc = self._conn = None
         self.restarts = 0
         self._closed = self._launching = False
+        self.failed = False             # the process could not start: search inline
         self._launch()
 
     def _launch(self):
@@ -93,7 +94,15 @@ class GuidanceWorker:
         conn, child = ctx.Pipe()
         proc = ctx.Process(target=_serve, args=(child, self._search), daemon=True,
                            name='spsoipf-guidance')
-        proc.start()
+        try:
+            proc.start()
+        except Exception as exc:             # e.g. a __main__ that cannot be re-imported
+            self._log(f'guidance worker could not start ({type(exc).__name__}: {exc}); '
+                      'the guidance searches inline')
+            with self._cond:
+                self.failed, self._launching = True, False
+                self._cond.notify_all()
+            return
         child.close()
         threading.Thread(target=self._read, args=(conn,), daemon=True).start()
         with self._cond:
@@ -126,7 +135,7 @@ class GuidanceWorker:
     def _alive(self):
         """With the lock held: restart a process that died, handing its work back to the
         new one (queued until it is up)."""
-        if self._launching or self._proc.is_alive():
+        if self._launching or self.failed or self._proc.is_alive():
             return
         self.restarts += 1
         self._log(f'guidance worker died (exit code {self._proc.exitcode}); restarted')

@@ -4,6 +4,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .compiled import jit
+
 
 def clip(a, low, high):
     """``np.clip`` without its dispatch overhead (several microseconds a call in numpy 2,
@@ -92,39 +94,47 @@ def pursuit(pose, current, target, v, limits, dt, steps, aligned, gain, lookahea
     w_max) and, within ``aligned`` of the bearing, v * cos(bearing) limited so the robot
     can brake to a stop at the end and turn into the point aimed at (its turning radius
     no larger than the circle through robot and point tangent to its heading), else 0
-    (turn in place first); dt [s], steps K. A sequential recurrence over a few variants:
-    plain floats, which numpy would only slow down.
+    (turn in place first); dt [s], steps K. A sequential recurrence over a few variants,
+    which numpy would only slow down: compiled (core.compiled.jit).
     """
-    out = np.empty((len(aligned), steps, 2))
-    rate_v, rate_w = limits.acc_v * dt, limits.acc_w * dt
-    brake = limits.acc_v if math.isfinite(limits.acc_v) else 1.0
     points = np.asarray(target, dtype=float).reshape(-1, 2)
     rest = np.concatenate([np.cumsum(np.hypot(*np.diff(points[::-1], axis=0).T))[::-1], [0.0]])
-    points, rest = points.tolist(), rest.tolist()       # rest: path length after each point
-    for e, align in enumerate(aligned):
-        x, y, yaw = (float(a) for a in pose)
-        cv, cw = float(current[0]), float(current[1])
+    brake = limits.acc_v if math.isfinite(limits.acc_v) else 1.0
+    return _pursue(np.asarray(pose, dtype=float), float(current[0]), float(current[1]),
+                   points, rest, float(v), limits.v_min, limits.v_max, limits.w_max,
+                   limits.acc_v * dt, limits.acc_w * dt, brake, float(dt), int(steps),
+                   np.asarray(aligned, dtype=float), float(gain), float(lookahead))
+
+
+@jit
+def _pursue(pose, v0, w0, points, rest, v, v_min, v_max, w_max, rate_v, rate_w, brake, dt,
+            steps, aligned, gain, lookahead):
+    """:func:`pursuit`'s recurrence; rest (P,): path length after each point [m]."""
+    out = np.empty((len(aligned), steps, 2))
+    for e in range(len(aligned)):
+        x, y, yaw = pose[0], pose[1], pose[2]
+        cv, cw = v0, w0
         j = 0
         for k in range(steps):
             while j < len(points) - 1 and \
-                    math.hypot(points[j][0] - x, points[j][1] - y) < lookahead:
+                    math.hypot(points[j, 0] - x, points[j, 1] - y) < lookahead:
                 j += 1
-            dx, dy = points[j][0] - x, points[j][1] - y
+            dx, dy = points[j, 0] - x, points[j, 1] - y
             dist = math.hypot(dx, dy)
             bearing = (math.atan2(dy, dx) - yaw + math.pi) % (2 * math.pi) - math.pi
             speed = 0.0
-            if abs(bearing) < align and math.cos(bearing) > 0:
+            if abs(bearing) < aligned[e] and math.cos(bearing) > 0:
                 sin_b = 2.0 * abs(math.sin(bearing))
                 speed = min(v, math.sqrt(2.0 * brake * max(dist + rest[j] - cv * dt, 0.0)),
-                            limits.w_max * dist / sin_b if sin_b > 1e-9 else math.inf) \
+                            w_max * dist / sin_b if sin_b > 1e-9 else math.inf) \
                     * math.cos(bearing)
-            turn = min(max(gain * bearing, -limits.w_max), limits.w_max)
-            cv = min(max(cv + min(max(speed - cv, -rate_v), rate_v), limits.v_min),
-                     limits.v_max)
+            turn = min(max(gain * bearing, -w_max), w_max)
+            cv = min(max(cv + min(max(speed - cv, -rate_v), rate_v), v_min), v_max)
             cw += min(max(turn - cw, -rate_w), rate_w)
-            out[e, k] = cv, cw
-            length = cv * dt * (math.sin(cw * dt / 2) / (cw * dt / 2) if cw else 1.0)
-            mid = yaw + cw * dt / 2
+            out[e, k, 0], out[e, k, 1] = cv, cw
+            half = cw * dt / 2
+            length = cv * dt * (math.sin(half) / half if cw != 0.0 else 1.0)
+            mid = yaw + half
             x, y, yaw = x + length * math.cos(mid), y + length * math.sin(mid), yaw + cw * dt
     return out
 

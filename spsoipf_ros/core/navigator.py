@@ -88,7 +88,7 @@ class Navigator:
         search it finished for this goal; the first search for a goal is waited for up to
         ``wait`` [s]. Returns True when the path changed."""
         g = self.guidance
-        if self.worker is None:
+        if self.worker is None or self.worker.failed:
             return g.update(now, position, goal, world, force)
         new = self.asked is None or not np.allclose(goal, self.asked, atol=1e-3)
         if force or new or (self.worker.idle and g.due(now, position, goal, world)):

@@ -19,6 +19,7 @@ from .kalman_tracker import KalmanTracker, TrackerConfig
 from .laser import LaserPose
 from .local_map import LocalMap, LocalMapConfig
 from .segmentation import SegmentationConfig, circles
+from .types import Tracks
 
 
 def in_view(scan, origin, centers, radii):
@@ -100,7 +101,7 @@ class Perception:
     def tracks(self, now, still_for=None):
         """Every track, tentative ones included (core.types.Tracks), predicted to now [s]."""
         self.tracker.expire(now)
-        return self.tracker.tracks(now, still_for)
+        return self.tracker.tracks(now, still_for) if len(self.tracker) else Tracks()
 
     def walls(self):
         """The occupancy grid's occupied cells as a core.map_field.MapField, or None."""

@@ -126,12 +126,25 @@ class StaticWorld:
 
     def visible(self, a, b, inflate, step):
         """True where the straight segments a (N, 2) -> b (N, 2) keep ``inflate`` [m] of
-        clearance, checked every ``step`` [m] along them."""
-        a, b = np.atleast_2d(a), np.atleast_2d(b)
-        n = max(2, int(np.ceil(np.max(np.hypot(*(b - a).T), initial=0.0) / step)) + 1)
-        t = np.linspace(0.0, 1.0, n)[None, :, None]
-        pts = a[:, None, :] + t * (b - a)[:, None, :]
-        return (self.clearance(pts) >= inflate).all(axis=1)
+        clearance, checked at least every ``step`` [m] along them. Sphere tracing: the
+        clearance changes by at most the distance moved, so from a point of clearance c the
+        next c - inflate of the segment is clear, and the march jumps that far (open space
+        takes a few steps, not length / step)."""
+        a, b = np.atleast_2d(np.asarray(a, float)), np.atleast_2d(np.asarray(b, float))
+        length = np.hypot(*(b - a).T)
+        at = np.zeros(len(a))                        # distance marched along each [m]
+        ok = np.ones(len(a), dtype=bool)
+        live = np.arange(len(a))
+        while live.size:
+            f = np.minimum(at[live] / np.maximum(length[live], 1e-12), 1.0)[:, None]
+            c = self.clearance(a[live] + f * (b[live] - a[live]))
+            blocked = c < inflate
+            ok[live[blocked]] = False
+            done = blocked | (at[live] >= length[live])
+            at[live] = np.minimum(at[live] + np.maximum(c - inflate, step), length[live]
+                                  + np.where(at[live] < length[live], 0.0, 1.0))
+            live = live[~done]
+        return ok
 
 
 @dataclass(frozen=True)

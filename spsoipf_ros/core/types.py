@@ -99,14 +99,24 @@ class Tracks:
                 raise ValueError(f'tracks.{name}: negative')
             object.__setattr__(self, name, std)
 
+    @classmethod
+    def trusted(cls, centers, radii, velocities, observed, position_std, velocity_std,
+                still_for):
+        """Tracks of arrays the core made itself (shapes and values already right: subsets,
+        concatenations, the trackers' own tables), without the validation a tick would
+        otherwise pay for each of them."""
+        t = object.__new__(cls)
+        for name, value in zip(_FIELDS, (centers, radii, velocities, observed, position_std,
+                                        velocity_std, still_for)):
+            object.__setattr__(t, name, value)
+        return t
+
     def __len__(self):
         return self.centers.shape[0]
 
     def subset(self, index):
         """Tracks at ``index`` (an integer index array or a boolean mask)."""
-        return Tracks(self.centers[index], self.radii[index], self.velocities[index],
-                      self.observed[index], self.position_std[index],
-                      self.velocity_std[index], self.still_for[index])
+        return Tracks.trusted(*(getattr(self, name)[index] for name in _FIELDS))
 
     def inflated_radii(self, t, gain):
         """Radii grown by ``gain`` standard deviations of the predicted centre at times t
@@ -120,11 +130,15 @@ class Tracks:
         return self.centers + t[..., None, None] * self.velocities
 
 
+_FIELDS = ('centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std',
+           'still_for')
+
+
 def concat_tracks(parts):
     """Several Tracks as one, in order."""
     parts = list(parts)
+    parts = [t for t in parts if len(t)] or parts[:1]
     if len(parts) == 1:
         return parts[0]
-    return Tracks(*(np.concatenate([getattr(t, name) for t in parts]) for name in (
-        'centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std',
-        'still_for')))
+    return Tracks.trusted(*(np.concatenate([getattr(t, name) for t in parts])
+                            for name in _FIELDS))

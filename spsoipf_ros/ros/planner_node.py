@@ -35,6 +35,8 @@ PERCEPTION_PARAMETERS = tuple(k for k in PLANNER_NODE if k.startswith((
 """What the laser perception is built from (a change rebuilds it, forgetting its tracks)."""
 LOCAL_MAP_PERIOD = 0.5
 """Least time [s] between two publications of ``~/local_map`` (for RViz)."""
+VIEWS_PERIOD = 0.2
+"""Least time [s] between two publications of ``~/plan`` and ``~/swarm`` (for RViz)."""
 
 
 class PlannerNode(Node):
@@ -62,6 +64,8 @@ class PlannerNode(Node):
         self.command_sent = None     # node-clock time [s] the last command went out
         self.scans = 0               # scans taken
         self.local_map_sent = -float('inf')
+        self.views_sent = -float('inf')     # node-clock time [s] of the last ~/plan, ~/swarm
+        self.guidance_sent = None           # the guidance path last published
 
         self.cmd_pub = self.create_publisher(
             TwistStamped if self.values['stamped'] else Twist, 'cmd_vel', 10)
@@ -343,15 +347,21 @@ class PlannerNode(Node):
             self.status_pub.publish(String(data=status))
 
     def publish_views(self, decision, now):
+        """The plan and the swarm at most every VIEWS_PERIOD, the guidance path when it
+        changed (building messages point by point costs the tick more than planning)."""
+        if not self.values['publish_swarm'] or (0 <= now - self.views_sent < VIEWS_PERIOD):
+            return
+        self.views_sent = now
         stamp = convert.sec_to_stamp(now)
         step = decision.step
-        if self.values['publish_swarm'] and step is not None:
+        if step is not None:
             self.plan_pub.publish(convert.path(step.path, self.odom_frame, stamp))
             self.swarm_pub.publish(convert.point_markers('swarm', step.ends, self.odom_frame,
                                                          stamp))
-        if self.values['publish_swarm'] and self.nav.guidance.path is not None:
-            self.guide_pub.publish(convert.path(self.nav.guidance.path, self.odom_frame,
-                                                stamp))
+        path = self.nav.guidance.path
+        if path is not None and path is not self.guidance_sent:
+            self.guidance_sent = path
+            self.guide_pub.publish(convert.path(path, self.odom_frame, stamp))
 
     def publish_diagnostics(self, now, tick_ms, decision=None, late_ms=0.0):
         """/diagnostics for a tick: its time, how late it started against the timer's
