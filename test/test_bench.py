@@ -17,7 +17,7 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
     worker = os.environ.get('PYTEST_XDIST_WORKER', 'gw0')[2:] or '0'
     out = tmp_path / 'out'
     files = [scenario_dir / 'gnron.yaml', scenario_dir / 'crossing_walker.yaml']
-    assert main([*map(str, files), str(bad), '--planner', 'spsoipf', '--planner', 'pso',
+    assert main([*map(str, files), str(bad), '--planner', 'spsoipf', '--planner', 'pso', '--bag',
                  '--jobs', '2', '--out', str(out), '--no-progress',
                  '--domain-base', str(201 + 2 * int(worker))]) == 0
     err = capsys.readouterr().err
@@ -32,6 +32,7 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
         assert 1.0 <= r['path_length_m'] / r['optimal_length_m'] < 1.2
         assert r['ticks'] > 10 and r['tick_ms_p50'] > 0
     assert (out / 'gnron.png').stat().st_size > 10000
+    assert (out / 'bags' / 'gnron__pso__s0' / 'metadata.yaml').exists()
     summary = (out / 'summary.md').read_text()
     assert 'broken.yaml' in summary and '| spsoipf | **all** | 2 | 100% |' in summary
     judged = referee(files, out / 'trajectories', tmp_path)

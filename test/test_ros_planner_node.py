@@ -112,9 +112,11 @@ def test_diagnostics_report_at_the_control_rate_while_idle(rig):
 
 @pytest.mark.parametrize('hz', [5.0, 20.0, 30.0])
 def test_commands_respect_the_acceleration_limit_over_the_real_period(hz):
+    # a generous odom_timeout: on a loaded machine a stall of the probe's odometry would
+    # stop the robot at once (a stale-input halt does not ramp), which is not tested here
     with planner_rig(lambda c, e: Probe(c, e, stamped=True),
                      lambda p: p.odom.get_subscription_count() > 0
-                     and p.goal.get_subscription_count() > 0, odom_timeout=0.5,
+                     and p.goal.get_subscription_count() > 0, odom_timeout=5.0,
                      control_frequency=hz, stamped=True) as (planner, probe, executor):
         stamped = probe.stamped             # (node clock at publication, v)
         probe.send_odom()

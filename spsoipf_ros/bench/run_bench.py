@@ -2,7 +2,7 @@
 world in lockstep, J processes side by side, each in its own ROS domain.
 
 ``spsoipf-bench SCENARIO_OR_DIR... [--planner NAME]... [--seeds N] [--jobs J]
-[--perception tracks|scan|both] [--realtime] [--fault NAME=L1,L2]... --out DIR``
+[--perception tracks|scan|both] [--realtime] [--bag] [--fault NAME=L1,L2]... --out DIR``
 writes DIR/results.csv (one row per run), DIR/trajectories/<scenario>__<planner>__s<seed>.csv,
 DIR/summary.md and one figure per scenario, DIR/<scenario>.png.
 """
@@ -10,6 +10,7 @@ import argparse
 import multiprocessing
 import os
 import pathlib
+import shutil
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -50,7 +51,7 @@ def _init_worker(domains):
 
 
 def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception,
-             realtime):
+             realtime, bag):
     from spsoipf_ros.ros.run_scenario import run
     t0 = time.monotonic()
     world = {'perception': perception}
@@ -58,7 +59,7 @@ def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault,
         world.update({fault[0]: fault[1], 'fault_seed': seed})
     out = run(scenario_path, planner_overrides(planner), seed, trajectory_file,
               wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'), world_params=world,
-              realtime=realtime)
+              realtime=realtime, bag=bag)
     out['wall_s'] = time.monotonic() - t0
     return out
 
@@ -92,17 +93,20 @@ def label(planner, fault):
 
 
 def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600.0,
-            progress=True, faults=(None,), perception='tracks', realtime=False):
+            progress=True, faults=(None,), perception='tracks', realtime=False, bags=False):
     """Run every (scenario, planner, fault, seed); returns [(Scenario, label, seed,
     outcome)] with :func:`label`.
 
     scenarios: {path: Scenario}; faults: None (no fault) or (fake-world parameter, level);
     perception: what the fake world tells the planner (core.closed_loop.PERCEPTIONS);
-    realtime: the world runs at wall-clock rate instead of in lockstep;
+    realtime: the world runs at wall-clock rate instead of in lockstep; bags: record each
+    run as a rosbag2 (MCAP) into out/bags/<scenario>__<planner>__s<seed>;
     the trajectories go to out/trajectories/. A run that raises is recorded with status
     'error' and the reason."""
-    traj_dir = pathlib.Path(out) / 'trajectories'
+    traj_dir, bag_dir = pathlib.Path(out) / 'trajectories', pathlib.Path(out) / 'bags'
     traj_dir.mkdir(parents=True, exist_ok=True)
+    if bags:
+        bag_dir.mkdir(exist_ok=True)
     tasks = [(path, scn, planner, fault, seed) for path, scn in scenarios.items()
              for planner in planners for fault in faults for seed in range(seeds)]
     ctx = multiprocessing.get_context('spawn')
@@ -113,10 +117,16 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
     results = []
     with ProcessPoolExecutor(jobs, mp_context=ctx, initializer=_init_worker,
                              initargs=(domains,)) as pool:
-        futures = {pool.submit(_run_one, str(path), planner, seed, str(
-            traj_dir / f'{scn.name}__{label(planner, fault)}__s{seed}.csv'), wall_timeout,
-            fault, perception, realtime): (scn, label(planner, fault), seed)
-            for path, scn, planner, fault, seed in tasks}
+        futures = {}
+        for path, scn, planner, fault, seed in tasks:
+            name = f'{scn.name}__{label(planner, fault)}__s{seed}'
+            bag = str(bag_dir / name) if bags else None
+            if bags and pathlib.Path(bag).exists():
+                shutil.rmtree(bag)                  # a bag folder must be new
+            futures[pool.submit(_run_one, str(path), planner, seed,
+                                str(traj_dir / f'{name}.csv'), wall_timeout, fault,
+                                perception, realtime, bag)] = (scn, label(planner, fault),
+                                                                 seed)
         for n, fut in enumerate(as_completed(futures), 1):
             scn, planner, seed = futures[fut]
             try:
@@ -150,6 +160,8 @@ def main(argv=None):
                     help='run the world at wall-clock rate, not in lockstep with the planner '
                     '(a run takes its simulated time; tick lateness then means what it would '
                     'on a robot); use at most one job per core')
+    ap.add_argument('--bag', action='store_true', help='record each run as a rosbag2 '
+                    '(MCAP) into OUT/bags/<scenario>__<planner>__s<seed>')
     ap.add_argument('--fault', action='append', default=[], metavar='NAME=L1,L2',
                     help='also run with a fake-world fault at these levels (repeatable): '
                     + ', '.join(FAULTS))
@@ -184,7 +196,7 @@ def main(argv=None):
     t0 = time.monotonic()
     results = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
                       progress=not a.no_progress, faults=faults, perception=a.perception,
-                      realtime=a.realtime)
+                      realtime=a.realtime, bags=a.bag)
     summary = write_report(results, skipped, a.out, wall_s=time.monotonic() - t0,
                            jobs=a.jobs, perception=a.perception)
     print(summary)

@@ -27,6 +27,7 @@ from spsoipf_ros.bench.metrics import tracking_metrics
 from spsoipf_ros.core.closed_loop import PERCEPTIONS
 from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.ros import convert
+from spsoipf_ros.ros.bag import Recorder
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.parameters import default_params_file
 from spsoipf_ros.ros.planner_node import PlannerNode
@@ -53,7 +54,7 @@ lockstep): the planner's timer runs on that clock, so it is the tick timing's gr
 
 
 def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
-        domain_id=None, world_params=None, realtime=False):
+        domain_id=None, world_params=None, realtime=False, bag=None, record=None):
     """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
     tick statistics (``ticks``; ``tick_ms``, ``tick_late_ms``: per tick, its time and how
     late it started against its timer's schedule [ms]) and, when the
@@ -61,7 +62,10 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
     truth (``tracking``: bench.metrics.tracking_metrics).
     world_params: fake-world parameter overrides (the injected faults, ``perception``);
     realtime: the world runs on at wall-clock rate (``REALTIME_RATE``) whatever the
-    planner does, as a robot would, instead of waiting for each command (lockstep)."""
+    planner does, as a robot would, instead of waiting for each command (lockstep);
+    bag: a folder to record the run into (rosbag2, MCAP: ros.bag.RUN_TOPICS), which must
+    not exist; record: a callable given the harness node before the run starts (to
+    subscribe to what it wants kept, as the animation does)."""
     scn = load_scenario(scenario_path)
     context = Context()
     rclpy.init(context=context, domain_id=domain_id)
@@ -79,8 +83,12 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
             world_values.update(publish_rate=REALTIME_RATE)
         world = FakeWorldNode(context=context, parameter_overrides=overrides(world_values))
         planner = PlannerNode(context=context, parameter_overrides=overrides(params))
-        client = Node('spsoipf_run', context=context)
+        client = Node('spsoipf_run', context=context, parameter_overrides=overrides(
+            {'use_sim_time': True}))
         nodes = [world, planner, client]
+        recorder = Recorder(client, bag) if bag else None
+        if record is not None:
+            record(client)
         executor = SingleThreadedExecutor(context=context)
         for n in nodes:
             executor.add_node(n)
@@ -111,6 +119,11 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
                 world.stand_still_to_the_end()     # (reached on noisy odometry may be short)
         if outcome.get('status', 'running') == 'running':
             outcome['status'] = 'wall_timeout'
+        if recorder is not None:                 # the last messages (the outcome) in too
+            for _ in range(20):
+                executor.spin_once(timeout_sec=0.01)
+            recorder.close()
+            outcome['bag'] = str(bag)
         outcome.update(ticks=len(ticks['tick_ms']), **ticks)
         if world.scan_out:
             outcome['tracking'] = tracking_metrics(
@@ -131,6 +144,10 @@ def main(args=None):
     ap.add_argument('--out', default='out', help='folder for the CSV and PNG')
     ap.add_argument('-p', dest='params', action='append', default=[],
                     metavar='NAME:=VALUE', help='planner parameter override')
+    ap.add_argument('--bag', metavar='DIR', help='record the run as a rosbag2 (MCAP) into '
+                    'this folder (it must not exist)')
+    ap.add_argument('--animate', action='store_true', help='also write the run as a GIF '
+                    '(OUT/<scenario>.gif)')
     ap.add_argument('--perception', choices=PERCEPTIONS, default='tracks',
                     help='what the world tells the planner: obstacle tracks and the map '
                     '(default), only a simulated laser, or both')
@@ -149,7 +166,16 @@ def main(args=None):
     out.mkdir(parents=True, exist_ok=True)
     csv = out / f'{scn.name}.csv'
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-    result = run(a.scenario, params, a.seed, csv, world_params={'perception': a.perception})
+    if a.bag and pathlib.Path(a.bag).exists():
+        ap.error(f'--bag {a.bag}: already exists')
+    views = {}
+    if a.animate:
+        from spsoipf_ros.bench.animate import Views
+
+        def record(node):
+            views['views'] = Views(node)
+    result = run(a.scenario, params, a.seed, csv, world_params={'perception': a.perception},
+                 bag=a.bag, record=record if a.animate else None)
     result.pop('tick_late_ms')
     ticks = sorted(result.pop('tick_ms'))
     if ticks:
@@ -159,6 +185,11 @@ def main(args=None):
     png = out / f'{scn.name}.png'
     plot_runs(scn, {'spsoipf': read_trajectory(csv)}, png)
     result.update(trajectory=str(csv), picture=str(png))
+    if a.animate:
+        from spsoipf_ros.bench.animate import animate
+        gif = out / f'{scn.name}.gif'
+        result['frames'] = animate(scn, read_trajectory(csv), views['views'], gif)
+        result['animation'] = str(gif)
     print(json.dumps(result, indent=2))
     return 0 if result['status'] == 'success' else 1
 
