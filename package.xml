@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>spsoipf_ros</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>SPSO-IPF local navigator: smoothed particle swarm optimisation over an improved
     potential field with kinematic limits, a scenario simulator and a benchmark.</description>
   <maintainer email="dev@spsoipf-ros.invalid">spsoipf_ros developers</maintainer>

@@ -6,13 +6,14 @@ PACKAGE = 'spsoipf_ros'
 
 setup(
     name=PACKAGE,
-    version='0.1.0',
+    version='0.2.0',
     packages=find_packages(exclude=['test']),
     data_files=[
         ('share/ament_index/resource_index/packages', [f'resource/{PACKAGE}']),
         (f'share/{PACKAGE}', ['package.xml']),
         (f'share/{PACKAGE}/config', glob('config/*.yaml') + glob('config/*.rviz')),
         (f'share/{PACKAGE}/config/planners', glob('config/planners/*.yaml')),
+        (f'share/{PACKAGE}/config/examples', glob('config/examples/*.yaml')),
         (f'share/{PACKAGE}/scenarios', glob('scenarios/*.yaml')),
         (f'share/{PACKAGE}/scenarios/barn', glob('scenarios/barn/*.yaml')),
         (f'share/{PACKAGE}/scenarios/dense_crowd', glob('scenarios/dense_crowd/*.yaml')),
@@ -41,6 +42,7 @@ setup(
             'spsoipf-scan-bench = spsoipf_ros.bench.scan_bench:main',
             'replay = spsoipf_ros.ros.replay:main',
             'spsoipf-replay = spsoipf_ros.ros.replay:main',
+            'spsoipf-param-reference = spsoipf_ros.ros.parameter_reference:main',
             'spsoipf-load-bench = spsoipf_ros.bench.load:main',
             'make_suite = spsoipf_ros.bench.make_suite:main',
             'spsoipf-make-suite = spsoipf_ros.bench.make_suite:main',

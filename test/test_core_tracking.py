@@ -139,3 +139,40 @@ def test_a_track_not_seen_for_a_while_is_less_certain():
     fresh = table.tracks(0.4).position_std[0]
     stale = table.tracks(0.9).position_std[0]
     assert stale > fresh + 0.1 and stale > 0.5 * 1.0 * 0.5 ** 2 * 0.99
+
+
+def shuttle(t, speed=1.0, turn=2.0):
+    """A pacer walking +x at ``speed`` and turning back at t = ``turn`` [s]."""
+    return speed * np.where(t < turn, t, 2 * turn - t)
+
+
+def test_a_walker_turning_back_is_followed_within_a_few_observations():
+    # a 1 m/s pacer reversing at t = 2 s: the 1 s least-squares fit alone would still
+    # say +x at 2.2 s (1.8 m/s of closing speed unseen); with the manoeuvre test the
+    # estimate points the new way at the first observation after the turn, its spread
+    # grown, while before the turn it was exact
+    t = np.round(np.arange(0.0, 3.01, 0.1), 2)
+    window = (t > 2.2 - 1.0 - 1e-9) & (t <= 2.2 + 1e-9)
+    assert np.polyfit(t[window], shuttle(t[window]), 1)[0] > 0.0
+    table = TrackTable(timeout=1.0, smoothing=0.2, window=1.0)
+    estimates = {}
+    for s in t:
+        table.update('pacer', [shuttle(s), 0.0], 0.25, s)
+        estimates[s] = (table.tracks(s).velocities[0, 0], table.tracks(s).position_std[0])
+    assert estimates[1.9][0] == pytest.approx(1.0, abs=1e-6) and estimates[1.9][1] < 1e-6
+    assert estimates[2.1][0] == pytest.approx(-1.0, abs=1e-6)
+    assert estimates[2.1][1] > 0.1 > estimates[2.6][1]         # less certain, then less so
+    assert estimates[3.0][0] == pytest.approx(-1.0, abs=1e-6)
+
+
+def test_noise_does_not_pass_for_a_manoeuvre():
+    # a straight walker seen with 5 cm of noise: its velocity keeps to the truth (within
+    # what the 1 s fit allows), no observation restarting it
+    rng = np.random.default_rng(3)
+    table = TrackTable(timeout=1.0, smoothing=0.2, window=1.0)
+    errors = []
+    for t in np.round(np.arange(0.0, 10.01, 0.1), 2):
+        table.update('w', [0.5 * t + rng.normal(0, 0.05), rng.normal(0, 0.05)], 0.25, t)
+        if t > 2.0:
+            errors.append(np.hypot(*(table.tracks(t).velocities[0] - [0.5, 0.0])))
+    assert np.percentile(errors, 90) < 0.15

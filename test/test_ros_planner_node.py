@@ -1,5 +1,6 @@
 """The planner node's contract: parameters, stale input, frames, bounds, send_goal."""
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -189,6 +190,22 @@ def test_config_files_cover_every_parameter_with_valid_values():
     PlannerConfig(**{k: values[k] for k in PARAMETERS})
     world = yaml.safe_load(open(default_params_file('fake_world.yaml')))
     assert set(world['fake_world']['ros__parameters']) == set(FAKE_WORLD_NODE)
+
+
+def test_example_parameter_files_start_a_planner():
+    # each config/examples file loads onto the node (validated, ranges checked) and sets
+    # what it says
+    examples = sorted((pathlib.Path(default_params_file('planner.yaml')).parent
+                       / 'examples').glob('*.yaml'))
+    assert examples
+    for path in examples:
+        values = yaml.safe_load(path.read_text())['spsoipf_planner']['ros__parameters']
+        with ros_context() as (context, executor, _):
+            planner = PlannerNode(context=context, parameter_overrides=[
+                Parameter(k, value=v) for k, v in values.items()])
+            assert all(planner.values[k] == v for k, v in values.items())
+            assert planner.cfg.limits.v_max == values.get('max_linear_velocity', 0.8)
+            planner.destroy_node()
 
 
 def test_send_goal_wait_returns_zero_on_reachable_goal(tmp_path):

@@ -151,7 +151,7 @@ def main(argv=None):
     ap.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
     ap.add_argument('--out', required=True, help='output folder')
     ap.add_argument('--domain-base', type=int, default=int(os.environ.get(
-        'SPSOIPF_BENCH_DOMAIN', '120')), help='ROS domain of the first job; job i uses base+i')
+        'SPSOIPF_BENCH_DOMAIN', '210')), help='ROS domain of the first job; job i uses base+i')
     ap.add_argument('--no-progress', action='store_true')
     ap.add_argument('--perception', choices=PERCEPTIONS, default='tracks',
                     help='what the fake world tells the planner: obstacle tracks and the map '

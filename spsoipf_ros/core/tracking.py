@@ -11,6 +11,13 @@ UNSEEN_ACCEL = 1.0
 turn or start): the spread of its predicted position grows with it."""
 HISTORY = 16
 """Observations kept per track [-]; a window holding more than this uses the newest ones."""
+TURN_SIGMAS = 4.0
+"""A new observation farther from the track's prediction than this many standard
+deviations of it (and than TURN_FLOOR) is a manoeuvre: a walker turning back, stopping or
+starting. The fit then forgets what came before the previous observation."""
+TURN_FLOOR = 0.05
+"""Least innovation [m] that counts as a manoeuvre (so a track exact so far is not reset
+by rounding)."""
 _COLUMNS = {                      # per track: (shape of its entry, dtype, value of a new one)
     '_pos': ((2,), float, 0.0),             # fitted position at the newest stamp [m]
     '_radius': ((), float, 0.0),            # [m]
@@ -41,6 +48,9 @@ class TrackTable:
     The scatter of the observations about the fitted line (its variance low-pass filtered
     as the velocity) gives the standard deviations of the fitted position and slope, by
     least squares' formulas (a track's own noise, or how far it is from moving straight).
+    An observation farther from the prediction than TURN_SIGMAS standard deviations of it
+    is a manoeuvre: the fit restarts from the observation
+    before it, unfiltered, its scatter at least the miss.
     """
 
     def __init__(self, timeout=1.0, smoothing=0.2, still_speed=0.05, window=1.0):
@@ -125,6 +135,20 @@ class TrackTable:
 
         new = ~same
         rows, p, t = rows[new], p[new], t[new]
+        tracked = self._observed[rows]
+        ahead = np.where(tracked, t - self._stamp[rows], 0.0)[:, None]
+        miss = np.hypot(*(p - self._pos[rows] - ahead * self._vel[rows]).T)
+        spread = np.sqrt(self._scatter[rows] + self._pos_std[rows] ** 2
+                         + (ahead[:, 0] * self._vel_std[rows]) ** 2)
+        turned = tracked & (miss > np.maximum(TURN_SIGMAS * spread, TURN_FLOOR))
+        if turned.any():                 # keep only the last observation before this one
+            ring = self._hist_t[rows[turned]]
+            last_col = (self._next[rows[turned]] - 1) % HISTORY
+            kept = ring[np.arange(len(ring)), last_col]
+            ring[:] = np.nan
+            ring[np.arange(len(ring)), last_col] = kept
+            self._hist_t[rows[turned]] = ring
+            self._observed[rows[turned]] = False          # the new slope unfiltered
         col = self._next[rows]
         self._hist_t[rows, col], self._stamp[rows] = t, t
         self._hist_x[rows, col], self._hist_y[rows, col] = p[:, 0], p[:, 1]
@@ -153,6 +177,7 @@ class TrackTable:
         old = self._scatter[rows]
         scatter = np.where(known, np.where(old > 0, self.smoothing * scatter
                                            + (1.0 - self.smoothing) * old, scatter), old)
+        scatter = np.where(turned, np.maximum(scatter, miss ** 2 / 2), scatter)
         self._scatter[rows] = scatter
         self._pos_std[rows] = np.sqrt(scatter * (1.0 / n + t_mean ** 2 / var))
         self._vel_std[rows] = np.sqrt(scatter / var)

@@ -17,6 +17,7 @@ from visualization_msgs.msg import MarkerArray
 from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
 from spsoipf_ros.core.guidance import search
 from spsoipf_ros.core.guidance_worker import GuidanceWorker
+from spsoipf_ros.core.kinematics import pursuit
 from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.perception import Perception
@@ -87,6 +88,8 @@ class PlannerNode(Node):
         self.worker = GuidanceWorker(guidance_search, self.get_logger().error) \
             if self.values['guidance_in_background'] else None
         self.configure()
+        pursuit(np.zeros(3), np.zeros(2), np.ones(2), 0.5, self.cfg.limits, 0.1, 2, [0.1],
+                1.0)          # compile (or load) the core's numba kernel now, not in a tick
         self.set_status('idle')
 
     # -- configuration ---------------------------------------------------------------

@@ -1,0 +1,30 @@
+"""The documentation stays true: the generated parameter page, the README's size, and no
+commit hashes in the pages (a figure names the command that made it, not a commit)."""
+import pathlib
+import re
+
+from spsoipf_ros.ros.parameter_reference import main, reference
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+HASH = re.compile(r'\b(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}\b')
+
+
+def test_parameter_reference_page_is_current():
+    assert (ROOT / 'docs' / 'parameters.md').read_text() == reference()
+    assert main(['--check', str(ROOT / 'docs' / 'parameters.md')]) == 0
+
+
+def test_parameter_reference_names_every_parameter_with_its_range():
+    page = reference()
+    for name in ('max_linear_velocity', 'braking_check', 'guidance_in_background',
+                 'scan_preset', 'lockstep'):
+        assert f'| `{name}` |' in page
+    assert '| `max_linear_velocity` | `0.8` | [0.01, 5] |' in page
+
+
+def test_readme_is_a_short_manual_and_no_page_names_a_commit():
+    readme = (ROOT / 'README.md').read_text()
+    assert len(readme.splitlines()) <= 200
+    for page in [ROOT / 'README.md', ROOT / 'CHANGELOG.rst', *(ROOT / 'docs').glob('*.md')]:
+        found = HASH.findall(page.read_text())
+        assert not found, (page.name, found)
