@@ -238,6 +238,23 @@ def test_send_goal_wait_returns_zero_on_reachable_goal(tmp_path):
         assert 'reached' in done.stderr
 
 
+def test_send_goal_waits_for_the_answer_to_its_own_goal(rig):
+    # a refused goal is answered at once ('refused', the active goal untouched); an
+    # earlier 'blocked' left latched is not taken for the answer to a new goal
+    from spsoipf_ros.ros.send_goal import GoalSender
+    planner, probe, executor = rig
+    probe.send_odom()
+    assert spin_until(executor, lambda: planner.odom_frame == 'odom')
+    planner.set_status('blocked')
+    sender = GoalSender(probe.node)
+    assert sender.send(executor, 5.0, 0.0, frame='map')
+    assert sender.wait(executor, 30.0) == 'refused'
+    assert planner.nav.goal is None and planner.status == 'blocked'
+    assert sender.send(executor, 5.0, 0.0)
+    assert sender.wait(executor, 1.5) is None        # no odometry since: no answer yet
+    assert planner.status == 'stale_input' and list(planner.nav.goal) == [5.0, 0.0]
+
+
 def test_external_plan_and_map_are_taken_bad_ones_dropped(rig):
     planner, probe, executor = rig
     plan_pub = probe.node.create_publisher(Path, 'plan', 10)

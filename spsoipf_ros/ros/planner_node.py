@@ -27,7 +27,7 @@ from spsoipf_ros.core.types import concat_tracks
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
-from spsoipf_ros.ros.qos import LATCHED
+from spsoipf_ros.ros.qos import LATCHED, STATUS
 
 STATUSES = ('idle', 'navigating', 'reached', 'stale_input', 'blocked')
 PERCEPTION_PARAMETERS = tuple(k for k in PLANNER_NODE if k.startswith((
@@ -73,7 +73,7 @@ class PlannerNode(Node):
         self.plan_pub = self.create_publisher(Path, '~/plan', 1)
         self.swarm_pub = self.create_publisher(MarkerArray, '~/swarm', 1)
         self.guide_pub = self.create_publisher(Path, '~/guidance', 1)
-        self.status_pub = self.create_publisher(String, '~/status', LATCHED)
+        self.status_pub = self.create_publisher(String, '~/status', STATUS)
         self.tracks_pub = self.create_publisher(MarkerArray, '~/tracks', 1)
         self.local_map_pub = self.create_publisher(OccupancyGrid, '~/local_map', 1)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
@@ -146,20 +146,25 @@ class PlannerNode(Node):
         try:
             goal, _, frame = convert.goal_from_pose(msg)
         except ValueError as exc:
-            self.get_logger().warn(f'goal refused: {exc}')
-            return
+            return self.refuse(str(exc))
         if not frame:
-            self.get_logger().error('goal refused: it has no header.frame_id')
-            return
+            return self.refuse('it has no header.frame_id')
         if self.odom_frame is not None and frame != self.odom_frame:
-            self.get_logger().error(f'goal refused: its frame "{frame}" is not the odometry '
-                                    f'frame "{self.odom_frame}" (no tf here); the current '
-                                    'goal stands')
-            return
+            return self.refuse(f'its frame "{frame}" is not the odometry frame '
+                               f'"{self.odom_frame}" (no tf here)')
         self.nav.set_goal(goal)
         self.goal_frame = frame
         self.stopped = False
         self.get_logger().info(f'new goal ({goal[0]:.2f}, {goal[1]:.2f}) in {frame}')
+        self.set_status('navigating', force=True)       # the answer to this goal
+
+    def refuse(self, reason):
+        """A goal refused: say why, answer ``refused`` on ~/status, then the status in
+        force again (the current goal, if any, stands)."""
+        self.get_logger().error(f'goal refused: {reason}; the current goal stands')
+        current = self.status
+        self.set_status('refused', force=True)
+        self.set_status(current, force=True)
 
     def on_obstacles(self, raw):
         now = self.now()
@@ -344,8 +349,10 @@ class PlannerNode(Node):
                                            self.get_clock().now().to_msg(),
                                            'base_link'))
 
-    def set_status(self, status):
-        if status != self.status:
+    def set_status(self, status, force=False):
+        """Publish ``status`` on ~/status when it changes (or when ``force``d: the answer
+        to a goal)."""
+        if force or status != self.status:
             self.status = status
             self.status_pub.publish(String(data=status))
 

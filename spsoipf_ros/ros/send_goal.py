@@ -1,8 +1,9 @@
 """``send_goal X Y [--yaw A] [--frame odom] [--wait]``: publish one goal on ``goal_pose``.
 
 The goal is published once a subscriber is matched (a goal published into the void is
-lost). With ``--wait`` it exits 0 when the planner reports ``reached`` on
-``spsoipf_planner/status``, 1 on ``blocked``, 2 on timeout.
+lost). With ``--wait`` it waits for the planner's answer to this goal on
+``spsoipf_planner/status`` and exits 0 on ``reached``, 1 on ``blocked``, 3 at once on
+``refused`` (a goal in another frame, or malformed), 2 on timeout.
 """
 import argparse
 import math
@@ -16,7 +17,7 @@ from rclpy.node import Node
 from std_msgs.msg import String
 
 from spsoipf_ros.ros import convert
-from spsoipf_ros.ros.qos import LATCHED
+from spsoipf_ros.ros.qos import STATUS
 
 STATUS_TOPIC = 'spsoipf_planner/status'
 
@@ -36,7 +37,7 @@ class GoalSender:
         self.node = node
         self.pub = node.create_publisher(PoseStamped, 'goal_pose', 10)
         self.statuses = []
-        qos = LATCHED
+        qos = STATUS
         node.create_subscription(String, status_topic,
                                  lambda m: self.statuses.append(m.data), qos)
 
@@ -52,17 +53,25 @@ class GoalSender:
         return True
 
     def wait(self, executor, timeout, done=('reached', 'blocked')):
-        """Spin until the planner reports one of ``done`` after navigating; returns it, or
-        None on timeout."""
+        """Spin until the planner answers the goal sent: ``refused`` at once, else one of
+        ``done`` after the ``navigating`` it answers an accepted goal with (a status left
+        from an earlier goal does not count); returns it, or None on timeout.
+        ``stale_input`` meanwhile is logged: the robot stands until odometry returns."""
         deadline = time.monotonic() + timeout
-        seen_navigating = False
+        accepted = False
         while time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
             while self.statuses:
                 s = self.statuses.pop(0)
-                seen_navigating |= s == 'navigating'
-                if s in done and (seen_navigating or s == 'blocked'):
+                if s == 'refused' and not accepted:
                     return s
+                accepted |= s == 'navigating'
+                if accepted and s in done:
+                    return s
+                if accepted and s == 'stale_input':
+                    self.node.get_logger().warn('the planner has no fresh odometry: the '
+                                                'robot stands until it returns',
+                                                throttle_duration_sec=5.0)
         return None
 
 
@@ -72,7 +81,7 @@ def parse_args(argv):
     ap.add_argument('y', type=float, help='goal y [m]')
     ap.add_argument('--yaw', type=float, default=0.0, help='goal yaw [rad]')
     ap.add_argument('--frame', default='odom', help='frame of the goal (odometry frame)')
-    ap.add_argument('--wait', action='store_true', help='wait for reached or blocked')
+    ap.add_argument('--wait', action='store_true', help='wait for reached, blocked or refused')
     ap.add_argument('--timeout', type=float, default=300.0, help='wait at most this [s]')
     a = ap.parse_args(argv)
     for name in ('x', 'y', 'yaw', 'timeout'):
@@ -99,7 +108,7 @@ def main(args=None):
             return 0
         result = sender.wait(executor, a.timeout)
         node.get_logger().info(f'planner status: {result or "timeout"}')
-        return {'reached': 0, 'blocked': 1}.get(result, 2)
+        return {'reached': 0, 'blocked': 1, 'refused': 3}.get(result, 2)
     except (KeyboardInterrupt, ExternalShutdownException):
         return 130
     finally:
