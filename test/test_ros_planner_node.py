@@ -86,7 +86,8 @@ def test_moves_towards_goal_within_bounds_then_stale_odometry_stops(rig):
     n = len(probe.cmds)
     spin_until(executor, lambda: False, 0.5)
     assert len(probe.cmds) == n                                # one zero, then silence
-    assert probe.cmds.count((0.0, 0.0)) == 1
+    moving = next(i for i, (v, _) in enumerate(probe.cmds) if v > 0)
+    assert probe.cmds[moving:].count((0.0, 0.0)) == 1         # (an idle zero may precede)
 
 
 def test_after_an_odometry_gap_the_command_ramps_up_from_the_stop(rig):
