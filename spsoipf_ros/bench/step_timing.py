@@ -4,8 +4,13 @@ Obstacles are spread uniformly over a square of ``--area`` metres around the rob
 at up to 0.5 m/s, so the broad phase keeps the ones that can matter within the horizon;
 the table reports how many that was, and how many the narrow phase then kept on average
 (those within reach of the rollouts' bounding boxes). Usage: ``spsoipf-step-bench [--repeats N]``.
+With ``--beside-search``, a guidance search (400 still discs over 20 m, across it) runs
+over and over in a thread of the same process meanwhile: what the tick would suffer if
+the guidance ran in a thread rather than in its worker process.
 """
 import argparse
+import contextlib
+import threading
 import time
 
 import numpy as np
@@ -39,13 +44,42 @@ def time_step(particles, obstacles, repeats, area, seed=0):
     return np.median(t), np.percentile(t, 99), step.info['tracks_considered'], np.mean(near)
 
 
+@contextlib.contextmanager
+def search_beside():
+    """A guidance search looping in a thread while the block runs."""
+    from spsoipf_ros.core.static_world import StaticWorld, route
+    rng = np.random.default_rng(1)
+    world = StaticWorld(rng.uniform(-10, 10, (400, 2)), rng.uniform(0.1, 0.3, 400),
+                        np.zeros((0, 4)))
+    stop = threading.Event()
+
+    def loop():
+        while not stop.is_set():
+            route(world, (-9.5, -9.5), (9.5, 9.5), 0.25, 0.05, iterations=30, window=20.0,
+                  prefer=0.3)
+    thread = threading.Thread(target=loop, daemon=True)
+    thread.start()
+    try:
+        yield
+    finally:
+        stop.set()
+        thread.join()
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--repeats', type=int, default=200)
     ap.add_argument('--area', type=float, default=20.0, help='side of the obstacle square [m]')
     ap.add_argument('--particles', type=int, nargs='+', default=[16, 64, 256])
     ap.add_argument('--obstacles', type=int, nargs='+', default=[10, 100, 1000])
+    ap.add_argument('--beside-search', action='store_true',
+                    help='time the steps while a guidance search loops in a thread')
     a = ap.parse_args(argv)
+    with search_beside() if a.beside_search else contextlib.nullcontext():
+        table(a)
+
+
+def table(a):
     print('| particles | obstacles | considered | near (mean) | median [us] | p99 [us] |')
     print('|---:|---:|---:|---:|---:|---:|')
     for p in a.particles:
