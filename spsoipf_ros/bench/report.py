@@ -144,24 +144,31 @@ def summary_table(rows):
     return '\n'.join(lines)
 
 
+def grouped(rows, keep):
+    """[(planner, family label, rows)] of the ``rows`` that ``keep(row)`` holds for, per
+    planner and family and per planner over all (labelled **all**, last)."""
+    groups = defaultdict(list)
+    for r in rows:
+        if keep(r):
+            groups[(r['planner'], r['family'])].append(r)
+            groups[(r['planner'], 'all')].append(r)
+    order = sorted(groups, key=lambda g: (g[0], g[1] == 'all', g[1]))
+    return [(p, '**all**' if fam == 'all' else fam, groups[(p, fam)]) for p, fam in order]
+
+
 def timing_table(rows):
     """Markdown table per planner and family of the control tick: its time (p50 and p99
     per run: the median over runs, and the worst run's p99; the longest tick of all) and
     how late ticks started against their period (p99 per run: median and worst)."""
-    groups = defaultdict(list)
-    for r in rows:
-        if r['ticks']:
-            groups[(r['planner'], r['family'])].append(r)
-            groups[(r['planner'], 'all')].append(r)
+    groups = grouped(rows, lambda r: r['ticks'])
     lines = ['| planner | family | runs | tick p50 [ms] | tick p99 [ms] | worst run p99 [ms] '
              '| longest [ms] | late p99 [ms] | worst run late p99 [ms] |',
              '|---|---|---:|---:|---:|---:|---:|---:|---:|']
-    for (p, fam), rs in sorted(groups.items(), key=lambda g: (g[0][0], g[0][1] == 'all',
-                                                             g[0][1])):
+    for p, fam, rs in groups:
         def col(key):
             return [r[key] for r in rs]
         lines.append(
-            f'| {p} | {f"**{fam}**" if fam == "all" else fam} | {len(rs)} | '
+            f'| {p} | {fam} | {len(rs)} | '
             f'{_fmt(np.nanmedian(col("tick_ms_p50")))} | '
             f'{_fmt(np.nanmedian(col("tick_ms_p99")))} | {_fmt(np.nanmax(col("tick_ms_p99")))} '
             f'| {_fmt(np.nanmax(col("tick_ms_max")))} | '
@@ -174,18 +181,13 @@ def tracking_table(rows):
     """Markdown table per planner and family of the laser tracks' quality: position and
     velocity RMSE of matched tracks (medians over runs), missed and false tracks per scan
     and id switches (means)."""
-    groups = defaultdict(list)
-    for r in rows:
-        if math.isfinite(r['track_pos_rmse']):
-            groups[(r['planner'], r['family'])].append(r)
-            groups[(r['planner'], 'all')].append(r)
+    groups = grouped(rows, lambda r: math.isfinite(r['track_pos_rmse']))
     lines = ['| planner | family | runs | position RMSE [m] | velocity RMSE [m/s] | '
              'missed / scan | false / scan | id switches / run |',
              '|---|---|---:|---:|---:|---:|---:|---:|']
-    for (p, fam), rs in sorted(groups.items(), key=lambda g: (g[0][0], g[0][1] == 'all',
-                                                             g[0][1])):
+    for p, fam, rs in groups:
         lines.append(
-            f'| {p} | {f"**{fam}**" if fam == "all" else fam} | {len(rs)} | '
+            f'| {p} | {fam} | {len(rs)} | '
             f'{_fmt(np.nanmedian([r["track_pos_rmse"] for r in rs]), 3)} | '
             f'{_fmt(np.nanmedian([r["track_vel_rmse"] for r in rs]), 3)} | '
             f'{_fmt(np.mean([r["track_missed"] for r in rs]), 3)} | '
