@@ -18,6 +18,7 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
     out = tmp_path / 'out'
     files = [scenario_dir / 'gnron.yaml', scenario_dir / 'crossing_walker.yaml']
     assert main([*map(str, files), str(bad), '--planner', 'spsoipf', '--planner', 'pso', '--bag',
+                 '--animate', 'gnron',
                  '--jobs', '2', '--out', str(out), '--no-progress',
                  '--domain-base', str(201 + 2 * int(worker))]) == 0
     err = capsys.readouterr().err
@@ -33,6 +34,8 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
         assert r['ticks'] > 10 and r['tick_ms_p50'] > 0
     assert (out / 'gnron.png').stat().st_size > 10000
     assert (out / 'bags' / 'gnron__pso__s0' / 'metadata.yaml').exists()
+    assert (out / 'gnron__spsoipf__s0.gif').stat().st_size > 10000
+    assert not (out / 'crossing_walker__spsoipf__s0.gif').exists()
     summary = (out / 'summary.md').read_text()
     assert 'broken.yaml' in summary and '| spsoipf | **all** | 2 | 100% |' in summary
     judged = referee(files, out / 'trajectories', tmp_path)

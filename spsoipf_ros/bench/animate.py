@@ -54,6 +54,23 @@ class Views:
         return keep
 
 
+class Recording:
+    """A ``record`` hook for ros.run_scenario.run that keeps the run's :class:`Views`
+    (``views``), and :meth:`write` to animate the run afterwards."""
+
+    def __init__(self):
+        self.views = None
+
+    def __call__(self, node):
+        self.views = Views(node)
+
+    def write(self, scenario, trajectory_file, path):
+        """The GIF of the run whose trajectory CSV is ``trajectory_file``; returns the
+        number of frames."""
+        from spsoipf_ros.bench.plot import read_trajectory
+        return animate(scenario, read_trajectory(trajectory_file), self.views, path)
+
+
 def _points(msg):
     return np.array([[p.pose.position.x, p.pose.position.y] for p in msg.poses]
                     ).reshape(-1, 2)

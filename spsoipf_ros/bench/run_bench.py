@@ -2,7 +2,8 @@
 world in lockstep, J processes side by side, each in its own ROS domain.
 
 ``spsoipf-bench SCENARIO_OR_DIR... [--planner NAME]... [--seeds N] [--jobs J]
-[--perception tracks|scan|both] [--realtime] [--bag] [--fault NAME=L1,L2]... --out DIR``
+[--perception tracks|scan|both] [--realtime] [--bag] [--animate SCENARIO]...
+[--fault NAME=L1,L2]... --out DIR``
 writes DIR/results.csv (one row per run), DIR/trajectories/<scenario>__<planner>__s<seed>.csv,
 DIR/summary.md and one figure per scenario, DIR/<scenario>.png.
 """
@@ -51,15 +52,19 @@ def _init_worker(domains):
 
 
 def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception,
-             realtime, bag):
+             realtime, bag, gif):
+    from spsoipf_ros.bench.animate import Recording
     from spsoipf_ros.ros.run_scenario import run
     t0 = time.monotonic()
     world = {'perception': perception}
     if fault is not None:
         world.update({fault[0]: fault[1], 'fault_seed': seed})
+    recording = Recording() if gif else None
     out = run(scenario_path, planner_overrides(planner), seed, trajectory_file,
               wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'), world_params=world,
-              realtime=realtime, bag=bag)
+              realtime=realtime, bag=bag, record=recording)
+    if gif:
+        recording.write(load_scenario(scenario_path), trajectory_file, gif)
     out['wall_s'] = time.monotonic() - t0
     return out
 
@@ -93,14 +98,16 @@ def label(planner, fault):
 
 
 def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600.0,
-            progress=True, faults=(None,), perception='tracks', realtime=False, bags=False):
+            progress=True, faults=(None,), perception='tracks', realtime=False, bags=False,
+            animate=()):
     """Run every (scenario, planner, fault, seed); returns [(Scenario, label, seed,
     outcome)] with :func:`label`.
 
     scenarios: {path: Scenario}; faults: None (no fault) or (fake-world parameter, level);
     perception: what the fake world tells the planner (core.closed_loop.PERCEPTIONS);
     realtime: the world runs at wall-clock rate instead of in lockstep; bags: record each
-    run as a rosbag2 (MCAP) into out/bags/<scenario>__<planner>__s<seed>;
+    run as a rosbag2 (MCAP) into out/bags/<scenario>__<planner>__s<seed>; animate:
+    scenario names whose runs are also written as GIFs, out/<scenario>__<planner>__s<seed>.gif;
     the trajectories go to out/trajectories/. A run that raises is recorded with status
     'error' and the reason."""
     traj_dir, bag_dir = pathlib.Path(out) / 'trajectories', pathlib.Path(out) / 'bags'
@@ -123,10 +130,11 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
             bag = str(bag_dir / name) if bags else None
             if bags and pathlib.Path(bag).exists():
                 shutil.rmtree(bag)                  # a bag folder must be new
+            gif = str(pathlib.Path(out) / f'{name}.gif') if scn.name in animate else None
             futures[pool.submit(_run_one, str(path), planner, seed,
                                 str(traj_dir / f'{name}.csv'), wall_timeout, fault,
-                                perception, realtime, bag)] = (scn, label(planner, fault),
-                                                                 seed)
+                                perception, realtime, bag, gif)] = (scn, label(planner, fault),
+                                                                      seed)
         for n, fut in enumerate(as_completed(futures), 1):
             scn, planner, seed = futures[fut]
             try:
@@ -162,6 +170,9 @@ def main(argv=None):
                     'on a robot); use at most one job per core')
     ap.add_argument('--bag', action='store_true', help='record each run as a rosbag2 '
                     '(MCAP) into OUT/bags/<scenario>__<planner>__s<seed>')
+    ap.add_argument('--animate', action='append', default=[], metavar='SCENARIO',
+                    help='also write the runs of this scenario (by name) as GIFs '
+                    '(repeatable)')
     ap.add_argument('--fault', action='append', default=[], metavar='NAME=L1,L2',
                     help='also run with a fake-world fault at these levels (repeatable): '
                     + ', '.join(FAULTS))
@@ -196,7 +207,7 @@ def main(argv=None):
     t0 = time.monotonic()
     results = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
                       progress=not a.no_progress, faults=faults, perception=a.perception,
-                      realtime=a.realtime, bags=a.bag)
+                      realtime=a.realtime, bags=a.bag, animate=set(a.animate))
     summary = write_report(results, skipped, a.out, wall_s=time.monotonic() - t0,
                            jobs=a.jobs, perception=a.perception)
     print(summary)

@@ -168,14 +168,12 @@ def main(args=None):
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     if a.bag and pathlib.Path(a.bag).exists():
         ap.error(f'--bag {a.bag}: already exists')
-    views = {}
+    recording = None
     if a.animate:
-        from spsoipf_ros.bench.animate import Views
-
-        def record(node):
-            views['views'] = Views(node)
+        from spsoipf_ros.bench.animate import Recording
+        recording = Recording()
     result = run(a.scenario, params, a.seed, csv, world_params={'perception': a.perception},
-                 bag=a.bag, record=record if a.animate else None)
+                 bag=a.bag, record=recording)
     result.pop('tick_late_ms')
     ticks = sorted(result.pop('tick_ms'))
     if ticks:
@@ -185,10 +183,9 @@ def main(args=None):
     png = out / f'{scn.name}.png'
     plot_runs(scn, {'spsoipf': read_trajectory(csv)}, png)
     result.update(trajectory=str(csv), picture=str(png))
-    if a.animate:
-        from spsoipf_ros.bench.animate import animate
+    if recording is not None:
         gif = out / f'{scn.name}.gif'
-        result['frames'] = animate(scn, read_trajectory(csv), views['views'], gif)
+        result['frames'] = recording.write(scn, csv, gif)
         result['animation'] = str(gif)
     print(json.dumps(result, indent=2))
     return 0 if result['status'] == 'success' else 1
