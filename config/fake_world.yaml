@@ -11,6 +11,7 @@ fake_world:
     frame_id: odom
     child_frame_id: base_link
     trajectory_file: ''
+    per_goal_runs: true
     odom_noise: 0.0
     track_noise: 0.0
     track_dropout: 0.0

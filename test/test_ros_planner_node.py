@@ -331,3 +331,43 @@ def test_a_slow_guidance_search_does_not_hold_the_control_loop():
         assert planner.nav.guidance.path[-1].tolist() == [5.0, 0.0]
         assert drive(executor, probe, lambda: len(probe.cmds) > before + 3)
     assert not planner.worker._proc.is_alive()
+
+
+def test_fake_world_runs_on_after_an_outcome_and_each_goal_is_a_run(tmp_path):
+    # driven by hand: no run (and no timeout) before a goal; the first goal's run succeeds
+    # and its outcome stays latched while odometry and the clock go on; a second goal is a
+    # second run, with its own outcome and trajectory file
+    scn = tmp_path / 'open.yaml'
+    scn.write_text(yaml.safe_dump({'name': 'open', 'robot': {'start': [0, 0, 0], 'radius': 0.2},
+                                   'goal': [9, 9], 'time_limit': 3.0}))
+    outcomes = []
+    with ros_context() as (context, executor, _):
+        world = FakeWorldNode(context=context, parameter_overrides=[
+            Parameter('scenario', value=str(scn)),
+            Parameter('trajectory_file', value=str(tmp_path / 'run.csv'))])
+        planner = PlannerNode(context=context, parameter_overrides=[
+            Parameter('use_sim_time', value=True)])
+        probe = Node('probe', context=context)
+        for n in (world, planner, probe):
+            executor.add_node(n)
+        probe.create_subscription(String, 'fake_world/outcome', lambda m: outcomes.append(
+            yaml.safe_load(m.data)), QoSProfile(depth=10,
+                                                durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+        from spsoipf_ros.ros.send_goal import GoalSender
+        sender = GoalSender(probe)
+        assert spin_until(executor, lambda: world.world.t > 3.5, 20.0)  # past time_limit
+        assert world.world.status == 'idle'
+        try:
+            for run, goal in ((1, (1.0, 0.0)), (2, (2.0, 0.0))):
+                assert sender.send(executor, *goal)
+                assert sender.wait(executor, 30.0) == 'reached'
+                assert spin_until(executor, lambda: outcomes and outcomes[-1]['run'] == run
+                                  and outcomes[-1]['status'] == 'success', 10.0)
+                t = world.world.t
+                assert spin_until(executor, lambda: world.world.t > t + 0.5, 20.0)
+                assert world.world.status == 'success' and outcomes[-1]['run'] == run
+                assert (tmp_path / f'run_{run}.csv').exists()
+        finally:
+            for n in (world, planner, probe):
+                n.destroy_node()
+    assert outcomes[-1]['time'] < 3.0 < world.world.t     # counted from its goal

@@ -24,7 +24,11 @@ class World:
     most PHYSICS_STEP and stops at the first collision, arrival or the time limit.
 
     status: 'running', 'success', 'collision' or 'timeout'. rows: logged (t, x, y, yaw, v, w)
-    at every physics step, the trajectory layout of the format.
+    at every physics step, the trajectory layout of the format. goal (2,) [m] and started
+    [s]: the run's goal (the scenario's at first) and when it started; :meth:`start_run`
+    starts another from where the robot is, and with ``keep_going`` :meth:`advance` goes on
+    after an outcome (walkers walking, the robot obeying commands, or standing where it
+    collided) without judging it.
     """
 
     def __init__(self, scenario, physics_step=PHYSICS_STEP):
@@ -41,10 +45,16 @@ class World:
         self.t = 0.0
         self.x, self.y, self.yaw = (float(a) for a in s.start)
         self.v = self.w = 0.0
+        self.start_run(s.goal)
+
+    def start_run(self, goal):
+        """A new run to ``goal`` (2,) [m] from here and now: judged afresh, its time limit
+        counted from now, its rows starting here."""
+        self.goal, self.started = np.asarray(goal, dtype=float), self.t
         self.status = 'running'
         self.path_length = 0.0
         self.min_clearance = self.clearance()
-        self.rows = [(0.0, self.x, self.y, self.yaw, 0.0, 0.0)]
+        self.rows = [(self.t, self.x, self.y, self.yaw, self.v, self.w)]
 
     def obstacles_at(self, t=None):
         """(M, 2) obstacle centres at time t (default now) [m]."""
@@ -62,27 +72,35 @@ class World:
             c.append(np.min(box_clearance(p, self.boxes)) - s.robot_radius)
         return float(min(c))
 
-    def advance(self, v, w, duration):
-        """Apply (v, w) [m/s, rad/s] for ``duration`` [s]; returns the status."""
+    def advance(self, v, w, duration, keep_going=False):
+        """Apply (v, w) [m/s, rad/s] for ``duration`` [s]; returns the status. The run
+        stops at its outcome, or, with ``keep_going``, time goes on (the robot standing
+        where it collided)."""
         n = max(1, int(math.ceil(duration / self.physics_step - 1e-9)))
         dt = duration / n
         s = self.scenario
         for _ in range(n):
             if self.status != 'running':
-                break
+                if not keep_going:
+                    break
+                if self.status == 'collision':
+                    v = w = 0.0
             x, y, yaw = arc_step(self.x, self.y, self.yaw, v, w, dt)
-            self.path_length += math.hypot(float(x) - self.x, float(y) - self.y)
+            step = math.hypot(float(x) - self.x, float(y) - self.y)
             self.x, self.y, self.yaw = float(x), float(y), float(wrap_angle(yaw))
             self.t = round(self.t + dt, 9)
             self.v, self.w = float(v), float(w)
+            if self.status != 'running':
+                continue
+            self.path_length += step
             self.rows.append((self.t, self.x, self.y, self.yaw, self.v, self.w))
             clear = self.clearance()
             self.min_clearance = min(self.min_clearance, clear)
             if clear < 0:
                 self.status = 'collision'
-            elif math.hypot(self.x - s.goal[0], self.y - s.goal[1]) <= s.goal_tolerance:
+            elif math.hypot(self.x - self.goal[0], self.y - self.goal[1]) <= s.goal_tolerance:
                 self.status = 'success'
-            elif self.t >= s.time_limit - 1e-9:
+            elif self.t - self.started >= s.time_limit - 1e-9:
                 self.status = 'timeout'
         return self.status
 

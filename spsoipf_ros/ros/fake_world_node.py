@@ -4,17 +4,21 @@ Integrates unicycle kinematics from ``cmd_vel``, publishes ``odom``, by ``percep
 ``obstacles`` (the MarkerArray the planner reads) and ``map``, or a simulated laser's
 ``scan`` (sensor_msgs/LaserScan, ray cast against obstacles and map cells), or both,
 ``/clock`` and the run's outcome on ``~/outcome`` (std_msgs/String holding JSON).
-``~/reset`` (std_srvs/Trigger) starts the run again.
+``~/reset`` (std_srvs/Trigger) starts the run again. With ``per_goal_runs`` (the default)
+each goal on ``goal_pose`` starts a run from where the robot is and the world runs on
+after its outcome, which stays latched on ``~/outcome``; without, one run from start-up
+to the scenario's goal, and the world stops at its outcome (the benchmark's way).
 In lockstep, simulated time advances ``lockstep_period`` per cmd_vel received (or after
 ``lockstep_timeout`` of wall time without one), so a run is as fast as the planner.
 """
 import json
 import math
+import pathlib
 import time
 from dataclasses import replace
 
 import numpy as np
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -48,6 +52,11 @@ class FakeWorldNode(Node):
         self.scenario = load_scenario(self.values['scenario'])
         self.world = World(self.scenario, self.values['physics_step'])
         v = self.values
+        self.per_goal = v['per_goal_runs']
+        self.run = 0                   # runs started (per goal), 0 before the first goal
+        self.judged = None             # the run whose outcome was logged
+        if self.per_goal:
+            self.world.status = 'idle'                  # no run until a goal comes
         self.faults = Faults(np.random.default_rng(v['fault_seed']), v['odom_noise'],
                              v['track_noise'], v['track_dropout'], v['message_delay'],
                              v['cmd_loss'])
@@ -73,7 +82,15 @@ class FakeWorldNode(Node):
                 m.occupied, m.resolution, m.origin, self.values['frame_id'],
                 convert.sec_to_stamp(0.0)))
         self.create_subscription(Twist, 'cmd_vel', self.on_cmd_vel, 10)
+        if self.per_goal:
+            self.create_subscription(PoseStamped, 'goal_pose', self.on_goal, 10)
         self.create_service(Trigger, '~/reset', self.on_reset)
+        self.get_logger().info(
+            f'scenario {self.scenario.name} ({self.values["scenario"]}): '
+            f'{len(self.scenario.obstacles)} obstacles'
+            f'{", a map" if self.scenario.map is not None else ""}; '
+            + ('each goal on goal_pose starts a run' if self.per_goal else
+               f'one run to ({self.scenario.goal[0]:g}, {self.scenario.goal[1]:g})'))
         period = 1.0 / self.values['publish_rate']
         self.timer = self.create_timer(0.005 if self.values['lockstep'] else period,
                                        self.on_timer)
@@ -88,11 +105,30 @@ class FakeWorldNode(Node):
         if not self.faults.command_lost():
             self.command, self.command_time = (v, w), self.world.t
         self.pending = True
-        if self.values['lockstep'] and self.world.status == 'running':
+        if self.values['lockstep'] and (self.world.status == 'running' or self.per_goal):
             self.step(self.values['lockstep_period'])     # at once: as fast as the planner
+
+    def on_goal(self, msg):
+        """A goal starts a new run from where the robot is (per_goal_runs)."""
+        if msg.header.frame_id != self.values['frame_id']:
+            self.get_logger().warn(f'goal ignored: frame "{msg.header.frame_id}" is not '
+                                   f'"{self.values["frame_id"]}"')
+            return
+        goal = (msg.pose.position.x, msg.pose.position.y)
+        if not all(math.isfinite(g) for g in goal):
+            return
+        self.run += 1
+        self.world.start_run(goal)
+        self.written = False
+        self.get_logger().info(f'run {self.run}: to ({goal[0]:.2f}, {goal[1]:.2f}) at '
+                               f't = {self.world.t:.2f} s')
+        self.publish_outcome()
 
     def on_reset(self, request, response):
         self.world.reset()
+        if self.per_goal:
+            self.world.status = 'idle'
+        self.judged = None
         self.faults.clear()
         self.command, self.command_time, self.pending, self.written = (0.0, 0.0), None, \
             False, False
@@ -102,7 +138,7 @@ class FakeWorldNode(Node):
         return response
 
     def on_timer(self):
-        if self.world.status != 'running':
+        if self.world.status != 'running' and not self.per_goal:
             return
         if self.values['lockstep']:
             waited = time.monotonic() - self.waiting_since
@@ -116,7 +152,8 @@ class FakeWorldNode(Node):
         """Simulate the rest of the run at once with the robot stopped (moving obstacles may
         still hit it): for an in-process harness that knows no command will come."""
         if self.world.status == 'running':
-            self.world.advance(0.0, 0.0, self.scenario.time_limit - self.world.t)
+            self.world.advance(0.0, 0.0, self.scenario.time_limit
+                               - (self.world.t - self.world.started))
             self.publish_state()
 
     def step(self, duration):
@@ -125,7 +162,7 @@ class FakeWorldNode(Node):
         fresh = self.command_time is not None and \
             self.world.t - self.command_time <= self.values['cmd_timeout']
         v, w = self.command if fresh else (0.0, 0.0)
-        self.world.advance(v, w, duration)
+        self.world.advance(v, w, duration, keep_going=self.per_goal)
         self.pending, self.waiting_since = False, time.monotonic()
         self.publish_state()
 
@@ -156,16 +193,26 @@ class FakeWorldNode(Node):
 
     def outcome(self):
         w = self.world
-        return {'scenario': self.scenario.name, 'status': w.status, 'time': round(w.t, 4),
+        return {'scenario': self.scenario.name, 'run': self.run, 'status': w.status,
+                'time': round(w.t - w.started, 4),
                 'path_length': round(w.path_length, 4),
                 'min_clearance': None if not np.isfinite(w.min_clearance)
                 else round(w.min_clearance, 4)}
 
     def publish_outcome(self):
-        self.outcome_pub.publish(String(data=json.dumps(self.outcome())))
-        if self.world.status != 'running' and not self.written and \
-                self.values['trajectory_file']:
-            self.world.write_trajectory(self.values['trajectory_file'])
+        outcome = self.outcome()
+        self.outcome_pub.publish(String(data=json.dumps(outcome)))
+        if self.world.status in ('running', 'idle') or self.judged == self.run:
+            return
+        self.judged = self.run
+        self.get_logger().info(f'run {self.run}: {outcome["status"]} after '
+                               f'{outcome["time"]:.2f} s, path {outcome["path_length"]:.2f} m')
+        path = self.values['trajectory_file']
+        if path and not self.written:
+            if self.per_goal:
+                p = pathlib.Path(path)
+                path = str(p.with_name(f'{p.stem}_{self.run}{p.suffix}'))
+            self.world.write_trajectory(path)
             self.written = True
 
 

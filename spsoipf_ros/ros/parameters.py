@@ -72,7 +72,13 @@ FAKE_WORLD_NODE = {
     'publish_rate': Spec(50.0, 'Rate of odom and obstacles outside lockstep [Hz]', 1.0, 500.0),
     'frame_id': Spec('odom', 'Frame of odometry and obstacles'),
     'child_frame_id': Spec('base_link', 'Child frame of odometry'),
-    'trajectory_file': Spec('', 'Write the trajectory CSV here when a run ends ("" = no)'),
+    'trajectory_file': Spec('', 'Write the trajectory CSV here when a run ends ("" = no; '
+                            'with per_goal_runs, run N goes to <stem>_N.csv)'),
+    'per_goal_runs': Spec(True, 'Each goal on goal_pose starts a run from where the robot '
+                          'is, its time limit counted from then, and the world runs on '
+                          'after an outcome (the outcome latched); false: one run from '
+                          'start-up to the scenario\'s goal, after which the world stops, '
+                          'as the benchmark runs it'),
     'odom_noise': Spec(0.0, 'Fault: std of the noise on odometry position [m] and yaw [rad]',
                        0.0, 10.0),
     'track_noise': Spec(0.0, 'Fault: std of the noise on obstacle centres [m]', 0.0, 10.0),

@@ -78,7 +78,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         world_values = node_file_parameters('fake_world.yaml', 'fake_world')
         world_values.update(world_params or {})
         world_values.update(scenario=str(scenario_path), lockstep=not realtime,
-                            trajectory_file=str(trajectory_file))
+                            trajectory_file=str(trajectory_file), per_goal_runs=False)
         if realtime:
             world_values.update(publish_rate=REALTIME_RATE)
         world = FakeWorldNode(context=context, parameter_overrides=overrides(world_values))
