@@ -82,3 +82,37 @@ def test_the_still_obstacle_d0_cap_waits_for_static_time():
     # a walker pausing for one tick keeps its predictive d0; one standing for static_time,
     # as the static world counts it, is capped; a moving one never
     assert p.influence_cap.tolist() == [np.inf, 0.2, np.inf]
+
+
+@pytest.mark.parametrize('max_obstacle_speed', [0.0, 1.2])
+def test_d0_is_eq_8_worked_by_hand(max_obstacle_speed):
+    # method.md section 3, with T = 1 s, d01 = 0.5 m, v_max = 0.8 m/s: an observed walker
+    # at 0.5 m/s and a robot at 0.4 m/s: 1 * (0.4 + 0.5) + 0.5 = 1.4 m; a track of unknown
+    # velocity: 1 * (0.4 + 1.2) + 0.5 = 2.1 m with a known bound, else 1 * 2 * 0.8 + 0.5
+    # = 2.1 m whatever the robot's speed
+    cfg = PlannerConfig(max_obstacle_speed=max_obstacle_speed)
+    tracks = Tracks([[3.0, 0.0], [0.0, 3.0]], [0.3, 0.3], [[0.3, 0.4], [0.0, 0.0]],
+                    observed=[True, False])
+    p = Problem(cfg=cfg, pose=np.zeros(3), command=np.zeros(2), goal=np.array([5.0, 0.0]),
+                target=np.array([5.0, 0.0]), tracks=tracks, times=np.array([0.1]),
+                preferred_speed=0.8)
+    base, slope = p.influence
+    for robot_speed, unknown in ((0.4, 2.1), (0.0, 1.7 if max_obstacle_speed else 2.1)):
+        d0 = base + slope * robot_speed
+        assert d0[0] == pytest.approx(1.0 * (robot_speed + 0.5) + 0.5)
+        assert d0[1] == pytest.approx(unknown)
+
+
+def test_a_faster_walker_repels_from_farther():
+    # end to end: the same walker 1.8 m ahead (1.35 m of clearance), one 0.1 s step: its
+    # d0 (eq. 8) grows with its speed, 1.0 m standing (no repulsion), 1.5 m at 0.5 m/s,
+    # 2.0 m at 1 m/s, and the repulsion of driving at it with it
+    costs = []
+    for speed in (0.0, 0.5, 1.0):
+        tracks = Tracks([[1.8, 0.0]], [0.25], [[0.0, speed]])
+        p = Problem(cfg=PlannerConfig(cost_terms=['repulsion']), pose=np.zeros(3),
+                    command=np.array([0.5, 0.0]), goal=np.array([6.0, 0.0]),
+                    target=np.array([6.0, 0.0]), tracks=tracks, times=np.array([0.1]),
+                    preferred_speed=0.8)
+        costs.append(evaluate(p, np.array([[0.5, 0.0]]))[1]['repulsion'][0])
+    assert 0 == costs[0] < costs[1] < costs[2]
