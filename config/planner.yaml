@@ -65,7 +65,7 @@ spsoipf_planner:
     barrier_weight: 1000.0
     goal_distance_weight: 1.0
     proximity_weight: 1.0
-    people_weight: 1.0
+    people_weight: 0.5
     evasion_weight: 2.0
     control_frequency: 10.0
     odom_timeout: 0.5

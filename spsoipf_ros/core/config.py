@@ -151,7 +151,7 @@ PARAMETERS = {
     'barrier_weight': Spec(1000.0, 'Weight of the collision barrier', 0.0, 1e12),
     'goal_distance_weight': Spec(1.0, 'Weight of the plain goal distance (mere PSO)', 0.0, 1e9),
     'proximity_weight': Spec(1.0, 'Weight of the obstacle-proximity term (DWA)', 0.0, 1e9),
-    'people_weight': Spec(1.0, 'Weight of the distance kept to moving obstacles', 0.0, 1e9),
+    'people_weight': Spec(0.5, 'Weight of the distance kept to moving obstacles', 0.0, 1e9),
     'evasion_weight': Spec(2.0, 'Weight of the time to collision with the robot at rest at '
                            'the rollout end', 0.0, 1e9),
 }
