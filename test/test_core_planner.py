@@ -190,3 +190,17 @@ def test_pursuit_along_a_path_keeps_to_it_round_a_bend_and_stops_at_its_end():
     off = np.abs(np.hypot(poses[:, 0], poses[:, 1] - 1.5) - 1.5)
     assert off.max() < 0.2 and poses[:, 0].max() > 1.4    # round the bend, on it
     assert np.hypot(*(poses[-1, :2] - bend[-1])) < 0.15 and abs(cmds[0, -1, 0]) < 0.05
+
+
+def test_dead_reckoning_carries_a_delayed_pose_by_the_commands_sent_since():
+    from spsoipf_ros.core.kinematics import dead_reckon
+    pose = np.array([1.0, 2.0, 0.0])
+    # standing still, then 0.8 m/s straight from t = 10.1 s: at 10.4 s, 0.24 m on
+    sent = [(9.9, 0.0, 0.0), (10.1, 0.8, 0.0), (10.2, 0.8, 0.0), (10.3, 0.8, 0.0)]
+    np.testing.assert_allclose(dead_reckon(pose, 10.1, 10.4, sent), [1.24, 2.0, 0.0])
+    # the command in force at the pose's stamp counts from the stamp; an arc is exact
+    arc = dead_reckon(pose, 10.15, 10.4, [(10.1, 0.5, 0.5)])
+    x, y, yaw = arc_step(1.0, 2.0, 0.0, 0.5, 0.5, 0.25)
+    np.testing.assert_allclose(arc, [x, y, yaw])
+    np.testing.assert_allclose(dead_reckon(pose, 10.4, 10.4, sent), pose)   # no age
+    np.testing.assert_allclose(dead_reckon(pose, 1.0, 2.0, []), pose)      # no commands

@@ -371,3 +371,19 @@ def test_fake_world_runs_on_after_an_outcome_and_each_goal_is_a_run(tmp_path):
             for n in (world, planner, probe):
                 n.destroy_node()
     assert outcomes[-1]['time'] < 3.0 < world.world.t     # counted from its goal
+
+
+def test_delayed_odometry_is_carried_to_now_by_the_commands_sent(rig):
+    # odometry stamped 0.3 s ago while the robot has been commanded 0.8 m/s: the tick
+    # plans from 0.24 m further on; fresh odometry is taken as it is
+    planner, probe, executor = rig
+    now = planner.now()
+    planner.sent.extend([(now - 0.5, 0.8, 0.0), (now - 0.2, 0.8, 0.0)])
+    msg = convert.odometry(1.0, 0.0, 0.0, 0.8, 0.0, 'odom', 'base_link',
+                           convert.sec_to_stamp(now - 0.3))
+    planner.on_odometry(msg)
+    state = planner.current_state(now)
+    assert state.x == pytest.approx(1.24) and state.v == 0.8
+    planner.on_odometry(convert.odometry(1.0, 0.0, 0.0, 0.8, 0.0, 'odom', 'base_link',
+                                         convert.sec_to_stamp(now)))
+    assert planner.current_state(now).x == 1.0

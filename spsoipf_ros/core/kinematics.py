@@ -171,6 +171,23 @@ def rollout(pose, commands, dt):
     return out
 
 
+def dead_reckon(pose, since, now, commands):
+    """Where a pose measured at ``since`` [s] is at ``now`` [s], moved exactly by the
+    commands sent meanwhile: pose (3,) [m, m, rad]; commands: [(t [s], v, w)] in time
+    order, each in force from t until the next (the last sent before ``since`` at first;
+    none: standing). Returns (3,)."""
+    x, y, yaw = (float(a) for a in pose)
+    v = w = 0.0
+    for t, cv, cw in commands:
+        if t <= since:
+            v, w = cv, cw
+    t = since
+    for when, cv, cw in [c for c in commands if since < c[0] < now] + [(now, 0.0, 0.0)]:
+        x, y, yaw = arc_step(x, y, yaw, v, w, when - t)
+        t, v, w = when, cv, cw
+    return np.array([float(x), float(y), float(yaw)])
+
+
 def wrap_angle(a):
     """Wrap angles to [-pi, pi)."""
     return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi

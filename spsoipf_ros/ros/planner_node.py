@@ -2,6 +2,7 @@
 SPSO-IPF epoch per control tick; a clamped ``cmd_vel`` out. Plumbing only: convert, cache,
 call, publish."""
 import time
+from collections import deque
 
 import numpy as np
 import rclpy
@@ -17,13 +18,13 @@ from visualization_msgs.msg import MarkerArray
 from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
 from spsoipf_ros.core.guidance import search
 from spsoipf_ros.core.guidance_worker import GuidanceWorker
-from spsoipf_ros.core.kinematics import pursuit
+from spsoipf_ros.core.kinematics import dead_reckon, pursuit
 from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.perception import Perception
 from spsoipf_ros.core.pose_history import PoseHistory
 from spsoipf_ros.core.tracking import TrackTable
-from spsoipf_ros.core.types import concat_tracks
+from spsoipf_ros.core.types import RobotState, concat_tracks
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
@@ -36,6 +37,8 @@ PERCEPTION_PARAMETERS = tuple(k for k in PLANNER_NODE if k.startswith((
 """What the laser perception is built from (a change rebuilds it, forgetting its tracks)."""
 LOCAL_MAP_PERIOD = 0.5
 """Least time [s] between two publications of ``~/local_map`` (for RViz)."""
+SENT_KEPT = 200
+"""Commands kept for carrying delayed odometry to now (20 s at 10 Hz, 6.7 s at 30 Hz)."""
 VIEWS_PERIOD = 0.2
 """Least time [s] between two publications of ``~/plan`` and ``~/swarm`` (for RViz)."""
 
@@ -63,6 +66,8 @@ class PlannerNode(Node):
         self.last_tick = None
         self.poses = PoseHistory()   # odometry by its stamps, to place scans
         self.command_sent = None     # node-clock time [s] the last command went out
+        self.sent = deque(maxlen=SENT_KEPT)   # (node-clock time [s], v, w) of each command
+        self.odom_stamp = None       # stamp [s] of the newest odometry
         self.scans = 0               # scans taken
         self.local_map_sent = -float('inf')
         self.views_sent = -float('inf')     # node-clock time [s] of the last ~/plan, ~/swarm
@@ -140,6 +145,7 @@ class PlannerNode(Node):
             return
         self.state, self.odom_frame, self.odom_received = state, frame, self.now()
         stamp = convert.stamp_to_sec(msg.header.stamp) or self.odom_received
+        self.odom_stamp = stamp
         self.poses.add(stamp, state.x, state.y, state.yaw, state.v, state.w)
 
     def on_goal(self, msg):
@@ -286,6 +292,7 @@ class PlannerNode(Node):
             self.tracks.clear()
             self.perception.clear()
             self.poses.clear()
+            self.sent.clear()
             self.nav.reset()
             self.state = self.odom_received = None      # odometry of the old timeline
         self.last_tick = now
@@ -306,7 +313,7 @@ class PlannerNode(Node):
         period = nominal if self.command_sent is None else \
             min(max(now - self.command_sent, 0.0), 2.0 * nominal)
         decision = self.nav.tick(
-            now, self.state, concat_tracks(s.tracks(now) for s in seen),
+            now, self.current_state(now), concat_tracks(s.tracks(now) for s in seen),
             concat_tracks(s.tracks(now, still_for) for s in seen),
             combine(self.walls(), self.perception.walls()), period)
         if decision.status != 'navigating':
@@ -337,12 +344,25 @@ class PlannerNode(Node):
                 self.get_logger().warn(f'stopping: {reason}', throttle_duration_sec=5.0)
         self.set_status(status)
 
+    def current_state(self, now):
+        """The robot now: the newest odometry, carried from its stamp to now [s] by the
+        commands sent since (a delayed pose would put the robot where it was; at 0.8 m/s,
+        0.3 s of delay is 24 cm), with the command in force as its velocity. Odometry
+        stamped in the future, or older than odom_timeout, is taken as it is."""
+        s = self.state
+        age = now - self.odom_stamp
+        if not 0.0 < age <= self.values['odom_timeout'] or not self.sent:
+            return s
+        x, y, yaw = dead_reckon((s.x, s.y, s.yaw), self.odom_stamp, now, list(self.sent))
+        return RobotState(x, y, yaw, *self.sent[-1][1:])
+
     def publish_command(self, command):
         """Publish ``command`` (v, w) clamped to the limits; it becomes the command the next
         tick ramps from, whichever path published it (plan, stop, halt, shutdown)."""
         command = self.cfg.limits.clamp(np.asarray(command, dtype=float))
         self.nav.command = command
         self.command_sent = self.now()
+        self.sent.append((self.command_sent, float(command[0]), float(command[1])))
         if np.any(command != 0):
             self.stopped = False
         self.cmd_pub.publish(convert.twist(command, self.values['stamped'],
