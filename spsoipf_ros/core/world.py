@@ -98,7 +98,8 @@ class World:
             self.min_clearance = min(self.min_clearance, clear)
             if clear < 0:
                 self.status = 'collision'
-            elif math.hypot(self.x - self.goal[0], self.y - self.goal[1]) <= s.goal_tolerance:
+            elif math.hypot(self.x - self.goal[0], self.y - self.goal[1]) \
+                    <= s.goal_tolerance + 1e-9:                 # the boundary counts
                 self.status = 'success'
             elif self.t - self.started >= s.time_limit - 1e-9:
                 self.status = 'timeout'
