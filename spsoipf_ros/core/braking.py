@@ -44,10 +44,11 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     rest, :func:`struck_at_rest`) while the chosen rollout keeps the safety margin
     (``plan_clearance`` (N,) [m], each rollout's least clearance): then the chosen is kept
     (committed), as braking would only choose who moves at contact.
-    Returns (command (2,), index into published or -1 for the braking, info)."""
+    Returns (command (2,), index into published or -1 for the braking, the braking's
+    rollout poses (K, 3) when it is -1 else None, info)."""
     cfg = problem.cfg
     if passes(problem, published[chosen][None])[0][0]:   # the common case: one rollout
-        return published[chosen], chosen, dict(braking='kept')
+        return published[chosen], chosen, None, dict(braking='kept')
     order = np.argsort(scores, kind='stable')
     order = order[order != chosen]
     _, first = np.unique(np.round(published[order], 6), axis=0, return_index=True)
@@ -58,10 +59,11 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     hits = np.flatnonzero(ok[:-1])
     if hits.size:
         j = int(picked[hits[0]])
-        return published[j], j, dict(braking='replaced', braking_rejected=int(hits[0]))
+        return published[j], j, None, dict(braking='replaced',
+                                           braking_rejected=int(hits[0]))
     futile = not ok[-1] or struck_at_rest(problem, batch.poses[-1:, -1, :2],
                                           problem.times[-1:])[0] > 0
     if futile and plan_clearance[chosen] >= cfg.safety_margin:
-        return published[chosen], chosen, dict(braking='committed',
-                                               braking_rejected=len(picked))
-    return stop, -1, dict(braking='brake', braking_rejected=len(picked))
+        return published[chosen], chosen, None, dict(braking='committed',
+                                                     braking_rejected=len(picked))
+    return stop, -1, batch.poses[-1], dict(braking='brake', braking_rejected=len(picked))

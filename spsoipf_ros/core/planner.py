@@ -9,7 +9,7 @@ import numpy as np
 
 from .braking import safe_command
 from .costs import Problem, evaluate
-from .kinematics import braking_sequences, pursuit, ramp, rollout, wrap_angle
+from .kinematics import pursuit, ramp, wrap_angle
 from .potentials import attractive_force, repulsive_force, repulsive_force_from_clearance
 from .swarm import (
     Swarm,
@@ -192,15 +192,15 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     dt = max(cfg.rollout_dt if period is None else float(finite_array('period', period, ())),
              0.0)
     published = limits.clamp(ramp(prev, batch.targets, limits, [dt])[:, 0])
-    j = i
+    j, path = i, None
     if cfg.braking_check:
-        command, j, braking = safe_command(problem, published, total, i, dt,
-                                           batch.min_clearance.min(axis=1))
+        command, j, path, braking = safe_command(problem, published, total, i, dt,
+                                                 batch.min_clearance.min(axis=1))
         info.update(braking)
     else:
         command = published[i]
-    path = batch.poses[j] if j >= 0 else rollout(problem.pose, braking_sequences(
-        command[None], limits, cfg.rollout_dt, steps), cfg.rollout_dt)[0]
+    if path is None:
+        path = batch.poses[j]
     info.update(tracks=len(tracks), tracks_relevant=relevant, tracks_considered=len(considered),
                 tracks_near=len(batch.near),
                 min_clearance=float(batch.min_clearance[i].min()),

@@ -141,8 +141,7 @@ class StaticWorld:
             blocked = c < inflate
             ok[live[blocked]] = False
             done = blocked | (at[live] >= length[live])
-            at[live] = np.minimum(at[live] + np.maximum(c - inflate, step), length[live]
-                                  + np.where(at[live] < length[live], 0.0, 1.0))
+            at[live] = np.minimum(at[live] + np.maximum(c - inflate, step), length[live])
             live = live[~done]
         return ok
 

@@ -49,8 +49,8 @@ class TrackTable:
     as the velocity) gives the standard deviations of the fitted position and slope, by
     least squares' formulas (a track's own noise, or how far it is from moving straight).
     An observation farther from the prediction than TURN_SIGMAS standard deviations of it
-    is a manoeuvre: the fit restarts from the observation
-    before it, unfiltered, its scatter at least the miss.
+    is a manoeuvre: the fit restarts from the observation before it, unfiltered, its
+    scatter at least the miss.
     """
 
     def __init__(self, timeout=1.0, smoothing=0.2, still_speed=0.05, window=1.0):
