@@ -54,7 +54,7 @@ class FakeWorldNode(Node):
         v = self.values
         self.per_goal = v['per_goal_runs']
         self.run = 0                   # runs started (per goal), 0 before the first goal
-        self.judged = None             # the run whose outcome was logged
+        self.judged = None             # the run whose outcome was logged (and written)
         if self.per_goal:
             self.world.status = 'idle'                  # no run until a goal comes
         self.faults = Faults(np.random.default_rng(v['fault_seed']), v['odom_noise'],
@@ -64,7 +64,6 @@ class FakeWorldNode(Node):
         self.command_time = None       # simulated time [s] the newest cmd_vel arrived at
         self.pending = False           # lockstep: a cmd_vel arrived since the last advance
         self.waiting_since = time.monotonic()
-        self.written = False
         self.laser = laser_spec(v)
         self.rng = np.random.default_rng(v['fault_seed'] + 1)        # laser noise
         self.next_scan = 0.0                 # simulated time [s] of the next scan
@@ -119,7 +118,6 @@ class FakeWorldNode(Node):
             return
         self.run += 1
         self.world.start_run(goal)
-        self.written = False
         self.get_logger().info(f'run {self.run}: to ({goal[0]:.2f}, {goal[1]:.2f}) at '
                                f't = {self.world.t:.2f} s')
         self.publish_outcome()
@@ -130,8 +128,7 @@ class FakeWorldNode(Node):
             self.world.status = 'idle'
         self.judged = None
         self.faults.clear()
-        self.command, self.command_time, self.pending, self.written = (0.0, 0.0), None, \
-            False, False
+        self.command, self.command_time, self.pending = (0.0, 0.0), None, False
         self.next_scan = 0.0
         self.publish_state()
         response.success, response.message = True, f'{self.scenario.name} reset'
@@ -208,12 +205,11 @@ class FakeWorldNode(Node):
         self.get_logger().info(f'run {self.run}: {outcome["status"]} after '
                                f'{outcome["time"]:.2f} s, path {outcome["path_length"]:.2f} m')
         path = self.values['trajectory_file']
-        if path and not self.written:
+        if path:
             if self.per_goal:
                 p = pathlib.Path(path)
                 path = str(p.with_name(f'{p.stem}_{self.run}{p.suffix}'))
             self.world.write_trajectory(path)
-            self.written = True
 
 
 def laser_spec(v):

@@ -55,7 +55,8 @@ def stamp_of(topic, msg, log_time):
 
 
 class Player(Node):
-    """Publishes the bag's inputs and its clock; records the planner's commands."""
+    """Publishes the bag's inputs and its clock; records the planner's commands and counts
+    its ticks (one /diagnostics each)."""
 
     def __init__(self, context, types):
         super().__init__('spsoipf_replay', context=context)
@@ -63,16 +64,22 @@ class Player(Node):
             message_class(msgtype), topic.lstrip('/'),
             LATCHED if topic == '/map' else 10) for topic, msgtype in types.items()}
         self.clock = self.create_publisher(Clock, '/clock', 10)
-        self.commands = []                      # (clock [s], v, w)
-        self.now_s = 0.0
+        self.commands = []                      # (its tick's stamp [s], v, w)
+        self.ticks = 0
+        self.now_ns = 0
         self.create_subscription(           # stamped: each command says its tick
             message_class('geometry_msgs/msg/TwistStamped'), 'cmd_vel',
             lambda m: self.commands.append((convert.stamp_to_sec(m.header.stamp),
                                             *convert.twist_command(m.twist))), 100)
+        self.create_subscription(message_class('diagnostic_msgs/msg/DiagnosticArray'),
+                                 '/diagnostics', self._count, 100)
+
+    def _count(self, _):
+        self.ticks += 1
 
     def tick_clock(self, ns):
-        self.now_s = ns * 1e-9
-        self.clock.publish(Clock(clock=convert.sec_to_stamp(self.now_s)))
+        self.now_ns = ns
+        self.clock.publish(Clock(clock=convert.sec_to_stamp(ns * 1e-9)))
 
 
 def timeline(messages, remap):
@@ -92,12 +99,12 @@ def timeline(messages, remap):
             m = getattr(m, 'twist', m)
             commands.append((t * 1e-9, m.linear.x, m.angular.z))
         elif topic == '/diagnostics':
-            for st in deserialize_message(raw, message_class(msgtype)).status:
+            m = deserialize_message(raw, message_class(msgtype))
+            for st in m.status:
                 kv = {k.key: k.value for k in st.values}
                 if st.hardware_id == 'spsoipf_planner' and 'v' in kv:
-                    ticks.append((convert.stamp_to_sec(
-                        deserialize_message(raw, message_class(msgtype)).header.stamp),
-                        float(kv['v']), float(kv['w'])))
+                    ticks.append((convert.stamp_to_sec(m.header.stamp), float(kv['v']),
+                                  float(kv['w'])))
         elif topic in INPUTS:
             msg = deserialize_message(raw, message_class(msgtype))
             inputs.append((stamp_of(topic, msg, t), topic, msgtype, raw))
@@ -144,10 +151,7 @@ def replay(bag, params=None, remap=None, domain_id=None):
             executor.spin_once(timeout_sec=0.05)
         period = int(round(1e9 / planner.values['control_frequency']))
         player.tick_clock(0)
-        sent, ticks = 0, []
-        counter = _TickCounter(context, ticks)
-        nodes.append(counter)
-        executor.add_node(counter)
+        sent = 0
         for c in steps(inputs, clock, period):
             while sent < len(inputs) and inputs[sent][0] < (c, 1):   # logged: after c
                 _, topic, _, raw = inputs[sent]
@@ -155,13 +159,13 @@ def replay(bag, params=None, remap=None, domain_id=None):
                 sent += 1
             for _ in range(3):
                 executor.spin_once(timeout_sec=0.0)
-            before = len(ticks)
-            due = c // period > int(player.now_s * 1e9 + 0.5) // period
+            before = player.ticks
+            due = c // period > player.now_ns // period
             player.tick_clock(c)
             wait = time.monotonic() + (TICK_WAIT if due else 0.0)
             while True:
                 executor.spin_once(timeout_sec=0.005)
-                if not due or len(ticks) > before or time.monotonic() > wait:
+                if not due or player.ticks > before or time.monotonic() > wait:
                     break
         for _ in range(10):
             executor.spin_once(timeout_sec=0.01)
@@ -170,15 +174,6 @@ def replay(bag, params=None, remap=None, domain_id=None):
         for n in nodes:
             n.destroy_node()
         rclpy.try_shutdown(context=context)
-
-
-class _TickCounter(Node):
-    """Counts the planner's /diagnostics (one per tick) into ``ticks``."""
-
-    def __init__(self, context, ticks):
-        super().__init__('spsoipf_replay_ticks', context=context)
-        self.create_subscription(message_class('diagnostic_msgs/msg/DiagnosticArray'),
-                                 '/diagnostics', lambda m: ticks.append(1), 100)
 
 
 def compare(recorded, replayed):
