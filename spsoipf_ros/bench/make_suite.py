@@ -5,7 +5,8 @@
 field solvable for the robot disc), ``crossing_crowd`` (walkers crossing the straight line
 to the goal at staggered times), ``barn`` (BARN-like cluttered maps, 5-25 % filled) and
 ``dense_crowd`` (14-24 walkers up to 1 m/s, crossing and pacing, some turning).
-The default is the first two; the same seed gives the same files.
+Families of several robots: see bench.fleet_families. The default is the first two; the
+same seed gives the same files.
 """
 import argparse
 import pathlib
@@ -14,6 +15,7 @@ import numpy as np
 import yaml
 from scipy.ndimage import gaussian_filter
 
+from spsoipf_ros.bench import fleet_families
 from spsoipf_ros.core.scenario import cell_boxes
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
@@ -128,7 +130,7 @@ def barn(rng, name, index=0, count=1):
 
 
 FAMILIES = {'static_clutter': static_clutter, 'crossing_crowd': crossing_crowd, 'barn': barn,
-            'dense_crowd': dense_crowd}
+            'dense_crowd': dense_crowd, **fleet_families.FAMILIES}
 DEFAULT_FAMILIES = ('static_clutter', 'crossing_crowd')
 
 

@@ -1,17 +1,20 @@
-"""A closed loop with no ROS: the navigator driving a World, for tests and quick tuning.
+"""A closed loop with no ROS: navigators driving a World, for tests and quick tuning.
 
-The navigator sees what the nodes would: the robot pose, and, by ``perception``, obstacle
-centres and radii sampled each control tick with velocities estimated by a TrackTable
-and the map's cells (``tracks``), or only a simulated laser's scans through
-core.perception (``scan``), or both; with ``faults``, through the same injected faults as
-the fake world's.
+Each robot's navigator sees what the nodes would: its pose, and, by ``perception``,
+obstacle centres and radii (the other robots among them) sampled each control tick with
+velocities estimated by a TrackTable and the map's cells (``tracks``), or only a
+simulated laser's scans through core.perception (``scan``), or both; with ``faults`` (one
+robot only), through the same injected faults as the fake world's; with ``intents``, the
+other robots' plans of the tick before (core.intents), as over DDS.
 """
 import numpy as np
 
+from .intents import Intent, IntentBoard
 from .laser import LaserPose, LaserSpec
 from .map_field import MapField, combine
 from .navigator import Navigator
 from .perception import Perception
+from .scenario import require_single
 from .tracking import TrackTable
 from .types import RobotState, concat_tracks
 from .world import World
@@ -19,50 +22,104 @@ from .world import World
 PERCEPTIONS = ('tracks', 'scan', 'both')
 
 
-def run(scenario, cfg, seed=0, control_period=0.1, faults=None, perception='tracks',
-        laser=LaserSpec(), perceive=None):
-    """Drive ``scenario`` to its end with ``cfg`` (through ``faults``, a core.faults.Faults,
-    if given); returns (World, list of Decisions). perception: one of PERCEPTIONS; laser:
-    the simulated laser (core.laser.LaserSpec), at the robot's centre; perceive: the
-    core.perception.Perception to use (a default one if None)."""
-    if perception not in PERCEPTIONS:
-        raise ValueError(f'perception: expected one of {PERCEPTIONS}, got {perception!r}')
-    cfg = cfg.with_values(goal_tolerance=scenario.goal_tolerance,
-                          robot_radius=scenario.robot_radius)
-    world = World(scenario)
-    table = TrackTable(timeout=1.0, still_speed=cfg.static_speed)
-    percept = perceive or Perception()
-    rng = np.random.default_rng(seed + 1_000_003)
-    nav = Navigator(cfg, np.random.default_rng(seed))
-    nav.set_goal(scenario.goal)
-    use_tracks, use_scan = perception != 'scan', perception != 'tracks'
-    walls = MapField.from_grid_map(scenario.map) if use_tracks else None
-    radii = np.array([o.radius for o in scenario.obstacles]).reshape(-1)
-    command, decisions, state, next_scan = np.zeros(2), [], None, 0.0
-    while world.status == 'running':
-        pose, centers, kept = (world.x, world.y, world.yaw), world.obstacles_at(), \
-            np.ones(len(radii), bool)
+def robot_seed(seed, robot):
+    """The seed of robot ``robot``'s (index) planner in a run seeded ``seed``."""
+    return seed + 7919 * robot
+
+
+class _Driver:
+    """One robot's navigator with what it perceives and the command it sent."""
+
+    def __init__(self, spec, cfg, seed, perceive, intents):
+        self.cfg = cfg.with_values(goal_tolerance=spec.goal_tolerance, robot_radius=spec.radius)
+        self.table = TrackTable(timeout=1.0, still_speed=self.cfg.static_speed)
+        self.percept = perceive or Perception()
+        self.nav = Navigator(self.cfg, np.random.default_rng(seed))
+        self.nav.set_goal(spec.goal)
+        self.board = IntentBoard(spec.name) if intents else None
+        self.command, self.decisions, self.state, self.next_scan = np.zeros(2), [], None, 0.0
+
+    def tick(self, world, i, faults, use_tracks, use_scan, laser, walls, rng):
+        """Perceive robot i's world now and decide; returns the command in force (2,)."""
+        body, cfg, now = world.bodies[i], self.cfg, world.t
+        centers, radii = world.discs(i)
+        pose, kept = (body.x, body.y, body.yaw), np.ones(len(radii), bool)
         if faults is not None:
             centers, kept = faults.tracks(centers)
             pose = faults.odometry(*pose)
-        if use_scan and world.t >= next_scan - 1e-9:
-            percept.process(world.scan(laser, LaserPose(), rng)[0], pose)
-            next_scan += 1.0 / laser.rate
-        seen = (RobotState(*pose, world.v, world.w), centers, kept, world.t)
-        for state, centers, kept, stamp in faults.send(world.t, seen) if faults else [seen]:
+        if use_scan and now >= self.next_scan - 1e-9:
+            self.percept.process(world.scan(laser, LaserPose(), rng, i)[0], pose)
+            self.next_scan += 1.0 / laser.rate
+        seen = (RobotState(*pose, body.v, body.w), centers, kept, now)
+        for self.state, centers, kept, stamp in faults.send(now, seen) if faults else [seen]:
             ids = np.flatnonzero(kept) if use_tracks else np.zeros(0, int)
-            table.update_many(list(ids), centers[ids], radii[ids], np.full(len(ids), stamp))
-        table.expire(world.t)
-        if nav.goal is not None and state is not None:
-            moving = [table.tracks(world.t)] + ([percept.tracks(world.t)] if use_scan else [])
-            still = [table.tracks(world.t, cfg.static_time)] + (
-                [percept.tracks(world.t, cfg.static_time)] if use_scan else [])
-            d = nav.tick(world.t, state, concat_tracks(moving), concat_tracks(still),
-                         combine(walls, percept.walls() if use_scan else None))
-            decisions.append(d)
-            if faults is None or not faults.command_lost():
-                command = d.command
-            if d.status != 'navigating':
-                nav.goal = None
-        world.advance(command[0], command[1], control_period)
-    return world, decisions
+            self.table.update_many(list(ids), centers[ids], radii[ids],
+                                   np.full(len(ids), stamp))
+        self.table.expire(now)
+        if self.nav.goal is None or self.state is None:
+            return self.command
+        moving = [self.table.tracks(now)] + ([self.percept.tracks(now)] if use_scan else [])
+        still = [self.table.tracks(now, cfg.static_time)] + (
+            [self.percept.tracks(now, cfg.static_time)] if use_scan else [])
+        tracks = concat_tracks(moving)
+        if self.board is not None:
+            tracks = self.board.apply(tracks, now)[0]
+        d = self.nav.tick(now, self.state, tracks, concat_tracks(still),
+                          combine(walls, self.percept.walls() if use_scan else None))
+        self.decisions.append(d)
+        if faults is None or not faults.command_lost():
+            self.command = d.command
+        if d.status != 'navigating':
+            self.nav.goal = None
+        return self.command
+
+    def intent(self, name, now, body, dt):
+        """This robot's plan of the last tick as an Intent, or None."""
+        step = self.decisions[-1].step if self.decisions else None
+        if step is None or step.path is None:
+            return None
+        points = np.vstack([[body.x, body.y], step.path[:, :2]])
+        return Intent(name, now + dt * np.arange(len(points)), points)
+
+
+def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None, perception='tracks',
+              laser=LaserSpec(), perceive=None, intents=True):
+    """Drive every robot of ``scenario`` to the end of the run with ``cfg``, robot i's
+    planner seeded robot_seed(seed, i); returns (World, [list of Decisions] per robot).
+    perception: one of PERCEPTIONS; laser: the simulated laser (core.laser.LaserSpec), at
+    each robot's centre; perceive: the core.perception.Perception to use (one robot; a
+    default one each if None); faults (core.faults.Faults): one robot only; intents: the
+    robots share their plans."""
+    if perception not in PERCEPTIONS:
+        raise ValueError(f'perception: expected one of {PERCEPTIONS}, got {perception!r}')
+    if len(scenario.robots) > 1 and (faults is not None or perceive is not None):
+        raise ValueError('faults, perceive: only for a scenario with one robot')
+    world = World(scenario)
+    drivers = [_Driver(r, cfg, robot_seed(seed, i), perceive, intents)
+               for i, r in enumerate(scenario.robots)]
+    rng = np.random.default_rng(seed + 1_000_003)
+    use_tracks, use_scan = perception != 'scan', perception != 'tracks'
+    walls = MapField.from_grid_map(scenario.map) if use_tracks else None
+    while world.status == 'running':
+        commands = [d.tick(world, i, faults, use_tracks, use_scan, laser, walls, rng)
+                    if world.bodies[i].status == 'running' else np.zeros(2)
+                    for i, d in enumerate(drivers)]
+        if intents and len(drivers) > 1:
+            said = [d.intent(r.name, world.t, b, d.cfg.rollout_dt)
+                    for d, r, b in zip(drivers, scenario.robots, world.bodies)]
+            for d in drivers:
+                for intent in said:
+                    if intent is not None:
+                        d.board.add(intent)
+        world.advance_all(commands, control_period)
+    return world, [d.decisions for d in drivers]
+
+
+def run(scenario, cfg, seed=0, control_period=0.1, faults=None, perception='tracks',
+        laser=LaserSpec(), perceive=None):
+    """Drive a one-robot ``scenario`` to its end (run_fleet); returns (World, list of
+    Decisions)."""
+    require_single(scenario, 'closed_loop.run')
+    world, decisions = run_fleet(scenario, cfg, seed, control_period, faults, perception,
+                                 laser, perceive, intents=False)
+    return world, decisions[0]

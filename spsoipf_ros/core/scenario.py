@@ -4,6 +4,7 @@ Unknown keys, missing required keys and wrong types are errors naming the key an
 """
 import math
 import pathlib
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,19 +58,55 @@ def cell_boxes(occupied, resolution, origin):
 
 
 @dataclass(frozen=True)
+class RobotSpec:
+    """One robot of a scenario: name (its ROS namespace, '' for a file's single ``robot``),
+    start (3,) x [m], y [m], yaw [rad]; goal (2,) [m]; radius and goal_tolerance [m]."""
+
+    name: str
+    start: np.ndarray
+    goal: np.ndarray
+    radius: float
+    goal_tolerance: float
+
+
+@dataclass(frozen=True)
 class Scenario:
-    """A parsed scenario; start (3,) x, y, yaw; goal (2,)."""
+    """A parsed scenario. robots: its RobotSpecs, one for a ``robot`` + ``goal`` file;
+    fleet: True for a ``robots:`` file (its trajectories are named per robot). start (3,),
+    robot_radius, goal (2,) and goal_tolerance are the first robot's, for code that drives
+    one robot (which refuses a fleet: :func:`require_single`)."""
 
     name: str
     description: str
-    start: np.ndarray
-    robot_radius: float
-    goal: np.ndarray
-    goal_tolerance: float
+    robots: tuple
     time_limit: float
     obstacles: tuple
     map: GridMap = None
     source: str = '<memory>'
+    fleet: bool = False
+
+    @property
+    def start(self):
+        return self.robots[0].start
+
+    @property
+    def robot_radius(self):
+        return self.robots[0].radius
+
+    @property
+    def goal(self):
+        return self.robots[0].goal
+
+    @property
+    def goal_tolerance(self):
+        return self.robots[0].goal_tolerance
+
+
+def require_single(scn, what):
+    """Raise ScenarioError when ``what`` (a tool for one robot) is given a fleet."""
+    if scn.fleet:
+        raise ScenarioError(f'{scn.source}: robots: {what} drives one robot; this file has '
+                            f'{len(scn.robots)} (run it with the fleet tools)')
 
 
 def _check_keys(where, data, required, optional, src):
@@ -145,16 +182,60 @@ def _map(src, data):
     return GridMap(grid, res, origin)
 
 
+ROBOT_NAME = re.compile(r'[a-z][a-z0-9_]*')
+
+
+def _robots(src, data, tolerance):
+    """The RobotSpecs of a ``robots:`` list, names checked."""
+    if not isinstance(data, list) or not data:
+        raise ScenarioError(f'{src}: robots: expected a non-empty list')
+    robots = []
+    for i, r in enumerate(data):
+        where = f'robots[{i}].'
+        _check_keys(where, r, ('name', 'start', 'goal', 'radius'), ('goal_tolerance',), src)
+        if not isinstance(r['name'], str) or not ROBOT_NAME.fullmatch(r['name']):
+            raise ScenarioError(f'{src}: {where}name: expected a ROS name matching '
+                                f'[a-z][a-z0-9_]*, got {r["name"]!r}')
+        robots.append(RobotSpec(
+            r['name'], _vector(src, where + 'start', r['start'], 3),
+            _vector(src, where + 'goal', r['goal'], 2),
+            _number(src, where + 'radius', r['radius'], low=0.0),
+            _number(src, where + 'goal_tolerance', r.get('goal_tolerance', tolerance),
+                    positive=True)))
+    names = [r.name for r in robots]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ScenarioError(f'{src}: robots.name: duplicate names {dup}')
+    for i, a in enumerate(robots):
+        for b in robots[i + 1:]:
+            gap = math.dist(a.start[:2], b.start[:2]) - a.radius - b.radius
+            if gap < 0:
+                raise ScenarioError(f'{src}: robots: {a.name} and {b.name} overlap at the '
+                                    f'start (clearance {gap:.3f} m)')
+    return tuple(robots)
+
+
 def parse_scenario(data, source='<memory>'):
     """Validate a loaded YAML mapping and return a :class:`Scenario`."""
     src = source
-    _check_keys('', data, ('name', 'robot', 'goal'),
+    fleet = isinstance(data, dict) and 'robots' in data
+    if fleet:
+        for bad in ('robot', 'goal'):
+            if bad in data:
+                raise ScenarioError(f'{src}: {bad}: not allowed with robots')
+    _check_keys('', data, ('name', 'robots') if fleet else ('name', 'robot', 'goal'),
                 ('description', 'goal_tolerance', 'time_limit', 'obstacles', 'map'), src)
     if not isinstance(data['name'], str) or not data['name']:
         raise ScenarioError(f'{src}: name: expected a non-empty string')
-    _check_keys('robot.', data['robot'], ('start', 'radius'), (), src)
-    start = _vector(src, 'robot.start', data['robot']['start'], 3)
-    radius = _number(src, 'robot.radius', data['robot']['radius'], low=0.0)
+    tolerance = _number(src, 'goal_tolerance', data.get('goal_tolerance', 0.2), positive=True)
+    if fleet:
+        robots = _robots(src, data['robots'], tolerance)
+    else:
+        _check_keys('robot.', data['robot'], ('start', 'radius'), (), src)
+        robots = (RobotSpec('', _vector(src, 'robot.start', data['robot']['start'], 3),
+                            _vector(src, 'goal', data['goal'], 2),
+                            _number(src, 'robot.radius', data['robot']['radius'], low=0.0),
+                            tolerance),)
     obstacles = data.get('obstacles') or []
     if not isinstance(obstacles, list):
         raise ScenarioError(f'{src}: obstacles: expected a list')
@@ -167,17 +248,16 @@ def parse_scenario(data, source='<memory>'):
     if not isinstance(desc, str):
         raise ScenarioError(f'{src}: description: expected a string')
     scn = Scenario(
-        name=data['name'], description=desc, start=start, robot_radius=radius,
-        goal=_vector(src, 'goal', data['goal'], 2),
-        goal_tolerance=_number(src, 'goal_tolerance', data.get('goal_tolerance', 0.2),
-                               positive=True),
+        name=data['name'], description=desc, robots=robots,
         time_limit=_number(src, 'time_limit', data.get('time_limit', 120.0), positive=True),
         obstacles=obs, map=_map(src, data['map']) if data.get('map') is not None else None,
-        source=src)
-    for o, clear in zip(obs, start_clearances(scn)):
-        if clear < 0:
-            raise ScenarioError(f'{src}: obstacles[{ids.index(o.id)}] ({o.id}): overlaps the '
-                                f'robot at the start (clearance {clear:.3f} m)')
+        source=src, fleet=fleet)
+    for robot in robots:
+        for o, clear in zip(obs, start_clearances(scn, robot)):
+            if clear < 0:
+                who = f'robot {robot.name}' if robot.name else 'the robot'
+                raise ScenarioError(f'{src}: obstacles[{ids.index(o.id)}] ({o.id}): overlaps '
+                                    f'{who} at the start (clearance {clear:.3f} m)')
     return scn
 
 
@@ -220,10 +300,12 @@ def obstacle_velocities(obstacles, t, dt=1e-3):
         / (t + dt - max(t - dt, 0))
 
 
-def start_clearances(scn):
-    """(M,) clearance of the robot disc at the start to each obstacle at t = 0 [m]."""
+def start_clearances(scn, robot=None):
+    """(M,) clearance of a robot's disc (a RobotSpec, default the first) at the start to
+    each obstacle at t = 0 [m]."""
+    robot = robot or scn.robots[0]
     if not scn.obstacles:
         return np.zeros(0)
     c = obstacle_positions(scn.obstacles, 0.0)
     r = np.array([o.radius for o in scn.obstacles])
-    return np.linalg.norm(c - scn.start[:2], axis=1) - r - scn.robot_radius
+    return np.linalg.norm(c - robot.start[:2], axis=1) - r - robot.radius

@@ -60,7 +60,10 @@ class Tracks:
     False where it is a placeholder (zeros) and d0 falls back to eq. 8's other cases;
     position_std: (M,) [m] and velocity_std: (M,) [m/s], the standard deviations of the
     estimated centre and velocity (per axis; zeros: exact); still_for: (M,) [s], how long
-    each has stood still (zeros: moving, or not known to stand).
+    each has stood still (zeros: moving, or not known to stand); path: None (every track
+    moves at constant velocity) or (M, P, 2) [m], each track's predicted centre at the
+    times ``k * PATH_DT`` [s] from now, k = 0 .. P-1, and on along its last step (peers
+    that said where they go, core.intents; the others' rows at constant velocity).
     """
 
     centers: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
@@ -70,6 +73,7 @@ class Tracks:
     position_std: np.ndarray = None
     velocity_std: np.ndarray = None
     still_for: np.ndarray = None
+    path: np.ndarray = None
 
     def __post_init__(self):
         c = finite_array('tracks.centers', self.centers)
@@ -98,16 +102,22 @@ class Tracks:
             if np.any(std < 0):
                 raise ValueError(f'tracks.{name}: negative')
             object.__setattr__(self, name, std)
+        if self.path is not None:
+            object.__setattr__(self, 'path', finite_array('tracks.path', self.path,
+                                                          (m, None, 2)))
+            if self.path.shape[1] < 2:
+                raise ValueError('tracks.path: expected at least 2 points a track')
 
     @classmethod
     def trusted(cls, centers, radii, velocities, observed, position_std, velocity_std,
-                still_for):
+                still_for, path=None):
         """Tracks of arrays the core made itself (shapes and values already right: subsets,
         concatenations, the trackers' own tables), without the validation a tick would
         otherwise pay for each of them."""
         t = object.__new__(cls)
-        for name, value in zip(_FIELDS, (centers, radii, velocities, observed, position_std,
-                                        velocity_std, still_for)):
+        for name, value in zip(_FIELDS + ('path',), (
+                centers, radii, velocities, observed, position_std, velocity_std, still_for,
+                path)):
             object.__setattr__(t, name, value)
         return t
 
@@ -116,7 +126,12 @@ class Tracks:
 
     def subset(self, index):
         """Tracks at ``index`` (an integer index array or a boolean mask)."""
-        return Tracks.trusted(*(getattr(self, name)[index] for name in _FIELDS))
+        return Tracks.trusted(*(getattr(self, name)[index] for name in _FIELDS),
+                              path=None if self.path is None else self.path[index])
+
+    def constant_velocity_path(self, steps):
+        """(M, steps, 2) the constant-velocity centres at ``k * PATH_DT`` [s], k < steps."""
+        return self.predicted(np.arange(steps) * PATH_DT).transpose(1, 0, 2)
 
     def inflated_radii(self, t, gain):
         """Radii grown by ``gain`` standard deviations of the predicted centre at times t
@@ -125,10 +140,22 @@ class Tracks:
         return self.radii + gain * np.hypot(self.position_std, t * self.velocity_std)
 
     def predicted(self, t):
-        """Constant-velocity centres at times t: (...,) [s] -> (..., M, 2) [m]."""
+        """Predicted centres at times t from now: (...,) [s] -> (..., M, 2) [m], along
+        ``path`` where there is one (linear between its points), else at constant
+        velocity."""
         t = np.asarray(t, dtype=float)
-        return self.centers + t[..., None, None] * self.velocities
+        if self.path is None:
+            return self.centers + t[..., None, None] * self.velocities
+        s = t / PATH_DT
+        k = np.clip(np.floor(s).astype(int), 0, self.path.shape[1] - 2)
+        f = (s - k)[..., None, None]
+        a = np.moveaxis(self.path[:, k], 0, -2)                     # (..., M, 2)
+        b = np.moveaxis(self.path[:, k + 1], 0, -2)
+        return a + f * (b - a)
 
+
+PATH_DT = 0.1
+"""Spacing [s] of the points of Tracks.path."""
 
 _FIELDS = ('centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std',
            'still_for')
@@ -140,5 +167,8 @@ def concat_tracks(parts):
     parts = [t for t in parts if len(t)] or parts[:1]
     if len(parts) == 1:
         return parts[0]
+    steps = max((t.path.shape[1] for t in parts if t.path is not None), default=0)
+    path = None if not steps else np.concatenate([
+        t.constant_velocity_path(steps) if t.path is None else t.path for t in parts])
     return Tracks.trusted(*(np.concatenate([getattr(t, name) for t in parts])
-                            for name in _FIELDS))
+                            for name in _FIELDS), path=path)

@@ -1,0 +1,98 @@
+"""Intent sharing between robots running this planner: each publishes where it means to
+go (its chosen rollout, stamped, with its id), and each predicts a peer along the
+peer's published path instead of at constant velocity while it is fresh.
+
+A peer is matched to one of the obstacle tracks by position: the track nearest to where
+the intent puts the peer now, within ``gate`` [m]; tracks without a matching intent keep
+constant velocity.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .types import PATH_DT, Tracks, finite_array
+
+PATH_STEPS = 41
+"""Points of a matched track's path (core.types.Tracks.path): 4 s at PATH_DT."""
+
+
+@dataclass(frozen=True)
+class Intent:
+    """A robot's published plan: robot (its id, the namespace), times (P,) [s] on the
+    clock the stamps are on, increasing, and points (P, 2) [m] where it means to be then."""
+
+    robot: str
+    times: np.ndarray
+    points: np.ndarray
+
+    def __post_init__(self):
+        t = finite_array('intent.times', self.times, (None,))
+        p = finite_array('intent.points', self.points, (len(t), 2))
+        if len(t) < 2 or np.any(np.diff(t) <= 0):
+            raise ValueError('intent.times: expected at least 2 increasing times')
+        object.__setattr__(self, 'times', t)
+        object.__setattr__(self, 'points', p)
+
+    def at(self, t):
+        """Positions at times t (T,) [s] -> (T, 2) [m]: linear between the points, the
+        first before them, on along the last step's velocity after them."""
+        t = np.asarray(t, dtype=float)
+        out = np.stack([np.interp(t, self.times, self.points[:, i]) for i in (0, 1)], -1)
+        after = t > self.times[-1]
+        if after.any():
+            u = (self.points[-1] - self.points[-2]) / (self.times[-1] - self.times[-2])
+            out[after] = self.points[-1] + (t[after] - self.times[-1])[:, None] * u
+        return out
+
+
+class IntentBoard:
+    """The newest intent of every peer. timeout [s]: how long an intent is used after the
+    time of its first point; gate [m]: how far a track may be from where an intent puts
+    its robot now and still be that robot."""
+
+    def __init__(self, own, timeout=0.5, gate=0.5):
+        self.own, self.timeout, self.gate = own, timeout, gate
+        self.intents = {}
+
+    def add(self, intent):
+        """Keep ``intent`` unless it is this robot's own or older than the one held."""
+        held = self.intents.get(intent.robot)
+        if intent.robot != self.own and (held is None or held.times[0] <= intent.times[0]):
+            self.intents[intent.robot] = intent
+
+    def fresh(self, now):
+        """The intents not older than ``timeout`` at now [s] (dropping the stale ones)."""
+        self.intents = {k: i for k, i in self.intents.items()
+                        if now - i.times[0] <= self.timeout}
+        return list(self.intents.values())
+
+    def apply(self, tracks, now):
+        """``tracks`` (core.types.Tracks, predicted to now [s]) with the matched peers'
+        paths and, as their velocity, the one their path has now (d0 reads it); returns
+        (Tracks, {robot: track index})."""
+        intents = self.fresh(now)
+        if not intents or not len(tracks):
+            return tracks, {}
+        where = np.array([i.at(np.array([now]))[0] for i in intents])        # (I, 2)
+        d = np.linalg.norm(where[:, None] - tracks.centers[None], axis=-1)   # (I, M)
+        matched = {}
+        for flat in np.argsort(d, axis=None):                 # greedy, nearest pairs first
+            a, m = np.unravel_index(flat, d.shape)
+            if d[a, m] > self.gate:
+                break
+            if intents[a].robot not in matched and m not in matched.values():
+                matched[intents[a].robot] = int(m)
+        if not matched:
+            return tracks, {}
+        path = tracks.constant_velocity_path(PATH_STEPS)
+        velocities, observed = tracks.velocities.copy(), tracks.observed.copy()
+        times = now + np.arange(PATH_STEPS) * PATH_DT
+        by_robot = {i.robot: i for i in intents}
+        for robot, m in matched.items():
+            points = by_robot[robot].at(times)
+            path[m] = points - points[0] + tracks.centers[m]    # from where it is seen
+            velocities[m] = (points[1] - points[0]) / PATH_DT
+            observed[m] = True
+        return Tracks.trusted(tracks.centers, tracks.radii, velocities, observed,
+                              tracks.position_std, tracks.velocity_std, tracks.still_for,
+                              path=path), matched

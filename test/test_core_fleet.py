@@ -1,0 +1,139 @@
+"""Several robots: the format's robots list, the world's rules for robots, intents and
+the pure closed loop of a fleet."""
+import numpy as np
+import pytest
+
+from spsoipf_ros.core.closed_loop import run, run_fleet
+from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.intents import PATH_STEPS, Intent, IntentBoard
+from spsoipf_ros.core.scenario import ScenarioError, load_scenario, parse_scenario
+from spsoipf_ros.core.types import PATH_DT, Tracks, concat_tracks
+from spsoipf_ros.core.world import World
+
+TWO = {'name': 'two', 'robots': [
+    {'name': 'r0', 'start': [0, 0, 0], 'goal': [4, 0], 'radius': 0.2},
+    {'name': 'r1', 'start': [2, 0, 3.14159], 'goal': [-2, 0], 'radius': 0.3,
+     'goal_tolerance': 0.5}]}
+
+
+def two(**changes):
+    data = {**TWO, 'robots': [dict(r) for r in TWO['robots']]}
+    data.update(changes)
+    return data
+
+
+def test_robots_list_parses_with_per_robot_tolerance():
+    scn = parse_scenario(two(goal_tolerance=0.3))
+    assert scn.fleet and [r.name for r in scn.robots] == ['r0', 'r1']
+    assert [r.goal_tolerance for r in scn.robots] == [0.3, 0.5]
+    assert scn.robots[1].radius == 0.3 and list(scn.robots[1].goal) == [-2, 0]
+
+
+def bad_robot(i, **changes):
+    data = two()
+    data['robots'][i].update(changes)
+    return data
+
+
+@pytest.mark.parametrize('data,key', [
+    ({**two(), 'robot': {'start': [0, 0, 0], 'radius': 0.2}}, 'robot: not allowed'),
+    ({**two(), 'goal': [1, 1]}, 'goal: not allowed'),
+    (two(robots=[]), 'robots: expected a non-empty list'),
+    (bad_robot(1, name='r0'), 'duplicate names'),
+    (bad_robot(0, name='R0'), r'robots\[0\].name'),
+    (bad_robot(0, name='0r'), r'robots\[0\].name'),
+    (bad_robot(1, colour='red'), r'robots\[1\].colour: unknown key'),
+    ({**two(), 'robots': [{'name': 'r0', 'start': [0, 0, 0], 'radius': 0.2}]},
+     r'robots\[0\].goal: missing'),
+    (bad_robot(1, start=[0.3, 0, 0]), 'r0 and r1 overlap'),
+    (two(obstacles=[{'id': 'o', 'center': [2.0, 0.5], 'radius': 0.3}]), 'robot r1'),
+])
+def test_bad_fleets_name_what_is_wrong(data, key):
+    with pytest.raises(ScenarioError, match=key):
+        parse_scenario(data, 'f.yaml')
+
+
+def test_one_robot_tools_refuse_a_fleet():
+    with pytest.raises(ScenarioError, match='drives one robot'):
+        run(parse_scenario(two()), PlannerConfig())
+
+
+def test_bundled_fleets_parse(scenario_dir):
+    files = sorted((scenario_dir / 'fleet').glob('*.yaml'))
+    assert len(files) >= 20
+    sizes = {len(load_scenario(f).robots) for f in files}
+    assert {1, 2, 3, 4, 8, 12, 16} <= sizes
+
+
+def test_robots_collide_with_each_other_and_both_stop():
+    world = World(parse_scenario(two()))
+    world.advance_all([(0.8, 0.0), (0.8, 0.0)], 3.0)       # head-on, 1.5 m to close
+    assert [b.status for b in world.bodies] == ['collision', 'collision']
+    assert world.status == 'collision'
+    gap = np.hypot(world.bodies[0].x - world.bodies[1].x, world.bodies[0].y - world.bodies[1].y)
+    assert 0.45 < gap < 0.5                                  # stopped at the contact
+    assert world.bodies[0].rows[-1][0] < 1.0                 # rows end at the outcome
+
+
+def test_an_arrived_robot_parks_and_is_an_obstacle():
+    data = two()
+    data['robots'][0].update(goal=[6.0, 0.0])
+    data['robots'][1].update(start=[5.0, 0.0, 3.14159], goal=[4.6, 0.0])   # arrives at once
+    world = World(parse_scenario(data))
+    world.advance_all([(0.0, 0.0), (0.8, 0.0)], 0.2)
+    assert world.bodies[1].status == 'success' and world.status == 'running'
+    parked = (world.bodies[1].x, world.bodies[1].y)
+    world.advance_all([(0.8, 0.0), (0.8, 0.0)], 8.0)
+    assert (world.bodies[1].x, world.bodies[1].y) == parked          # no longer obeys
+    assert world.bodies[0].status == 'collision'                     # r0 ran into it
+    assert world.bodies[1].status == 'success' and world.status == 'collision'
+
+
+def test_tracks_follow_their_path_and_concat_keeps_it():
+    cv = Tracks(np.array([[0.0, 0.0]]), np.array([0.2]), np.array([[1.0, 0.0]]))
+    bend = np.array([[0.0, 0.0]]) + np.stack([np.zeros(10), np.arange(10) * PATH_DT], 1)
+    turned = Tracks(np.array([[0.0, 0.0]]), np.array([0.2]), np.array([[0.0, 1.0]]),
+                    path=bend[None])
+    both = concat_tracks([cv, turned])
+    at = both.predicted(np.array([0.5, 2.0]))                       # (2, 2, 2)
+    assert np.allclose(at[:, 0], [[0.5, 0.0], [2.0, 0.0]])          # constant velocity
+    assert np.allclose(at[:, 1], [[0.0, 0.5], [0.0, 2.0]])          # path, then on along it
+    assert np.allclose(both.subset(np.array([1])).predicted(0.3), [[0.0, 0.3]])
+
+
+def test_board_matches_intents_to_tracks_by_position_and_drops_stale_ones():
+    board = IntentBoard('r0', timeout=0.5, gate=0.5)
+    t = np.arange(5) * 0.5
+    board.add(Intent('r0', t, np.zeros((5, 2))))                     # own: ignored
+    board.add(Intent('r1', t, np.column_stack([2.0 + 0 * t, t])))   # going +y from (2, 0)
+    tracks = Tracks(np.array([[0.0, 3.0], [2.1, 0.0]]), np.array([0.2, 0.2]))
+    out, matched = board.apply(tracks, 0.0)
+    assert matched == {'r1': 1}
+    assert np.allclose(out.velocities[1], [0.0, 1.0]) and out.observed[1]
+    assert np.allclose(out.predicted(1.0)[1], [2.1, 1.0])           # from where it is seen
+    assert np.allclose(out.predicted(1.0)[0], [0.0, 3.0])
+    assert out.path.shape == (2, PATH_STEPS, 2)
+    assert board.apply(tracks, 0.6) == (tracks, {})                  # stale
+
+
+def test_board_leaves_a_track_too_far_from_the_intent():
+    board = IntentBoard('r0', gate=0.5)
+    board.add(Intent('r1', np.array([0.0, 1.0]), np.array([[5.0, 5.0], [5.0, 6.0]])))
+    tracks = Tracks(np.array([[2.0, 0.0]]), np.array([0.2]))
+    assert board.apply(tracks, 0.0)[1] == {}
+
+
+def test_intent_rejects_bad_input():
+    with pytest.raises(ValueError, match='intent.times'):
+        Intent('r1', np.array([0.0, 0.0]), np.zeros((2, 2)))
+    with pytest.raises(ValueError, match='intent.points'):
+        Intent('r1', np.array([0.0, 1.0]), np.array([[0.0, np.nan], [0.0, 0.0]]))
+
+
+@pytest.mark.parametrize('intents', [True, False])
+def test_a_symmetric_head_on_swap_succeeds(scenario_dir, intents):
+    world, decisions = run_fleet(load_scenario(scenario_dir / 'swap_2.yaml'), PlannerConfig(),
+                                 intents=intents)
+    assert [b.status for b in world.bodies] == ['success', 'success']
+    assert min(b.min_clearance for b in world.bodies) > 0
+    assert all(len(d) > 10 for d in decisions)
