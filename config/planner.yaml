@@ -52,6 +52,9 @@ spsoipf_planner:
     guidance_cost_to_go: true
     static_reach_from_path: true
     external_plan_timeout: 2.0
+    fleet_priority: name
+    intent_timeout: 0.5
+    intent_gate: 0.5
     static_speed: 0.05
     static_time: 0.3
     cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier, people,
@@ -67,6 +70,7 @@ spsoipf_planner:
     proximity_weight: 1.0
     people_weight: 0.5
     evasion_weight: 2.0
+    keep_right_weight: 1.0
     control_frequency: 10.0
     odom_timeout: 0.5
     track_timeout: 1.0
@@ -92,3 +96,6 @@ spsoipf_planner:
     guidance_in_background: true
     stamped: false
     publish_swarm: true
+    share_intents: true
+    intents_topic: /fleet/intents
+    robot_id: ''

@@ -36,7 +36,7 @@ class _Driver:
         self.percept = perceive or Perception()
         self.nav = Navigator(self.cfg, np.random.default_rng(seed))
         self.nav.set_goal(spec.goal)
-        self.board = IntentBoard(spec.name) if intents else None
+        self.board = IntentBoard.of(spec.name, self.cfg) if intents else None
         self.command, self.decisions, self.state, self.next_scan = np.zeros(2), [], None, 0.0
 
     def tick(self, world, i, faults, use_tracks, use_scan, laser, walls, rng):
@@ -63,7 +63,7 @@ class _Driver:
             [self.percept.tracks(now, cfg.static_time)] if use_scan else [])
         tracks = concat_tracks(moving)
         if self.board is not None:
-            tracks = self.board.apply(tracks, now)[0]
+            tracks = self.board.apply(tracks, now, self.nav.goal, cfg.robot_radius)[0]
         d = self.nav.tick(now, self.state, tracks, concat_tracks(still),
                           combine(walls, self.percept.walls() if use_scan else None))
         self.decisions.append(d)

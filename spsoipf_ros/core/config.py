@@ -42,7 +42,8 @@ PARAMETERS = {
     # optimiser
     'optimizer': Spec('swarm', 'How the command is chosen: swarm (SPSO), grid (a sampled '
                       'window of commands, as DWA) or gradient (down the potential field, no '
-                      'search)'),
+                      'search)',
+                      choices=OPTIMIZERS),
     'particles': Spec(48, 'Swarm size', 1, 4096),
     'iterations': Spec(1, 'Swarm iterations per control tick (1 = one epoch per tick)', 1, 100),
     'c1': Spec(2.0, 'Cognitive coefficient c1 (eq. 11)', 0.0, 4.0),
@@ -128,6 +129,16 @@ PARAMETERS = {
                                    'passage it takes do not close it'),
     'external_plan_timeout': Spec(2.0, 'A path received on plan guides instead of our own '
                                   'for this long [s]', 0.01, 3600.0),
+    # fleets
+    'fleet_priority': Spec('name', 'Who yields between robots sharing intents: none (each '
+                           'predicts the other along its intent), or name (a robot predicts '
+                           'a peer whose name sorts after its own, numbers by value, as '
+                           'standing where it is: that peer yields to it)',
+                           choices=('none', 'name')),
+    'intent_timeout': Spec(0.5, 'A peer\'s intent is used for this long after it was made [s]',
+                           0.01, 10.0),
+    'intent_gate': Spec(0.5, 'Largest distance between where an intent puts its robot now '
+                        'and the track it is matched to [m]', 0.01, 5.0),
     'static_speed': Spec(0.05, 'A track slower than this counts as standing still [m/s]',
                          0.0, 10.0),
     'static_time': Spec(0.3, 'A track still for this long joins the static world [s]',
@@ -152,6 +163,8 @@ PARAMETERS = {
     'goal_distance_weight': Spec(1.0, 'Weight of the plain goal distance (mere PSO)', 0.0, 1e9),
     'proximity_weight': Spec(1.0, 'Weight of the obstacle-proximity term (DWA)', 0.0, 1e9),
     'people_weight': Spec(0.5, 'Weight of the distance kept to moving obstacles', 0.0, 1e9),
+    'keep_right_weight': Spec(1.0, 'Weight of the passing rule: oncoming movers are passed '
+                              'on the robot\'s left, by veering right', 0.0, 1e9),
     'evasion_weight': Spec(2.0, 'Weight of the time to collision with the robot at rest at '
                            'the rollout end', 0.0, 1e9),
 }
@@ -208,8 +221,8 @@ def check_value(name, value):
             return f'unknown cost term(s) {unknown}; known: {", ".join(COST_TERMS)}'
         return None
     if kind is str:
-        if value not in OPTIMIZERS:
-            return f'expected one of {", ".join(OPTIMIZERS)}, got {value!r}'
+        if value not in spec.choices:
+            return f'expected one of {", ".join(spec.choices)}, got {value!r}'
         return None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         return f'expected a number, got {value!r}'

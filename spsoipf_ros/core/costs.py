@@ -401,8 +401,45 @@ def evasion(p, b):
     return struck_at_rest(p, b.end[:, :2], p.times[b.end_index])
 
 
+ONCOMING = -0.5
+"""An obstacle is oncoming when its velocity's cosine with the robot's heading is below
+this (it comes at the robot within 60 degrees of head-on)."""
+
+
+def keep_right(p, b):
+    """The passing rule between oncoming movers (robots of a fleet, and people, who keep
+    to one side too): the mean over the rollout's steps of the largest
+    ``s * (1 - c / D)`` over the oncoming moving obstacles ahead, s in [0, 1] how far the
+    obstacle's centre lies to the robot's right (in units of the two radii), c its
+    clearance, D = ``people_distance``; two robots meeting head-on both veer to their
+    right and pass left side to left side instead of mirroring each other."""
+    cfg, tracks = p.cfg, p.tracks
+    idx = b.near[p.moving[b.near]]
+    if not idx.size:
+        return np.zeros(len(b.targets))
+    u = tracks.velocities[idx]                                            # (M', 2)
+    speed = np.linalg.norm(u, axis=1)
+    heading = np.array([np.cos(p.pose[2]), np.sin(p.pose[2])])
+    oncoming = (speed > cfg.static_speed) & (u @ heading < ONCOMING * speed)
+    if not oncoming.any():
+        return np.zeros(len(b.targets))
+    sel = np.flatnonzero(oncoming)
+    obs = p.obstacle_positions[:, idx[sel]].transpose(1, 2, 0)            # (M'', 2, K)
+    dx = obs[:, 0, None, :] - b.x                                         # (M'', N, K)
+    dy = obs[:, 1, None, :] - b.y
+    c, s = np.cos(b.poses[..., 2]), np.sin(b.poses[..., 2])
+    ahead = dx * c + dy * s
+    right = dx * s - dy * c
+    both = p.radii[:, idx[sel]].T[:, None, :] + cfg.robot_radius          # (M'', 1, K)
+    near = 1.0 - np.clip(b.clearances[np.flatnonzero(np.isin(b.near, idx[sel]))], 0.0,
+                         cfg.people_distance) / cfg.people_distance
+    cost = np.where(ahead > -both, np.clip(right / both, 0.0, 1.0) * near, 0.0).max(axis=0)
+    return np.where(b.active, cost, 0.0).sum(axis=-1) / b.active.sum(axis=-1)
+
+
 TERMS = {f.__name__: f for f in (attraction, goal_distance, repulsion, kinematic, speed,
-                                 smoothness, heading, barrier, proximity, people, evasion)}
+                                 smoothness, heading, barrier, proximity, people, evasion,
+                                 keep_right)}
 
 
 def evaluate(problem, targets, sequences=None):

@@ -4,14 +4,22 @@ peer's published path instead of at constant velocity while it is fresh.
 
 A peer is matched to one of the obstacle tracks by position: the track nearest to where
 the intent puts the peer now, within ``gate`` [m]; tracks without a matching intent keep
-constant velocity.
+constant velocity. With the ``name`` priority a robot predicts the peers it has priority
+over (:func:`has_priority`) as standing where they are, so they, seeing its intent,
+yield, and it does not yield back: at a door one goes first instead of both waiting. But
+a peer within GOAL_ZONE of the robot's goal is predicted along its intent: standing there
+it would wait for the robot forever, the robot for it.
 """
+import re
 from dataclasses import dataclass
 
 import numpy as np
 
 from .types import PATH_DT, Tracks, finite_array
 
+GOAL_ZONE = 1.0
+"""[m] beyond the two radii: a peer this near the robot's goal is not yielded to by
+assumption (see above)."""
 PATH_STEPS = 41
 """Points of a matched track's path (core.types.Tracks.path): 4 s at PATH_DT."""
 
@@ -45,14 +53,31 @@ class Intent:
         return out
 
 
-class IntentBoard:
-    """The newest intent of every peer. timeout [s]: how long an intent is used after the
-    time of its first point; gate [m]: how far a track may be from where an intent puts
-    its robot now and still be that robot."""
+def name_key(name):
+    """Sort key of a robot name, numbers by value: r2 before r10."""
+    return tuple((0, int(part), '') if part.isdigit() else (1, 0, part)
+                 for part in re.split(r'(\d+)', name) if part)
 
-    def __init__(self, own, timeout=0.5, gate=0.5):
-        self.own, self.timeout, self.gate = own, timeout, gate
+
+def has_priority(own, peer):
+    """True when robot ``own`` goes before robot ``peer`` by name (numbers by value)."""
+    return name_key(own) < name_key(peer)
+
+
+class IntentBoard:
+    """The newest intent of every peer, for robot ``own``. timeout [s]: how long an intent
+    is used after the time of its first point; gate [m]: how far a track may be from where
+    an intent puts its robot now and still be that robot; priority: 'none' or 'name'
+    (core.config's fleet_priority)."""
+
+    def __init__(self, own, timeout=0.5, gate=0.5, priority='none'):
+        self.own, self.timeout, self.gate, self.priority = own, timeout, gate, priority
         self.intents = {}
+
+    @classmethod
+    def of(cls, own, cfg):
+        """A board with a PlannerConfig's intent_timeout, intent_gate and fleet_priority."""
+        return cls(own, cfg.intent_timeout, cfg.intent_gate, cfg.fleet_priority)
 
     def add(self, intent):
         """Keep ``intent`` unless it is this robot's own or older than the one held."""
@@ -66,10 +91,11 @@ class IntentBoard:
                         if now - i.times[0] <= self.timeout}
         return list(self.intents.values())
 
-    def apply(self, tracks, now):
+    def apply(self, tracks, now, goal=None, radius=0.0):
         """``tracks`` (core.types.Tracks, predicted to now [s]) with the matched peers'
-        paths and, as their velocity, the one their path has now (d0 reads it); returns
-        (Tracks, {robot: track index})."""
+        paths and, as their velocity, the one their path has now (d0 reads it), those this
+        robot has priority over standing (but near its ``goal`` (2,) [m], a robot of
+        ``radius`` [m]); returns (Tracks, {robot: track index})."""
         intents = self.fresh(now)
         if not intents or not len(tracks):
             return tracks, {}
@@ -89,6 +115,11 @@ class IntentBoard:
         times = now + np.arange(PATH_STEPS) * PATH_DT
         by_robot = {i.robot: i for i in intents}
         for robot, m in matched.items():
+            clear = np.inf if goal is None else np.hypot(*(tracks.centers[m] - goal)) \
+                - tracks.radii[m] - radius
+            if self.priority == 'name' and has_priority(self.own, robot) and clear > GOAL_ZONE:
+                path[m], velocities[m] = tracks.centers[m], 0.0
+                continue
             points = by_robot[robot].at(times)
             path[m] = points - points[0] + tracks.centers[m]    # from where it is seen
             velocities[m] = (points[1] - points[0]) / PATH_DT

@@ -7,13 +7,15 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from builtin_interfaces.msg import Time
-from geometry_msgs.msg import Point, PoseStamped, Twist, TwistStamped
+from builtin_interfaces.msg import Duration, Time
+from geometry_msgs.msg import Point, PoseStamped, Transform, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.serialization import serialize_message
 from sensor_msgs.msg import LaserScan
+from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
 from visualization_msgs.msg import Marker, MarkerArray
 
+from spsoipf_ros.core.intents import Intent
 from spsoipf_ros.core.laser import Scan
 from spsoipf_ros.core.types import RobotState
 from spsoipf_ros.ros.marker_cdr import read_markers
@@ -257,6 +259,47 @@ def path_points(msg):
                      _finite(f'plan.poses[{i}].pose.position.y', p.pose.position.y)]
                     for i, p in enumerate(msg.poses)])
     return pts, msg.header.frame_id
+
+
+def intent_message(robot, poses, dt, frame_id, stamp):
+    """A robot's intent -> trajectory_msgs/MultiDOFJointTrajectory: joint_names [robot],
+    one point per pose of ``poses`` (P, 3) (x [m], y [m], yaw [rad]), the first at
+    ``stamp`` and each ``dt`` [s] after the one before (time_from_start)."""
+    msg = MultiDOFJointTrajectory()
+    msg.header.frame_id, msg.header.stamp, msg.joint_names = frame_id, stamp, [robot]
+    for k, (x, y, yaw) in enumerate(np.asarray(poses, dtype=float)):
+        point = MultiDOFJointTrajectoryPoint()
+        point.transforms = [_transform(x, y, yaw)]
+        t = sec_to_stamp(k * dt)
+        point.time_from_start = Duration(sec=t.sec, nanosec=t.nanosec)
+        msg.points.append(point)
+    return msg
+
+
+def _transform(x, y, yaw):
+    tf = Transform()
+    tf.translation.x, tf.translation.y = float(x), float(y)
+    yaw_to_quaternion(float(yaw), tf.rotation)
+    return tf
+
+
+def intent_from_message(msg):
+    """trajectory_msgs/MultiDOFJointTrajectory -> (core.intents.Intent on the stamps'
+    clock, frame_id); refuses a message that is not one robot's, points without a
+    transform, non-finite or out-of-range coordinates and times that do not increase."""
+    if len(msg.joint_names) != 1 or not msg.joint_names[0]:
+        raise ValueError(f'intent.joint_names: expected one robot id, got {msg.joint_names}')
+    robot, t0 = msg.joint_names[0], stamp_to_sec(msg.header.stamp)
+    times, points = [], []
+    for i, p in enumerate(msg.points):
+        if not p.transforms:
+            raise ValueError(f'intent.points[{i}].transforms: empty')
+        tr = p.transforms[0].translation
+        points.append((_finite(f'intent.points[{i}].x', tr.x),
+                       _finite(f'intent.points[{i}].y', tr.y)))
+        times.append(t0 + stamp_to_sec(p.time_from_start))
+    return Intent(robot, np.array(times), np.array(points).reshape(-1, 2)), \
+        msg.header.frame_id
 
 
 def scan_from_message(msg):

@@ -3,13 +3,17 @@
 Integrates unicycle kinematics from ``cmd_vel``, publishes ``odom``, by ``perception``
 ``obstacles`` (the MarkerArray the planner reads) and ``map``, or a simulated laser's
 ``scan`` (sensor_msgs/LaserScan, ray cast against obstacles and map cells), or both,
-``/clock`` and the run's outcome on ``~/outcome`` (std_msgs/String holding JSON).
+``/clock`` and the run's outcome on ``~/outcome`` (std_msgs/String holding JSON). In a
+scenario with several robots each has these topics under its name (``/r0/odom``,
+``/r0/cmd_vel``, ...; ``map`` is shared), sees the others among its obstacles and in its
+scans, and ``~/outcome`` reports every robot.
 ``~/reset`` (std_srvs/Trigger) starts the run again. With ``per_goal_runs`` (the default)
 each goal on ``goal_pose`` starts a run from where the robot is and the world runs on
 after its outcome, which stays latched on ``~/outcome``; without, one run from start-up
 to the scenario's goal, and the world stops at its outcome (the benchmark's way).
-In lockstep, simulated time advances ``lockstep_period`` per cmd_vel received (or after
-``lockstep_timeout`` of wall time without one), so a run is as fast as the planner.
+In lockstep, simulated time advances ``lockstep_period`` once every robot that runs has
+sent a cmd_vel (or after ``lockstep_timeout`` of wall time without), so a run is as fast
+as the planners.
 """
 import json
 import math
@@ -38,6 +42,37 @@ from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator
 from spsoipf_ros.ros.qos import LATCHED
 
 
+def topic(robot, name):
+    """A robot's topic: ``name`` for a one-robot scenario, ``<robot>/<name>`` in a fleet."""
+    return f'{robot}/{name}' if robot else name
+
+
+class Port:
+    """One robot's side of the world: its publishers, the command in force (v, w) and when
+    it arrived (command_time, simulated [s]), whether one arrived since the last advance
+    (pending), the runs started (run, per goal; 0 before the first), the run whose outcome
+    was logged (judged), its faults and when its next scan is due [s]."""
+
+    def __init__(self, node, index, spec, faults):
+        self.index, self.name, self.faults = index, spec.name, faults
+        self.odom_pub = node.create_publisher(Odometry, topic(spec.name, 'odom'), 10)
+        self.obstacle_pub = node.create_publisher(MarkerArray, topic(spec.name, 'obstacles'),
+                                                  10)
+        self.scan_pub = node.create_publisher(LaserScan, topic(spec.name, 'scan'), 10)
+        node.create_subscription(Twist, topic(spec.name, 'cmd_vel'),
+                                 lambda m: node.on_cmd_vel(self, m), 10)
+        if node.per_goal:
+            node.create_subscription(PoseStamped, topic(spec.name, 'goal_pose'),
+                                     lambda m: node.on_goal(self, m), 10)
+        self.clear()
+        self.run, self.judged = 0, None
+
+    def clear(self):
+        self.command, self.command_time, self.pending = (0.0, 0.0), None, False
+        self.next_scan = 0.0
+        self.faults.clear()
+
+
 class FakeWorldNode(Node):
     def __init__(self, **kwargs):
         super().__init__('fake_world', **kwargs)
@@ -53,25 +88,17 @@ class FakeWorldNode(Node):
         self.world = World(self.scenario, self.values['physics_step'])
         v = self.values
         self.per_goal = v['per_goal_runs']
-        self.run = 0                   # runs started (per goal), 0 before the first goal
-        self.judged = None             # the run whose outcome was logged (and written)
         if self.per_goal:
             self.world.status = 'idle'                  # no run until a goal comes
-        self.faults = Faults(np.random.default_rng(v['fault_seed']), v['odom_noise'],
-                             v['track_noise'], v['track_dropout'], v['message_delay'],
-                             v['cmd_loss'])
-        self.command = (0.0, 0.0)
-        self.command_time = None       # simulated time [s] the newest cmd_vel arrived at
-        self.pending = False           # lockstep: a cmd_vel arrived since the last advance
         self.waiting_since = time.monotonic()
         self.laser = laser_spec(v)
         self.rng = np.random.default_rng(v['fault_seed'] + 1)        # laser noise
-        self.next_scan = 0.0                 # simulated time [s] of the next scan
         self.tracks_out = v['perception'] != 'scan'
         self.scan_out = v['perception'] != 'tracks'
-        self.scan_pub = self.create_publisher(LaserScan, 'scan', 10)
-        self.odom_pub = self.create_publisher(Odometry, 'odom', 10)
-        self.obstacle_pub = self.create_publisher(MarkerArray, 'obstacles', 10)
+        self.ports = [Port(self, i, r, Faults(
+            np.random.default_rng(v['fault_seed'] + 7919 * i), v['odom_noise'],
+            v['track_noise'], v['track_dropout'], v['message_delay'], v['cmd_loss']))
+            for i, r in enumerate(self.scenario.robots)]
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)
         self.outcome_pub = self.create_publisher(String, '~/outcome', LATCHED)
         if self.scenario.map is not None and self.tracks_out:    # latched, as map_server
@@ -80,35 +107,46 @@ class FakeWorldNode(Node):
             self.map_pub.publish(convert.occupancy_grid(
                 m.occupied, m.resolution, m.origin, self.values['frame_id'],
                 convert.sec_to_stamp(0.0)))
-        self.create_subscription(Twist, 'cmd_vel', self.on_cmd_vel, 10)
-        if self.per_goal:
-            self.create_subscription(PoseStamped, 'goal_pose', self.on_goal, 10)
         self.create_service(Trigger, '~/reset', self.on_reset)
+        robots = ', '.join(p.name for p in self.ports) if self.scenario.fleet else 'one robot'
         self.get_logger().info(
-            f'scenario {self.scenario.name} ({self.values["scenario"]}): '
+            f'scenario {self.scenario.name} ({self.values["scenario"]}): {robots}, '
             f'{len(self.scenario.obstacles)} obstacles'
             f'{", a map" if self.scenario.map is not None else ""}; '
             + ('each goal on goal_pose starts a run' if self.per_goal else
-               f'one run to ({self.scenario.goal[0]:g}, {self.scenario.goal[1]:g})'))
+               'one run to the scenario\'s goal' + ('s' if self.scenario.fleet else '')))
         period = 1.0 / self.values['publish_rate']
         self.timer = self.create_timer(0.005 if self.values['lockstep'] else period,
                                        self.on_timer)
         self.publish_state()
 
-    def on_cmd_vel(self, msg):
+    @property
+    def run(self):
+        """Runs the first robot started (per goal)."""
+        return self.ports[0].run
+
+    def on_cmd_vel(self, port, msg):
         try:
             v, w = convert.twist_command(msg)
         except ValueError as exc:
             self.get_logger().warn(f'cmd_vel dropped: {exc}', throttle_duration_sec=2.0)
             return
-        if not self.faults.command_lost():
-            self.command, self.command_time = (v, w), self.world.t
-        self.pending = True
-        if self.values['lockstep'] and (self.world.status == 'running' or self.per_goal):
-            self.step(self.values['lockstep_period'])     # at once: as fast as the planner
+        if not port.faults.command_lost():
+            port.command, port.command_time = (v, w), self.world.t
+        port.pending = True
+        if self.values['lockstep'] and self.answered():
+            self.step(self.values['lockstep_period'])     # at once: as fast as the planners
 
-    def on_goal(self, msg):
-        """A goal starts a new run from where the robot is (per_goal_runs)."""
+    def answered(self):
+        """Lockstep: every robot that runs has sent a command since the last advance (with
+        none running, per goal, any has)."""
+        running = [p for p, b in zip(self.ports, self.world.bodies) if b.status == 'running']
+        if running:
+            return all(p.pending for p in running)
+        return self.per_goal and any(p.pending for p in self.ports)
+
+    def on_goal(self, port, msg):
+        """A goal starts a new run of the port's robot from where it is (per_goal_runs)."""
         if msg.header.frame_id != self.values['frame_id']:
             self.get_logger().warn(f'goal ignored: frame "{msg.header.frame_id}" is not '
                                    f'"{self.values["frame_id"]}"')
@@ -116,20 +154,22 @@ class FakeWorldNode(Node):
         goal = (msg.pose.position.x, msg.pose.position.y)
         if not all(math.isfinite(g) for g in goal):
             return
-        self.run += 1
-        self.world.start_run(goal)
-        self.get_logger().info(f'run {self.run}: to ({goal[0]:.2f}, {goal[1]:.2f}) at '
-                               f't = {self.world.t:.2f} s')
+        port.run += 1
+        self.world.start_run(goal, port.index)
+        self.get_logger().info(f'{self.who(port)}run {port.run}: to ({goal[0]:.2f}, '
+                               f'{goal[1]:.2f}) at t = {self.world.t:.2f} s')
         self.publish_outcome()
+
+    def who(self, port):
+        return f'{port.name}: ' if port.name else ''
 
     def on_reset(self, request, response):
         self.world.reset()
         if self.per_goal:
             self.world.status = 'idle'
-        self.judged = None
-        self.faults.clear()
-        self.command, self.command_time, self.pending = (0.0, 0.0), None, False
-        self.next_scan = 0.0
+        for port in self.ports:
+            port.clear()
+            port.judged = None
         self.publish_state()
         response.success, response.message = True, f'{self.scenario.name} reset'
         return response
@@ -139,77 +179,98 @@ class FakeWorldNode(Node):
             return
         if self.values['lockstep']:
             waited = time.monotonic() - self.waiting_since
-            if not self.pending and waited < self.values['lockstep_timeout']:
+            if not self.answered() and waited < self.values['lockstep_timeout']:
                 return
             self.step(self.values['lockstep_period'])
         else:
             self.step(1.0 / self.values['publish_rate'])
 
     def stand_still_to_the_end(self):
-        """Simulate the rest of the run at once with the robot stopped (moving obstacles may
-        still hit it): for an in-process harness that knows no command will come."""
+        """Simulate the rest of the run at once with the robots stopped (moving obstacles
+        may still hit them): for an in-process harness that knows no command will come."""
         if self.world.status == 'running':
-            self.world.advance(0.0, 0.0, self.scenario.time_limit
-                               - (self.world.t - self.world.started))
+            started = min(b.started for b in self.world.bodies if b.status == 'running')
+            self.world.advance_all([(0.0, 0.0)] * len(self.ports), self.scenario.time_limit
+                                   - (self.world.t - started))
             self.publish_state()
 
     def step(self, duration):
-        """Advance ``duration`` [s] of simulated time under the command in force; a command
+        """Advance ``duration`` [s] of simulated time under the commands in force; a command
         older than cmd_timeout (simulated time) is replaced by a stop."""
-        fresh = self.command_time is not None and \
-            self.world.t - self.command_time <= self.values['cmd_timeout']
-        v, w = self.command if fresh else (0.0, 0.0)
-        self.world.advance(v, w, duration, keep_going=self.per_goal)
-        self.pending, self.waiting_since = False, time.monotonic()
+        commands = []
+        for port in self.ports:
+            fresh = port.command_time is not None and \
+                self.world.t - port.command_time <= self.values['cmd_timeout']
+            commands.append(port.command if fresh else (0.0, 0.0))
+            port.pending = False
+        self.world.advance_all(commands, duration, keep_going=self.per_goal)
+        self.waiting_since = time.monotonic()
         self.publish_state()
 
     def publish_state(self):
-        """Odometry and obstacles (through the injected faults), clock and outcome."""
+        """Per robot odometry and obstacles, the other robots among them (through its
+        injected faults) and scans; the clock and the outcome."""
         w, v = self.world, self.values
         stamp = convert.sec_to_stamp(w.t)
-        x, y, yaw = self.faults.odometry(w.x, w.y, w.yaw)
-        obs = self.scenario.obstacles
-        messages = [(self.odom_pub, convert.odometry(x, y, yaw, w.v, w.w, v['frame_id'],
-                                                     v['child_frame_id'], stamp))]
-        if self.tracks_out:
-            centers, kept = self.faults.tracks(w.obstacles_at())
-            ids = np.flatnonzero(kept)
-            messages.append((self.obstacle_pub, convert.circle_markers(
-                'obstacles', ids, centers[ids], [obs[i].radius for i in ids],
-                v['frame_id'], stamp)))
-        if self.scan_out and w.t >= self.next_scan - 1e-9:
-            scan, _ = w.scan(self.laser, LaserPose(), self.rng)
-            self.next_scan = w.t + 1.0 / self.laser.rate
-            messages.append((self.scan_pub, convert.scan_message(
-                scan, v['laser_frame'], 1.0 / self.laser.rate)))
-        for batch in self.faults.send(w.t, messages):      # at once, or once delayed
-            for pub, msg in batch:
-                pub.publish(msg)
+        m = len(self.scenario.obstacles)
+        for port, body in zip(self.ports, w.bodies):
+            x, y, yaw = port.faults.odometry(body.x, body.y, body.yaw)
+            messages = [(port.odom_pub, convert.odometry(x, y, yaw, body.v, body.w,
+                                                         v['frame_id'], v['child_frame_id'],
+                                                         stamp))]
+            if self.tracks_out:
+                centers, radii = w.discs(port.index)
+                ids = np.concatenate([np.arange(m), [m + j for j in range(len(self.ports))
+                                                     if j != port.index]]).astype(int)
+                centers, kept = port.faults.tracks(centers)
+                messages.append((port.obstacle_pub, convert.circle_markers(
+                    'obstacles', ids[kept], centers[kept], radii[kept], v['frame_id'], stamp)))
+            if self.scan_out and w.t >= port.next_scan - 1e-9:
+                scan, _ = w.scan(self.laser, LaserPose(), self.rng, port.index)
+                port.next_scan = w.t + 1.0 / self.laser.rate
+                messages.append((port.scan_pub, convert.scan_message(
+                    scan, v['laser_frame'], 1.0 / self.laser.rate)))
+            for batch in port.faults.send(w.t, messages):      # at once, or once delayed
+                for pub, msg in batch:
+                    pub.publish(msg)
         self.clock_pub.publish(Clock(clock=stamp))
         self.publish_outcome()
 
+    def robot_outcome(self, port):
+        """The outcome of a robot's current run (a dict)."""
+        b = self.world.bodies[port.index]
+        end = self.world.t if b.status in ('running', 'idle') else b.rows[-1][0]
+        return {'run': port.run, 'status': b.status, 'time': round(end - b.started, 4),
+                'path_length': round(b.path_length, 4),
+                'min_clearance': None if not np.isfinite(b.min_clearance)
+                else round(b.min_clearance, 4)}
+
     def outcome(self):
-        w = self.world
-        return {'scenario': self.scenario.name, 'run': self.run, 'status': w.status,
-                'time': round(w.t - w.started, 4),
-                'path_length': round(w.path_length, 4),
-                'min_clearance': None if not np.isfinite(w.min_clearance)
-                else round(w.min_clearance, 4)}
+        """The run's outcome: the first robot's fields (the only one's, in a one-robot
+        scenario) and, in a fleet, ``robots`` {name: its outcome} and the fleet's status
+        and time (the last robot's)."""
+        out = {'scenario': self.scenario.name, **self.robot_outcome(self.ports[0])}
+        if self.scenario.fleet:
+            robots = {p.name: self.robot_outcome(p) for p in self.ports}
+            out.update(status=self.world.status, robots=robots,
+                       time=max(r['time'] for r in robots.values()))
+        return out
 
     def publish_outcome(self):
-        outcome = self.outcome()
-        self.outcome_pub.publish(String(data=json.dumps(outcome)))
-        if self.world.status in ('running', 'idle') or self.judged == self.run:
-            return
-        self.judged = self.run
-        self.get_logger().info(f'run {self.run}: {outcome["status"]} after '
-                               f'{outcome["time"]:.2f} s, path {outcome["path_length"]:.2f} m')
-        path = self.values['trajectory_file']
-        if path:
-            if self.per_goal:
+        self.outcome_pub.publish(String(data=json.dumps(self.outcome())))
+        for port, body in zip(self.ports, self.world.bodies):
+            if body.status in ('running', 'idle') or port.judged == port.run:
+                continue
+            port.judged = port.run
+            o = self.robot_outcome(port)
+            self.get_logger().info(f'{self.who(port)}run {port.run}: {o["status"]} after '
+                                   f'{o["time"]:.2f} s, path {o["path_length"]:.2f} m')
+            path = self.values['trajectory_file']
+            if path:
                 p = pathlib.Path(path)
-                path = str(p.with_name(f'{p.stem}_{self.run}{p.suffix}'))
-            self.world.write_trajectory(path)
+                stem = p.stem + (f'__{port.name}' if port.name else '') + \
+                    (f'_{port.run}' if self.per_goal else '')
+                self.world.write_trajectory(str(p.with_name(stem + p.suffix)), port.index)
 
 
 def laser_spec(v):

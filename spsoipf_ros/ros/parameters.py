@@ -58,6 +58,15 @@ PLANNER_NODE = {
                                    'start'),
     'stamped': Spec(False, 'Publish cmd_vel as TwistStamped (ros2_control diff drive)'),
     'publish_swarm': Spec(True, 'Publish the swarm and the plan for RViz'),
+    'share_intents': Spec(True, 'Fleets: publish the planned path on intents_topic and '
+                          'predict the peers publishing theirs along them (core.intents); '
+                          'takes effect at the next start'),
+    'intents_topic': Spec('/fleet/intents', 'The topic the planners of a fleet share their '
+                          'intents on (trajectory_msgs/MultiDOFJointTrajectory); takes '
+                          'effect at the next start'),
+    'robot_id': Spec('', 'This robot\'s id in the intents (its priority among the fleet\'s, '
+                     'by name); "" = the node\'s namespace without slashes, or the node name '
+                     'in the root namespace'),
 }
 
 FAKE_WORLD_NODE = {

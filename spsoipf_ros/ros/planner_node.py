@@ -13,11 +13,13 @@ from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Header, String
+from trajectory_msgs.msg import MultiDOFJointTrajectory
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
 from spsoipf_ros.core.guidance import search
 from spsoipf_ros.core.guidance_worker import GuidanceWorker
+from spsoipf_ros.core.intents import IntentBoard
 from spsoipf_ros.core.kinematics import dead_reckon, pursuit
 from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
@@ -39,6 +41,9 @@ LOCAL_MAP_PERIOD = 0.5
 """Least time [s] between two publications of ``~/local_map`` (for RViz)."""
 SENT_KEPT = 200
 """Commands kept for carrying delayed odometry to now (20 s at 10 Hz, 6.7 s at 30 Hz)."""
+DIAGNOSTIC_NAME = '{}: control loop'
+"""Name of the planner's status on /diagnostics, of its fully qualified node name (the
+planners of a fleet share the topic)."""
 VIEWS_PERIOD = 0.2
 """Least time [s] between two publications of ``~/plan`` and ``~/swarm`` (for RViz)."""
 
@@ -89,6 +94,12 @@ class PlannerNode(Node):
         self.create_subscription(OccupancyGrid, 'map', self.on_map, LATCHED)
         self.create_subscription(Path, 'plan', self.on_plan, 10)
         self.create_subscription(LaserScan, 'scan', self.on_scan, qos_profile_sensor_data)
+        self.intents_pub, self.intents_used = None, 0
+        if self.values['share_intents']:
+            self.intents_pub = self.create_publisher(
+                MultiDOFJointTrajectory, self.values['intents_topic'], 10)
+            self.create_subscription(MultiDOFJointTrajectory, self.values['intents_topic'],
+                                     self.on_intent, 10)
         self.map_field = self.map_frame = None
         self.worker = GuidanceWorker(guidance_search, self.get_logger().error) \
             if self.values['guidance_in_background'] else None
@@ -118,6 +129,10 @@ class PlannerNode(Node):
             self.nav = Navigator(self.cfg, np.random.default_rng(v['seed']), self.worker)
             self.nav.goal = goal
         self.nav.reconfigure(self.cfg)
+        if touched('robot_id', 'intent_timeout', 'intent_gate', 'fleet_priority'):
+            self.robot_id = v['robot_id'] or self.get_namespace().strip('/').replace('/', '_') \
+                or self.get_name()
+            self.board = IntentBoard.of(self.robot_id, self.cfg)
         if touched('control_frequency'):
             if getattr(self, 'timer', None) is not None:
                 self.destroy_timer(self.timer)
@@ -189,6 +204,20 @@ class PlannerNode(Node):
         skewed = np.abs(stamps - now) > self.tracks.timeout       # clock skew: trust receipt
         self.tracks.update_many([u.keys[i] for i in keep], u.positions[keep],
                                 u.radii[keep], np.where(skewed, now, stamps))
+
+    def on_intent(self, msg):
+        """A peer's intent (or this robot's own, which the board ignores)."""
+        try:
+            intent, frame = convert.intent_from_message(msg)
+        except ValueError as exc:
+            self.get_logger().warn(f'intent dropped: {exc}', throttle_duration_sec=2.0)
+            return
+        if self.odom_frame is not None and frame != self.odom_frame:
+            self.get_logger().warn(f'intent of {intent.robot} dropped: its frame "{frame}" is '
+                                   f'not the odometry frame "{self.odom_frame}" (no tf here)',
+                                   throttle_duration_sec=10.0)
+            return
+        self.board.add(intent)
 
     def on_scan(self, msg):
         """A laser scan, placed with the robot's pose at its stamp, into the perception."""
@@ -312,9 +341,12 @@ class PlannerNode(Node):
         nominal = 1.0 / self.values['control_frequency']
         period = nominal if self.command_sent is None else \
             min(max(now - self.command_sent, 0.0), 2.0 * nominal)
+        state, tracks = self.current_state(now), concat_tracks(s.tracks(now) for s in seen)
+        if self.intents_pub is not None:
+            tracks, matched = self.board.apply(tracks, now, self.nav.goal, self.cfg.robot_radius)
+            self.intents_used = len(matched)
         decision = self.nav.tick(
-            now, self.current_state(now), concat_tracks(s.tracks(now) for s in seen),
-            concat_tracks(s.tracks(now, still_for) for s in seen),
+            now, state, tracks, concat_tracks(s.tracks(now, still_for) for s in seen),
             combine(self.walls(), self.perception.walls()), period)
         if decision.status != 'navigating':
             if decision.reason:
@@ -324,6 +356,10 @@ class PlannerNode(Node):
         self.publish_command(decision.command)
         self.set_status('navigating')
         self.publish_views(decision, now)
+        if self.intents_pub is not None and decision.step is not None:
+            self.intents_pub.publish(convert.intent_message(
+                self.robot_id, np.vstack([[state.x, state.y, state.yaw], decision.step.path]),
+                self.cfg.rollout_dt, self.odom_frame, convert.sec_to_stamp(now)))
         return decision
 
     def destroy_node(self):
@@ -400,7 +436,8 @@ class PlannerNode(Node):
         stamp = convert.sec_to_stamp(now)
         info = {'tick_ms': f'{tick_ms:.3f}', 'tick_late_ms': f'{late_ms:.3f}',
                 'tracks': str(len(self.tracks)),
-                'laser_tracks': str(len(self.perception.tracker)), 'scans': str(self.scans)}
+                'laser_tracks': str(len(self.perception.tracker)), 'scans': str(self.scans),
+                'intents_used': str(self.intents_used)}
         if decision is not None:
             info.update(mode=decision.mode, v=f'{decision.command[0]:.3f}',
                         w=f'{decision.command[1]:.3f}')
@@ -410,7 +447,8 @@ class PlannerNode(Node):
             info.update({k: str(v) for k, v in decision.info.items()})
         level = DiagnosticStatus.WARN if self.status in ('stale_input', 'blocked') \
             else DiagnosticStatus.OK
-        st = DiagnosticStatus(level=level, name='spsoipf_planner: control loop',
+        st = DiagnosticStatus(level=level, name=DIAGNOSTIC_NAME.format(
+                                  self.get_fully_qualified_name()),
                               message=self.status, hardware_id='spsoipf_planner',
                               values=[KeyValue(key=k, value=v) for k, v in info.items()])
         self.diag_pub.publish(DiagnosticArray(header=Header(stamp=stamp),

@@ -1,4 +1,5 @@
-"""``send_goal X Y [--yaw A] [--frame odom] [--wait]``: publish one goal on ``goal_pose``.
+"""``send_goal X Y [--yaw A] [--frame odom] [--ns /r0] [--wait]``: publish one goal on
+``goal_pose`` (under the namespace ``--ns``, a fleet's robot: ``/r0/goal_pose``).
 
 The goal is published once a subscriber is matched (a goal published into the void is
 lost). With ``--wait`` it waits for the planner's answer to this goal on
@@ -7,6 +8,7 @@ lost). With ``--wait`` it waits for the planner's answer to this goal on
 """
 import argparse
 import math
+import re
 import sys
 import time
 
@@ -33,9 +35,9 @@ def goal_message(x, y, yaw, frame, stamp):
 class GoalSender:
     """Publishes a goal from ``node`` when matched and follows the planner's status."""
 
-    def __init__(self, node, status_topic=STATUS_TOPIC):
+    def __init__(self, node, status_topic=STATUS_TOPIC, goal_topic='goal_pose'):
         self.node = node
-        self.pub = node.create_publisher(PoseStamped, 'goal_pose', 10)
+        self.pub = node.create_publisher(PoseStamped, goal_topic, 10)
         self.statuses = []
         qos = STATUS
         node.create_subscription(String, status_topic,
@@ -81,12 +83,17 @@ def parse_args(argv):
     ap.add_argument('y', type=float, help='goal y [m]')
     ap.add_argument('--yaw', type=float, default=0.0, help='goal yaw [rad]')
     ap.add_argument('--frame', default='odom', help='frame of the goal (odometry frame)')
+    ap.add_argument('--ns', default='', help='namespace of the robot (its planner\'s), e.g. '
+                    '/r0; default: the root, or __ns of --ros-args')
     ap.add_argument('--wait', action='store_true', help='wait for reached, blocked or refused')
     ap.add_argument('--timeout', type=float, default=300.0, help='wait at most this [s]')
     a = ap.parse_args(argv)
     for name in ('x', 'y', 'yaw', 'timeout'):
         if not math.isfinite(getattr(a, name)):
             ap.error(f'{name} must be finite')
+    if a.ns and not re.fullmatch(r'/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*', a.ns):
+        ap.error(f'--ns: {a.ns!r} is not a ROS namespace (e.g. /r0)')
+    a.ns = '/' + a.ns.lstrip('/') if a.ns else None
     return a
 
 
@@ -96,7 +103,7 @@ def main(args=None):
     rclpy.init(args=argv)
     node = None
     try:
-        node = Node('send_goal')
+        node = Node('send_goal', namespace=a.ns)
         executor = rclpy.executors.SingleThreadedExecutor()
         executor.add_node(node)
         sender = GoalSender(node)
