@@ -1,5 +1,5 @@
 # Parameters of the fake world node.
-fake_world:
+/**/fake_world:
   ros__parameters:
     scenario: ''
     physics_step: 0.02

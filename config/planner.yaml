@@ -1,5 +1,5 @@
 # Parameters of the planner node (descriptions and ranges: `ros2 param describe`).
-spsoipf_planner:
+/**/spsoipf_planner:
   ros__parameters:
     robot_radius: 0.2
     min_linear_velocity: 0.0
@@ -39,6 +39,7 @@ spsoipf_planner:
     fixed_influence_distance: 0.0
     proximity_distance: 1.0
     people_distance: 0.5
+    keep_right_distance: 2.0
     evasion_horizon: 2.0
     line_of_sight_epsilon: 0.01
     guidance: true

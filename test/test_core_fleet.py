@@ -137,3 +137,37 @@ def test_a_symmetric_head_on_swap_succeeds(scenario_dir, intents):
     assert [b.status for b in world.bodies] == ['success', 'success']
     assert min(b.min_clearance for b in world.bodies) > 0
     assert all(len(d) > 10 for d in decisions)
+
+
+def swap_paths(scenario_dir, priority):
+    world, _ = run_fleet(load_scenario(scenario_dir / 'swap_2.yaml'),
+                         PlannerConfig(fleet_priority=priority), seeds=[0, 0])
+    assert [b.status for b in world.bodies] == ['success', 'success']
+    return [np.array(b.rows)[:, 1:3] for b in world.bodies]
+
+
+def test_the_priority_rule_breaks_a_perfectly_symmetric_swap(scenario_dir):
+    # identical planners (one seed) facing each other: without a rule each mirrors the
+    # other exactly (point symmetry); by name, r1 gives way and r0 keeps nearer its line
+    a, b = swap_paths(scenario_dir, 'none')
+    n = min(len(a), len(b))
+    assert np.allclose(a[:n], -b[:n], atol=1e-6)
+    a, b = swap_paths(scenario_dir, 'name')
+    assert np.abs(b[:, 1]).max() > np.abs(a[:, 1]).max() + 0.05
+
+
+def test_names_sort_with_numbers_by_value():
+    from spsoipf_ros.core.intents import has_priority
+    assert has_priority('r2', 'r10') and not has_priority('r10', 'r2')
+    assert has_priority('a1', 'b0') and not has_priority('r1', 'r1')
+
+
+def test_a_peer_with_lower_priority_is_predicted_standing_but_not_at_the_goal():
+    board = IntentBoard('r0', priority='name')
+    t = np.arange(5) * 0.5
+    board.add(Intent('r1', t, np.column_stack([2.0 + t, 0 * t])))
+    tracks = Tracks(np.array([[2.0, 0.0]]), np.array([0.2]))
+    out, _ = board.apply(tracks, 0.0, goal=np.array([10.0, 0.0]), radius=0.2)
+    assert np.allclose(out.predicted(1.0)[0], [2.0, 0.0]) and not out.velocities.any()
+    out, _ = board.apply(tracks, 0.0, goal=np.array([2.5, 0.0]), radius=0.2)   # on my goal
+    assert np.allclose(out.predicted(1.0)[0], [3.0, 0.0])

@@ -185,12 +185,12 @@ def test_invalid_startup_parameters_are_refused():
 
 def test_config_files_cover_every_parameter_with_valid_values():
     planner = yaml.safe_load(open(default_params_file('planner.yaml')))
-    values = planner['spsoipf_planner']['ros__parameters']
+    values = planner['/**/spsoipf_planner']['ros__parameters']
     assert set(values) == set(PARAMETERS) | set(PLANNER_NODE)
     from spsoipf_ros.core.config import PlannerConfig
     PlannerConfig(**{k: values[k] for k in PARAMETERS})
     world = yaml.safe_load(open(default_params_file('fake_world.yaml')))
-    assert set(world['fake_world']['ros__parameters']) == set(FAKE_WORLD_NODE)
+    assert set(world['/**/fake_world']['ros__parameters']) == set(FAKE_WORLD_NODE)
 
 
 def test_example_parameter_files_start_a_planner():
@@ -200,7 +200,7 @@ def test_example_parameter_files_start_a_planner():
                        / 'examples').glob('*.yaml'))
     assert examples
     for path in examples:
-        values = yaml.safe_load(path.read_text())['spsoipf_planner']['ros__parameters']
+        values = yaml.safe_load(path.read_text())['/**/spsoipf_planner']['ros__parameters']
         with ros_context() as (context, executor, _):
             planner = PlannerNode(context=context, parameter_overrides=[
                 Parameter(k, value=v) for k, v in values.items()])

@@ -4,7 +4,7 @@
 # Limits from the TurtleBot3 e-Manual (Burger: 0.22 m/s, 2.84 rad/s); base_scan sits
 # 32 mm behind base_link in its URDF; LDS-01: 360 beams, 0.12-3.5 m, 5 Hz. The rest is
 # config/planner.yaml's.
-spsoipf_planner:
+/**/spsoipf_planner:
   ros__parameters:
     robot_radius: 0.105
     max_linear_velocity: 0.22

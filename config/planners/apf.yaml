@@ -1,6 +1,6 @@
 # The classic (Khatib) artificial potential field: gradient steering, fixed influence
 # distance, no goal factor in the repulsion (so it shows the GNRON failure).
-spsoipf_planner:
+/**/spsoipf_planner:
   ros__parameters:
     braking_check: false
     guidance: false

@@ -1,7 +1,7 @@
 # The dynamic window approach (Fox et al. 1997), as ROS's DWB local planner does it: a
 # sampled grid of target commands reached at the acceleration limits, scored by heading,
 # goal distance, obstacle proximity and speed, inadmissible (colliding) commands barred.
-spsoipf_planner:
+/**/spsoipf_planner:
   ros__parameters:
     braking_check: false
     manoeuvres: false

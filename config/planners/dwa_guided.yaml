@@ -1,7 +1,7 @@
 # The dynamic window approach with the global guidance: DWB scoring towards the farthest
 # point in sight on a shortest path through the static world, as Nav2 pairs DWB with a
 # global planner.
-spsoipf_planner:
+/**/spsoipf_planner:
   ros__parameters:
     braking_check: false
     manoeuvres: false

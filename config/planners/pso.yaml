@@ -1,6 +1,6 @@
 # The paper's "mere PSO": the swarm over goal distance and the collision barrier, no
 # potential field, no kinematic, speed, smoothness or heading terms.
-spsoipf_planner:
+/**/spsoipf_planner:
   ros__parameters:
     braking_check: false
     manoeuvres: false

@@ -38,9 +38,10 @@ MOVING_CONTACT = 0.05
 """Command speed [m/s] above which a collision is a moving contact (the referee's)."""
 
 
-def people_metrics(scenario, traj, collided):
+def people_metrics(scenario, traj, collided, radius=None):
     """Passive safety and social distance of a run: traj (T, 6) rows; collided: the run
-    ended in a collision (at its last row, where the world stops). Returns a dict of
+    ended in a collision (at its last row, where the world stops); radius: the robot's [m]
+    (default the scenario's first). Returns a dict of
     contact_speed (|v| in force at the collision [m/s], NaN without one), moving_contact
     (above MOVING_CONTACT), min_moving_clearance_m (least edge-to-edge distance to an
     obstacle that moves [m], inf with none) and intimate_s (time within INTIMATE of one
@@ -49,7 +50,8 @@ def people_metrics(scenario, traj, collided):
     moving = [o for o in scenario.obstacles if o.moving]
     least, close = math.inf, 0.0
     if moving and len(traj):
-        radii = np.array([o.radius for o in moving]) + scenario.robot_radius
+        radii = np.array([o.radius for o in moving]) + (
+            scenario.robot_radius if radius is None else radius)
         gaps = np.array([np.min(np.hypot(*(obstacle_positions(moving, t) - xy).T) - radii)
                          for t, xy in zip(traj[:, 0], traj[:, 1:3])])
         least = float(gaps.min())

@@ -4,7 +4,7 @@ import pathlib
 
 import yaml
 
-from spsoipf_ros.ros.parameters import default_params_file
+from spsoipf_ros.ros.parameters import default_params_file, node_section
 
 PLANNERS = ('spsoipf', 'spsoipf_local', 'spsoipf_unchecked', 'pso', 'ipf', 'pso_pf', 'apf', 'dwa',
             'dwa_guided')
@@ -23,5 +23,5 @@ def planner_file(name):
 
 def planner_overrides(name):
     """{parameter: value} the planner ``name`` sets on the planner node."""
-    data = yaml.safe_load(pathlib.Path(planner_file(name)).read_text()) or {}
-    return dict(data.get('spsoipf_planner', {}).get('ros__parameters') or {})
+    data = yaml.safe_load(pathlib.Path(planner_file(name)).read_text())
+    return node_section(data, 'spsoipf_planner')

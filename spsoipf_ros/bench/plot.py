@@ -40,9 +40,11 @@ def plot_runs(scenario, trajectories, path, title=None):
     for label, tr in trajectories.items():
         if len(tr):
             ax.plot(tr[:, 1], tr[:, 2], label=label, linewidth=1.5)
-    ax.plot(*scenario.start[:2], 'go', label='start')
-    ax.add_patch(Circle(scenario.goal, scenario.goal_tolerance, color='tab:green', alpha=0.3))
-    ax.plot(*scenario.goal, 'g*', markersize=12, label='goal')
+    for i, r in enumerate(scenario.robots):
+        ax.plot(*r.start[:2], 'go', label='start' if not i else None)
+        ax.add_patch(Circle(r.goal, r.goal_tolerance, color='tab:green', alpha=0.3))
+        ax.plot(*r.goal, 'g*', markersize=12 if len(scenario.robots) < 5 else 7,
+                label='goal' if not i else None)
     ax.set_aspect('equal')
     ax.autoscale_view()
     ax.set_xlabel('x [m]')

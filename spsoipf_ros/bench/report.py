@@ -7,19 +7,21 @@ from collections import defaultdict
 
 import numpy as np
 
+from spsoipf_ros.bench.fleet_report import fleet_table
 from spsoipf_ros.bench.metrics import people_metrics, trajectory_metrics
 from spsoipf_ros.bench.plot import plot_runs, read_trajectory
+from spsoipf_ros.core.config import PARAMETERS
 from spsoipf_ros.core.scenario import obstacle_positions
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
 TRACKING = ('pos_rmse', 'vel_rmse', 'missed', 'false', 'id_switches')
 """Tracking quality of laser runs (bench.metrics.tracking_metrics), as columns track_*."""
-COLUMNS = ('scenario', 'family', 'planner', 'seed', 'perception', 'status', 'success',
+COLUMNS = ('scenario', 'family', 'planner', 'seed', 'robot', 'perception', 'status', 'success',
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
            'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
            'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50',
-           'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99') \
-    + tuple(f'track_{k}' for k in TRACKING)
+           'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99', 'straight_s', 'robot_contact',
+           'stuck') + tuple(f'track_{k}' for k in TRACKING)
 
 
 def family(name):
@@ -28,14 +30,45 @@ def family(name):
     return re.sub(r'_\d+$', '', name)
 
 
-def optimal_length(scn):
-    """Shortest collision-free path length [m] from the start to the goal tolerance circle
-    among the static obstacles and map cells, inflated by the robot radius (inf if none).
-    The last leg of a shortest path runs straight into the goal, so reaching the circle
-    saves exactly the tolerance."""
-    _, length = shortest_path(StaticWorld.from_scenario(scn), scn.start[:2], scn.goal,
-                              scn.robot_radius)
-    return max(0.0, length - scn.goal_tolerance) if math.isfinite(length) else math.inf
+def optimal_length(scn, robot=None):
+    """Shortest collision-free path length [m] of a robot (a RobotSpec, default the first)
+    from its start to its goal tolerance circle among the static obstacles and map cells,
+    inflated by its radius (inf if none). The last leg of a shortest path runs straight
+    into the goal, so reaching the circle saves exactly the tolerance."""
+    r = robot or scn.robots[0]
+    _, length = shortest_path(StaticWorld.from_scenario(scn), r.start[:2], r.goal, r.radius)
+    return max(0.0, length - r.goal_tolerance) if math.isfinite(length) else math.inf
+
+
+def straight_time(robot):
+    """Time [s] a robot (RobotSpec) needs to its goal tolerance circle in a straight line
+    at the default top speed."""
+    top = PARAMETERS['max_linear_velocity'].default
+    return max(0.0, float(np.hypot(*(robot.goal - robot.start[:2]))) - robot.goal_tolerance) \
+        / top
+
+
+def robot_runs(scn, out):
+    """[(RobotSpec or None, its outcome, its tick times [ms], its late ticks [ms])] of a
+    run's outcome: the one robot's (None), or each of a fleet's."""
+    if not scn.fleet:
+        return [(None, out, out.get('tick_ms', []), out.get('tick_late_ms', []))]
+    robots = out.get('robots') or {}
+    ticks = out.get('ticks') or {}
+    return [(r, robots.get(r.name, {'status': out.get('status', 'error')}),
+             ticks.get(r.name, []), []) for r in scn.robots]
+
+
+STUCK_WINDOW, STUCK_DISTANCE = 10.0, 0.3
+"""A robot that timed out having moved less than STUCK_DISTANCE [m] in its last
+STUCK_WINDOW [s] was stuck (a deadlock, with others)."""
+
+
+def stuck(traj, status):
+    if status != 'timeout' or traj is None or not len(traj):
+        return False
+    last = traj[traj[:, 0] >= traj[-1, 0] - STUCK_WINDOW]
+    return bool(np.sum(np.hypot(*np.diff(last[:, 1:3], axis=0).T)) < STUCK_DISTANCE)
 
 
 def percentile(values, q):
@@ -46,37 +79,69 @@ def result_rows(results, trajectory_dir, perception='tracks'):
     """One dict per run with :data:`COLUMNS` (track_* NaN unless a laser was simulated)."""
     optimal = {}
     rows = []
-    for scn, planner, seed, out in results:
-        if scn.name not in optimal:
-            optimal[scn.name] = optimal_length(scn)
-        status = out.get('status', 'error')
-        path = pathlib.Path(trajectory_dir) / f'{scn.name}__{planner}__s{seed}.csv'
-        traj = read_trajectory(path) if path.exists() else None
-        metrics = trajectory_metrics(traj) if traj is not None else {}
-        if traj is not None:
-            metrics.update(people_metrics(scn, traj, status == 'collision'))
-        ticks = out.get('tick_ms', [])
-        tracking = out.get('tracking', {})
-        rows.append(dict(
+    for scn, planner, seed, whole in results:
+        trajs = {}
+        for robot, out, ticks, late in robot_runs(scn, whole):
+            key = (scn.name, robot and robot.name)
+            if key not in optimal:
+                optimal[key] = optimal_length(scn, robot)
+            name = f'{scn.name}__{planner}__s{seed}' + (f'__{robot.name}' if robot else '')
+            path = pathlib.Path(trajectory_dir) / f'{name}.csv'
+            traj = trajs[robot and robot.name] = read_trajectory(path) if path.exists() \
+                else None
+            rows.append(_row(scn, robot, planner, seed, perception, out, traj, ticks, late,
+                             optimal[key], whole.get('tracking', {})))
+        if scn.fleet:
+            mark_robot_contacts(scn, rows[-len(scn.robots):], trajs)
+    return rows
+
+
+def _row(scn, robot, planner, seed, perception, out, traj, ticks, late, optimal, tracking):
+    """One row of results.csv: a robot's (None: the one robot's) run."""
+    status = out.get('status', 'error')
+    metrics = trajectory_metrics(traj) if traj is not None else {}
+    if traj is not None:
+        metrics.update(people_metrics(scn, traj, status == 'collision',
+                                      robot and robot.radius))
+    return dict(
             scenario=scn.name, family=family(scn.name), planner=planner,
-            perception=perception, seed=seed,
+            perception=perception, seed=seed, robot=robot.name if robot else '',
             status=status, success=status == 'success', collision=status == 'collision',
             timeout=status == 'timeout', time_s=out.get('time', math.nan),
             path_length_m=metrics.get('path_length_m', math.nan),
-            optimal_length_m=optimal[scn.name],
+            optimal_length_m=optimal,
             min_clearance_m=out.get('min_clearance') if out.get('min_clearance') is not None
             else math.inf,
             mean_abs_w=metrics.get('mean_abs_w', math.nan), tv_w=metrics.get('tv_w', math.nan),
-            jerk=metrics.get('jerk', math.nan), ticks=out.get('ticks', 0),
+            jerk=metrics.get('jerk', math.nan), ticks=len(ticks),
             contact_speed=metrics.get('contact_speed', math.nan),
             moving_contact=metrics.get('moving_contact', False),
             min_moving_clearance_m=metrics.get('min_moving_clearance_m', math.nan),
             intimate_s=metrics.get('intimate_s', math.nan),
             tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99),
             tick_ms_max=max(ticks, default=math.nan),
-            tick_late_ms_p99=percentile(out.get('tick_late_ms', []), 99),
-            **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING}))
-    return rows
+            tick_late_ms_p99=percentile(late, 99),
+            straight_s=straight_time(robot or scn.robots[0]), robot_contact=False,
+            stuck=stuck(traj, status),
+            **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING})
+
+
+def mark_robot_contacts(scn, rows, trajs):
+    """Set robot_contact on the rows (one per robot of a fleet run, in order) of the robots
+    whose collision was with another robot: at its last row another robot's disc, along
+    its trajectory (held at its last row after it), touches its own."""
+    for robot, row in zip(scn.robots, rows):
+        traj = trajs.get(robot.name)
+        if not row['collision'] or traj is None or not len(traj):
+            continue
+        t, p = traj[-1, 0], traj[-1, 1:3]
+        for other in scn.robots:
+            o = trajs.get(other.name)
+            if other is robot or o is None or not len(o):
+                continue
+            at = np.array([np.interp(t, o[:, 0], o[:, k]) for k in (1, 2)])
+            if np.hypot(*(at - p)) - robot.radius - other.radius <= 1e-3:
+                row['robot_contact'] = True
 
 
 def write_csv(rows, path):
@@ -91,11 +156,11 @@ def write_csv(rows, path):
 def read_csv(path):
     """results.csv -> list of dicts with numbers and booleans parsed."""
     def parse(k, v):
-        if k in ('success', 'collision', 'timeout', 'moving_contact'):
+        if k in ('success', 'collision', 'timeout', 'moving_contact', 'robot_contact', 'stuck'):
             return v == 'True'
         if k in ('seed', 'ticks'):
             return int(v)
-        if k in ('scenario', 'family', 'planner', 'perception', 'status'):
+        if k in ('scenario', 'family', 'planner', 'perception', 'status', 'robot'):
             return v
         return float(v)
     with open(path) as f:
@@ -216,18 +281,19 @@ def fault_table(rows):
 
 def write_figures(results, out):
     """One figure per scenario: every planner's path of seed 0 (without faults) over the
-    obstacles."""
-    by_scenario = defaultdict(dict)
-    scenarios = {}
+    obstacles; in a fleet, every robot's path, of the first planner."""
+    chosen = {}
     for scn, planner, seed, _ in results:
-        if '+' in planner:
+        if '+' in planner or seed != 0 or (scn.fleet and scn.name in chosen):
             continue
-        path = pathlib.Path(out) / 'trajectories' / f'{scn.name}__{planner}__s{seed}.csv'
-        if seed == 0 and path.exists():
-            by_scenario[scn.name][planner] = read_trajectory(path)
-            scenarios[scn.name] = scn
-    for name, trajs in by_scenario.items():
-        plot_runs(scenarios[name], trajs, pathlib.Path(out) / f'{name}.png')
+        for robot in scn.robots if scn.fleet else [None]:
+            name = f'{scn.name}__{planner}__s{seed}' + (f'__{robot.name}' if robot else '')
+            path = pathlib.Path(out) / 'trajectories' / f'{name}.csv'
+            if path.exists():
+                label = f'{planner} {robot.name}' if robot else planner
+                chosen.setdefault(scn.name, (scn, {}))[1][label] = read_trajectory(path)
+    for name, (scn, trajs) in chosen.items():
+        plot_runs(scn, trajs, pathlib.Path(out) / f'{name}.png')
 
 
 def write_report(results, skipped, out, wall_s, jobs, perception='tracks'):
@@ -249,6 +315,10 @@ def write_report(results, skipped, out, wall_s, jobs, perception='tracks'):
     tracking = tracking_table(rows)
     if tracking:
         text.append('\n## Laser tracks against the truth\n' + tracking)
+    fleets = fleet_table(rows)
+    if fleets:
+        text.append('\n## Fleets\nOne row per robot in results.csv; here per fleet run.\n\n'
+                    + fleets)
     if any('+' in r['planner'] for r in rows):
         text.append('\n## Fault matrix\n' + fault_table(rows))
     if errors:

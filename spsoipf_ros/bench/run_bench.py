@@ -4,8 +4,11 @@ world in lockstep, J processes side by side, each in its own ROS domain.
 ``spsoipf-bench SCENARIO_OR_DIR... [--planner NAME]... [--seeds N] [--jobs J]
 [--perception tracks|scan|both] [--realtime] [--bag] [--animate SCENARIO]...
 [--fault NAME=L1,L2]... --out DIR``
-writes DIR/results.csv (one row per run), DIR/trajectories/<scenario>__<planner>__s<seed>.csv,
-DIR/summary.md and one figure per scenario, DIR/<scenario>.png.
+writes DIR/results.csv (one row per run, per robot in a fleet),
+DIR/trajectories/<scenario>__<planner>__s<seed>.csv (``__<robot>`` appended in a fleet),
+DIR/summary.md and one figure per scenario, DIR/<scenario>.png. A scenario with several
+robots runs the fake world and one planner process per robot (ros.run_fleet); --bag and
+--animate are for one-robot scenarios.
 """
 import argparse
 import multiprocessing
@@ -59,6 +62,11 @@ def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault,
     world = {'perception': perception}
     if fault is not None:
         world.update({fault[0]: fault[1], 'fault_seed': seed})
+    if load_scenario(scenario_path).fleet:          # a planner process per robot
+        from spsoipf_ros.ros.run_fleet import run as run_fleet
+        return run_fleet(scenario_path, planner_overrides(planner), seed, trajectory_file,
+                         wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'),
+                         world_params=world, realtime=realtime)
     recording = Recording() if gif else None
     out = run(scenario_path, planner_overrides(planner), seed, trajectory_file,
               wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'), world_params=world,

@@ -82,10 +82,12 @@ class _Driver:
         return Intent(name, now + dt * np.arange(len(points)), points)
 
 
-def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None, perception='tracks',
-              laser=LaserSpec(), perceive=None, intents=True):
+def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None,
+              perception='tracks', laser=LaserSpec(), perceive=None, intents=True,
+              seeds=None):
     """Drive every robot of ``scenario`` to the end of the run with ``cfg``, robot i's
-    planner seeded robot_seed(seed, i); returns (World, [list of Decisions] per robot).
+    planner seeded robot_seed(seed, i) (or seeds[i]); returns (World, [list of Decisions]
+    per robot).
     perception: one of PERCEPTIONS; laser: the simulated laser (core.laser.LaserSpec), at
     each robot's centre; perceive: the core.perception.Perception to use (one robot; a
     default one each if None); faults (core.faults.Faults): one robot only; intents: the
@@ -95,8 +97,8 @@ def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None, perception
     if len(scenario.robots) > 1 and (faults is not None or perceive is not None):
         raise ValueError('faults, perceive: only for a scenario with one robot')
     world = World(scenario)
-    drivers = [_Driver(r, cfg, robot_seed(seed, i), perceive, intents)
-               for i, r in enumerate(scenario.robots)]
+    seeds = seeds or [robot_seed(seed, i) for i in range(len(scenario.robots))]
+    drivers = [_Driver(r, cfg, s, perceive, intents) for r, s in zip(scenario.robots, seeds)]
     rng = np.random.default_rng(seed + 1_000_003)
     use_tracks, use_scan = perception != 'scan', perception != 'tracks'
     walls = MapField.from_grid_map(scenario.map) if use_tracks else None

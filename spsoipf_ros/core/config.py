@@ -93,6 +93,8 @@ PARAMETERS = {
                                1e-3, 100.0),
     'people_distance': Spec(0.5, 'Clearance to a moving obstacle beyond which the people '
                             'term is 0 [m]', 1e-3, 10.0),
+    'keep_right_distance': Spec(2.0, 'Clearance to an oncoming mover beyond which the '
+                                'passing rule (keep_right) is 0 [m]', 1e-3, 20.0),
     'evasion_horizon': Spec(2.0, 'How long after the rollout horizon the evasion term '
                             'looks for an obstacle reaching the robot standing where the '
                             'rollout ends [s]',

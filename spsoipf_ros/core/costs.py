@@ -161,6 +161,8 @@ class Batch:
             reach = np.maximum(reach, cfg.proximity_distance)
         if 'people' in cfg.cost_terms:
             reach = np.maximum(reach, np.where(p.moving, cfg.people_distance, 0.0))
+        if 'keep_right' in cfg.cost_terms:
+            reach = np.maximum(reach, np.where(p.moving, cfg.keep_right_distance, 0.0))
         if 'repulsion' in cfg.cost_terms:
             base, slope = p.influence
             top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
@@ -411,7 +413,7 @@ def keep_right(p, b):
     to one side too): the mean over the rollout's steps of the largest
     ``s * (1 - c / D)`` over the oncoming moving obstacles ahead, s in [0, 1] how far the
     obstacle's centre lies to the robot's right (in units of the two radii), c its
-    clearance, D = ``people_distance``; two robots meeting head-on both veer to their
+    clearance, D = ``keep_right_distance``; two robots meeting head-on both veer to their
     right and pass left side to left side instead of mirroring each other."""
     cfg, tracks = p.cfg, p.tracks
     idx = b.near[p.moving[b.near]]
@@ -431,8 +433,8 @@ def keep_right(p, b):
     ahead = dx * c + dy * s
     right = dx * s - dy * c
     both = p.radii[:, idx[sel]].T[:, None, :] + cfg.robot_radius          # (M'', 1, K)
-    near = 1.0 - np.clip(b.clearances[np.flatnonzero(np.isin(b.near, idx[sel]))], 0.0,
-                         cfg.people_distance) / cfg.people_distance
+    d = cfg.keep_right_distance
+    near = 1.0 - np.clip(b.clearances[np.flatnonzero(np.isin(b.near, idx[sel]))], 0.0, d) / d
     cost = np.where(ahead > -both, np.clip(right / both, 0.0, 1.0) * near, 0.0).max(axis=0)
     return np.where(b.active, cost, 0.0).sum(axis=-1) / b.active.sum(axis=-1)
 

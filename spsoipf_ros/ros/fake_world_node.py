@@ -5,8 +5,8 @@ Integrates unicycle kinematics from ``cmd_vel``, publishes ``odom``, by ``percep
 ``scan`` (sensor_msgs/LaserScan, ray cast against obstacles and map cells), or both,
 ``/clock`` and the run's outcome on ``~/outcome`` (std_msgs/String holding JSON). In a
 scenario with several robots each has these topics under its name (``/r0/odom``,
-``/r0/cmd_vel``, ...; ``map`` is shared), sees the others among its obstacles and in its
-scans, and ``~/outcome`` reports every robot.
+``/r0/cmd_vel``, ``/r0/map``, ...), sees the others among its obstacles and in its scans,
+and ``~/outcome`` reports every robot.
 ``~/reset`` (std_srvs/Trigger) starts the run again. With ``per_goal_runs`` (the default)
 each goal on ``goal_pose`` starts a run from where the robot is and the world runs on
 after its outcome, which stays latched on ``~/outcome``; without, one run from start-up
@@ -101,12 +101,15 @@ class FakeWorldNode(Node):
             for i, r in enumerate(self.scenario.robots)]
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)
         self.outcome_pub = self.create_publisher(String, '~/outcome', LATCHED)
+        self.map_pubs = []
         if self.scenario.map is not None and self.tracks_out:    # latched, as map_server
             m = self.scenario.map
-            self.map_pub = self.create_publisher(OccupancyGrid, 'map', LATCHED)
-            self.map_pub.publish(convert.occupancy_grid(
-                m.occupied, m.resolution, m.origin, self.values['frame_id'],
-                convert.sec_to_stamp(0.0)))
+            grid = convert.occupancy_grid(m.occupied, m.resolution, m.origin,
+                                          self.values['frame_id'], convert.sec_to_stamp(0.0))
+            for port in self.ports:               # each robot's planner reads its own map
+                self.map_pubs.append(self.create_publisher(
+                    OccupancyGrid, topic(port.name, 'map'), LATCHED))
+                self.map_pubs[-1].publish(grid)
         self.create_service(Trigger, '~/reset', self.on_reset)
         robots = ', '.join(p.name for p in self.ports) if self.scenario.fleet else 'one robot'
         self.get_logger().info(

@@ -186,6 +186,17 @@ def default_params_file(name):
     return str(local) if local.exists() else None
 
 
+def node_section(data, node_name):
+    """The ros__parameters of ``node_name`` in a loaded parameter file: under
+    ``/**/<node_name>`` (the key our files use: the node in any namespace, a fleet's),
+    ``<node_name>`` (the root namespace only) or ``/**`` (every node); {} if none."""
+    data = data or {}
+    for key in (f'/**/{node_name}', node_name, f'/{node_name}', '/**'):
+        if key in data:
+            return dict((data[key] or {}).get('ros__parameters') or {})
+    return {}
+
+
 def with_default_params(args, name):
     """ROS args with ``--params-file config/<name>`` put first, so the user's own
     --params-file and -p options (later on the line) override it."""

@@ -30,7 +30,7 @@ from rosgraph_msgs.msg import Clock
 
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.bag import message_class, read_bag
-from spsoipf_ros.ros.parameters import default_params_file
+from spsoipf_ros.ros.parameters import default_params_file, node_section
 from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.qos import LATCHED
 
@@ -135,8 +135,8 @@ def replay(bag, params=None, remap=None, domain_id=None):
     rclpy.init(context=context, domain_id=domain_id)
     nodes = []
     try:
-        values = yaml.safe_load(pathlib.Path(default_params_file('planner.yaml')).read_text())
-        values = values['spsoipf_planner']['ros__parameters']
+        values = node_section(yaml.safe_load(pathlib.Path(default_params_file(
+            'planner.yaml')).read_text()), 'spsoipf_planner')
         values.update(params or {}, use_sim_time=True, stamped=True)
         planner = PlannerNode(context=context, parameter_overrides=[
             Parameter(k, value=v) for k, v in values.items()])
@@ -239,8 +239,8 @@ def main(argv=None):
     try:
         params = {}
         if a.params:
-            params.update(yaml.safe_load(pathlib.Path(a.params).read_text())
-                          ['spsoipf_planner']['ros__parameters'])
+            params.update(node_section(yaml.safe_load(pathlib.Path(a.params).read_text()),
+                                       'spsoipf_planner'))
         params.update({k: yaml.safe_load(v) for k, v in (s.split(':=', 1) for s in a.set)})
         remap = dict(s.split(':=', 1) for s in a.remap)
     except (ValueError, KeyError, OSError, TypeError) as exc:

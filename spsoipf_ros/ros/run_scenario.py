@@ -29,7 +29,7 @@ from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.bag import Recorder
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
-from spsoipf_ros.ros.parameters import default_params_file
+from spsoipf_ros.ros.parameters import default_params_file, node_section
 from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.qos import LATCHED
 from spsoipf_ros.ros.send_goal import GoalSender
@@ -40,8 +40,7 @@ def node_file_parameters(name, node_name):
     path = default_params_file(name)
     if path is None:
         return {}
-    return (yaml.safe_load(pathlib.Path(path).read_text()) or {}).get(
-        node_name, {}).get('ros__parameters', {})
+    return node_section(yaml.safe_load(pathlib.Path(path).read_text()), node_name)
 
 
 def overrides(values):
