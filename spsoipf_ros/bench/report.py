@@ -21,7 +21,7 @@ COLUMNS = ('scenario', 'family', 'planner', 'seed', 'robot', 'perception', 'stat
            'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
            'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50',
            'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99', 'straight_s', 'robot_contact',
-           'stuck') + tuple(f'track_{k}' for k in TRACKING)
+           'stuck', 'wall_s') + tuple(f'track_{k}' for k in TRACKING)
 
 
 def family(name):
@@ -91,6 +91,7 @@ def result_rows(results, trajectory_dir, perception='tracks'):
                 else None
             rows.append(_row(scn, robot, planner, seed, perception, out, traj, ticks, late,
                              optimal[key], whole.get('tracking', {})))
+            rows[-1]['wall_s'] = float(whole.get('wall_s', math.nan))
         if scn.fleet:
             mark_robot_contacts(scn, rows[-len(scn.robots):], trajs)
     return rows

@@ -2,7 +2,8 @@
 
 ``spsoipf-run SCENARIO [--seed N] [--out DIR] [--perception tracks|scan|both]
 [-p name:=value ...]`` prints the outcome (JSON) and writes ``DIR/<scenario>.csv``
-(trajectory) and ``DIR/<scenario>.png``.
+(trajectory) and ``DIR/<scenario>.png``; a scenario with several robots runs a planner
+process per robot (ros.run_fleet) and writes ``DIR/<scenario>__<robot>.csv`` each.
 ``run(...)`` is the same from Python: the tests and the benchmark call it.
 """
 import argparse
@@ -165,6 +166,10 @@ def main(args=None):
     out.mkdir(parents=True, exist_ok=True)
     csv = out / f'{scn.name}.csv'
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    if scn.fleet:
+        if a.bag or a.animate:
+            ap.error('--bag, --animate: for a scenario with one robot')
+        return run_fleet_main(a, scn, params, csv)
     if a.bag and pathlib.Path(a.bag).exists():
         ap.error(f'--bag {a.bag}: already exists')
     recording = None
@@ -186,6 +191,25 @@ def main(args=None):
         gif = out / f'{scn.name}.gif'
         result['frames'] = recording.write(scn, csv, gif)
         result['animation'] = str(gif)
+    print(json.dumps(result, indent=2))
+    return 0 if result['status'] == 'success' else 1
+
+
+def run_fleet_main(a, scn, params, csv):
+    """spsoipf-run on a scenario with several robots: the world here, a planner process per
+    robot (ros.run_fleet); one CSV per robot, one picture of them all."""
+    from spsoipf_ros.bench.plot import plot_runs, read_trajectory
+    from spsoipf_ros.ros.run_fleet import run as run_fleet
+    result = run_fleet(a.scenario, params, a.seed, csv,
+                       world_params={'perception': a.perception})
+    ticks = [t for robot in result.pop('ticks').values() for t in robot]
+    if ticks:
+        result['tick_ms_p50'] = round(float(np.percentile(ticks, 50)), 3)
+        result['tick_ms_p99'] = round(float(np.percentile(ticks, 99)), 3)
+    files = {r.name: csv.with_name(f'{csv.stem}__{r.name}.csv') for r in scn.robots}
+    png = csv.with_suffix('.png')
+    plot_runs(scn, {name: read_trajectory(f) for name, f in files.items() if f.exists()}, png)
+    result.update(trajectories=[str(f) for f in files.values()], picture=str(png))
     print(json.dumps(result, indent=2))
     return 0 if result['status'] == 'success' else 1
 
