@@ -160,3 +160,14 @@ def test_send_goal_takes_a_namespace():
                               '--ns', 'r 3'], env=env, capture_output=True, text=True)
         assert bad.returncode == 2 and '--ns' in bad.stderr
         probe.destroy_node()
+
+
+def test_spsoipf_run_drives_a_fleet_with_a_planner_process_per_robot(
+        scenario_dir, tmp_path, capsys, monkeypatch):
+    from spsoipf_ros.ros.run_scenario import main
+    monkeypatch.setenv('ROS_DOMAIN_ID', str(next_domain()))
+    assert main([str(scenario_dir / 'swap_2.yaml'), '--out', str(tmp_path)]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out['status'] == 'success' and out['tick_ms_p50'] > 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        'swap_2.png', 'swap_2__r0.csv', 'swap_2__r1.csv']
