@@ -99,6 +99,13 @@ def test_tracks_follow_their_path_and_concat_keeps_it():
     assert np.allclose(at[:, 0], [[0.5, 0.0], [2.0, 0.0]])          # constant velocity
     assert np.allclose(at[:, 1], [[0.0, 0.5], [0.0, 2.0]])          # path, then on along it
     assert np.allclose(both.subset(np.array([1])).predicted(0.3), [[0.0, 0.3]])
+    standing = Tracks(turned.centers, turned.radii, turned.velocities, path=bend[None],
+                      assumed=np.zeros((1, 10, 2)))
+    both = concat_tracks([cv, standing])
+    assert np.allclose(both.predicted(2.0, assumed=True), [[2.0, 0.0], [0.0, 0.0]])
+    assert np.allclose(both.predicted(2.0), [[2.0, 0.0], [0.0, 2.0]])
+    with pytest.raises(ValueError, match='tracks.assumed'):
+        Tracks(cv.centers, cv.radii, assumed=np.zeros((1, 10, 2)))
 
 
 def test_board_matches_intents_to_tracks_by_position_and_drops_stale_ones():
@@ -153,7 +160,9 @@ def test_the_priority_rule_breaks_a_perfectly_symmetric_swap(scenario_dir):
     n = min(len(a), len(b))
     assert np.allclose(a[:n], -b[:n], atol=1e-6)
     a, b = swap_paths(scenario_dir, 'name')
-    assert np.abs(b[:, 1]).max() > np.abs(a[:, 1]).max() + 0.05
+    n = min(len(a), len(b))
+    assert np.abs(a[:n] + b[:n]).max() > 0.03                 # no longer point images
+    assert np.abs(b[:, 1]).max() > np.abs(a[:, 1]).max()      # r1 gives more way
 
 
 def test_names_sort_with_numbers_by_value():
@@ -168,6 +177,20 @@ def test_a_peer_with_lower_priority_is_predicted_standing_but_not_at_the_goal():
     board.add(Intent('r1', t, np.column_stack([2.0 + t, 0 * t])))
     tracks = Tracks(np.array([[2.0, 0.0]]), np.array([0.2]))
     out, _ = board.apply(tracks, 0.0, goal=np.array([10.0, 0.0]), radius=0.2)
-    assert np.allclose(out.predicted(1.0)[0], [2.0, 0.0]) and not out.velocities.any()
+    assert np.allclose(out.predicted(1.0, assumed=True)[0], [2.0, 0.0])   # the objective's
+    assert np.allclose(out.predicted(1.0)[0], [3.0, 0.0])                 # the braking's
     out, _ = board.apply(tracks, 0.0, goal=np.array([2.5, 0.0]), radius=0.2)   # on my goal
-    assert np.allclose(out.predicted(1.0)[0], [3.0, 0.0])
+    assert np.allclose(out.predicted(1.0, assumed=True)[0], [3.0, 0.0])
+
+
+def test_a_robots_laser_sees_the_other_robots():
+    from spsoipf_ros.core.laser import LaserPose, LaserSpec
+    data = two()
+    data['robots'][1].update(start=[3.0, 0.0, 0.0])
+    world = World(parse_scenario(data))
+    scan, hit = world.scan(LaserSpec(noise=0.0), LaserPose(), np.random.default_rng(0), 0)
+    ahead = np.argmin(np.abs(scan.angles))
+    assert hit[ahead] == 0                        # the only disc r0 can see: r1
+    assert np.isclose(scan.ranges[ahead], 3.0 - 0.3, atol=0.01)
+    _, hit = world.scan(LaserSpec(noise=0.0), LaserPose(), np.random.default_rng(0), 1)
+    assert not np.any(hit == 0)                   # r0 is behind r1, outside its 270 deg

@@ -9,10 +9,13 @@ barrier's) and from the map's walls, at every rollout step on which the robot st
 moves and its clearance shrinks (so a robot already within the margin, of a track's
 grown disc say, may still back or turn away). A disc turning in place covers no new
 ground, so once v is 0 the check ends.
-The check sits after the optimiser, as Nav2's collision monitor sits after its
-controller: when the chosen command fails, the best-scoring one that passes is taken,
-else the hardest braking.
+Peers of a fleet are checked where their intents put them, whatever the priority rule has
+the objective assume of them (core.intents). The check sits after the optimiser, as
+Nav2's collision monitor sits after its controller: when the chosen command fails, the
+best-scoring one that passes is taken, else the hardest braking.
 """
+from dataclasses import replace
+
 import numpy as np
 
 from .costs import Batch, struck_at_rest
@@ -26,6 +29,8 @@ def passes(problem, commands):
     """(C,) True where braking from each of (C, 2) ``commands`` keeps the margin, with the
     braking rollouts' Batch (for their poses)."""
     cfg = problem.cfg
+    if problem.tracks.assumed is not None and not problem.safety:
+        problem = replace(problem, safety=True)        # the best guess, not a fleet's rule
     seq = braking_sequences(commands, cfg.limits, cfg.rollout_dt, len(problem.times))
     batch = Batch(problem, np.zeros((0, 2)), seq)
     clear = batch.min_clearance                                          # (C, K)

@@ -26,7 +26,9 @@ class Problem:
     map_field: static map walls (core.map_field.MapField) or None; cost_to_go: the
     guidance's distance to the goal through the static world
     (core.static_world.CostToGo) or None; static_reach: the largest d0 [m] of the map's
-    walls and of the tracks standing still (for ``static_time`` or more).
+    walls and of the tracks standing still (for ``static_time`` or more); safety: the
+    obstacles are where they are best guessed to go (the braking check), not where a
+    fleet's rule has the objective assume them (Tracks.assumed).
     """
 
     cfg: object
@@ -41,6 +43,7 @@ class Problem:
     map_field: object = None
     cost_to_go: object = None
     static_reach: float = np.inf
+    safety: bool = False
 
     def _influence(self, velocities, observed):
         cfg = self.cfg
@@ -94,8 +97,9 @@ class Problem:
 
     @cached_property
     def obstacle_positions(self):
-        """(K, M, 2) constant-velocity predicted centres at the rollout times [m]."""
-        return self.tracks.predicted(self.times)
+        """(K, M, 2) predicted centres at the rollout times [m] (Tracks.predicted: what
+        the objective assumes, unless ``safety``)."""
+        return self.tracks.predicted(self.times, assumed=not self.safety)
 
 
 class Batch:

@@ -63,7 +63,10 @@ class Tracks:
     each has stood still (zeros: moving, or not known to stand); path: None (every track
     moves at constant velocity) or (M, P, 2) [m], each track's predicted centre at the
     times ``k * PATH_DT`` [s] from now, k = 0 .. P-1, and on along its last step (peers
-    that said where they go, core.intents; the others' rows at constant velocity).
+    that said where they go, core.intents; the others' rows at constant velocity);
+    assumed: None, or (M, P, 2) on the same times, what the objective is to plan with
+    where a rule of the fleet differs from the best guess (``path``): a peer that gives
+    way is assumed to stand; the braking check always takes the best guess.
     """
 
     centers: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
@@ -74,6 +77,7 @@ class Tracks:
     velocity_std: np.ndarray = None
     still_for: np.ndarray = None
     path: np.ndarray = None
+    assumed: np.ndarray = None
 
     def __post_init__(self):
         c = finite_array('tracks.centers', self.centers)
@@ -107,17 +111,22 @@ class Tracks:
                                                           (m, None, 2)))
             if self.path.shape[1] < 2:
                 raise ValueError('tracks.path: expected at least 2 points a track')
+        if self.assumed is not None:
+            if self.path is None:
+                raise ValueError('tracks.assumed: only with a path')
+            object.__setattr__(self, 'assumed', finite_array('tracks.assumed', self.assumed,
+                                                             self.path.shape))
 
     @classmethod
     def trusted(cls, centers, radii, velocities, observed, position_std, velocity_std,
-                still_for, path=None):
+                still_for, path=None, assumed=None):
         """Tracks of arrays the core made itself (shapes and values already right: subsets,
         concatenations, the trackers' own tables), without the validation a tick would
         otherwise pay for each of them."""
         t = object.__new__(cls)
-        for name, value in zip(_FIELDS + ('path',), (
+        for name, value in zip(_FIELDS + ('path', 'assumed'), (
                 centers, radii, velocities, observed, position_std, velocity_std, still_for,
-                path)):
+                path, assumed)):
             object.__setattr__(t, name, value)
         return t
 
@@ -127,7 +136,8 @@ class Tracks:
     def subset(self, index):
         """Tracks at ``index`` (an integer index array or a boolean mask)."""
         return Tracks.trusted(*(getattr(self, name)[index] for name in _FIELDS),
-                              path=None if self.path is None else self.path[index])
+                              *(None if a is None else a[index]
+                                for a in (self.path, self.assumed)))
 
     def constant_velocity_path(self, steps):
         """(M, steps, 2) the constant-velocity centres at ``k * PATH_DT`` [s], k < steps."""
@@ -139,18 +149,19 @@ class Tracks:
         t = np.asarray(t, dtype=float)[..., None]
         return self.radii + gain * np.hypot(self.position_std, t * self.velocity_std)
 
-    def predicted(self, t):
+    def predicted(self, t, assumed=False):
         """Predicted centres at times t from now: (...,) [s] -> (..., M, 2) [m], along
-        ``path`` where there is one (linear between its points), else at constant
-        velocity."""
+        ``path`` (with ``assumed``, along ``assumed`` where there is one) where there is
+        one (linear between its points), else at constant velocity."""
         t = np.asarray(t, dtype=float)
-        if self.path is None:
+        path = self.assumed if assumed and self.assumed is not None else self.path
+        if path is None:
             return self.centers + t[..., None, None] * self.velocities
         s = t / PATH_DT
-        k = np.clip(np.floor(s).astype(int), 0, self.path.shape[1] - 2)
+        k = np.clip(np.floor(s).astype(int), 0, path.shape[1] - 2)
         f = (s - k)[..., None, None]
-        a = np.moveaxis(self.path[:, k], 0, -2)                     # (..., M, 2)
-        b = np.moveaxis(self.path[:, k + 1], 0, -2)
+        a = np.moveaxis(path[:, k], 0, -2)                          # (..., M, 2)
+        b = np.moveaxis(path[:, k + 1], 0, -2)
         return a + f * (b - a)
 
 
@@ -168,7 +179,11 @@ def concat_tracks(parts):
     if len(parts) == 1:
         return parts[0]
     steps = max((t.path.shape[1] for t in parts if t.path is not None), default=0)
-    path = None if not steps else np.concatenate([
-        t.constant_velocity_path(steps) if t.path is None else t.path for t in parts])
+    paths = [t.constant_velocity_path(steps) if t.path is None else t.path for t in parts] \
+        if steps else None
+    assumed = None if all(t.assumed is None for t in parts) else np.concatenate(
+        [p if t.assumed is None else t.assumed for t, p in zip(parts, paths)])
     return Tracks.trusted(*(np.concatenate([getattr(t, name) for t in parts])
-                            for name in _FIELDS), path=path)
+                            for name in _FIELDS),
+                          path=None if paths is None else np.concatenate(paths),
+                          assumed=assumed)
