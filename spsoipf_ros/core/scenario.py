@@ -85,21 +85,10 @@ class Scenario:
     source: str = '<memory>'
     fleet: bool = False
 
-    @property
-    def start(self):
-        return self.robots[0].start
-
-    @property
-    def robot_radius(self):
-        return self.robots[0].radius
-
-    @property
-    def goal(self):
-        return self.robots[0].goal
-
-    @property
-    def goal_tolerance(self):
-        return self.robots[0].goal_tolerance
+    start = property(lambda self: self.robots[0].start)
+    robot_radius = property(lambda self: self.robots[0].radius)
+    goal = property(lambda self: self.robots[0].goal)
+    goal_tolerance = property(lambda self: self.robots[0].goal_tolerance)
 
 
 def require_single(scn, what):

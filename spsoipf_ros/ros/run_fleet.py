@@ -24,24 +24,14 @@ from std_msgs.msg import String
 
 from spsoipf_ros.core.closed_loop import robot_seed
 from spsoipf_ros.core.scenario import load_scenario
-from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.planner_node import DIAGNOSTIC_NAME, PlannerNode
 from spsoipf_ros.ros.qos import LATCHED
-from spsoipf_ros.ros.run_scenario import REALTIME_RATE, node_file_parameters, overrides
+from spsoipf_ros.ros.run_scenario import benchmark_world, overrides, planner_values
 from spsoipf_ros.ros.send_goal import GoalSender
 
 PLANNER_MAIN = 'import sys; from spsoipf_ros.ros.planner_node import main; sys.exit(main())'
 STOP_WAIT = 10.0
 """Wall time [s] a planner process gets to stop after SIGINT before it is killed."""
-
-
-def planner_values(scn, robot, index, seed, planner_params, intents):
-    """The parameters of robot ``robot``'s (a RobotSpec, at ``index``) planner."""
-    params = node_file_parameters('planner.yaml', 'spsoipf_planner')
-    params.update(goal_tolerance=robot.goal_tolerance, robot_radius=robot.radius,
-                  seed=robot_seed(seed, index), use_sim_time=True, share_intents=intents)
-    params.update(planner_params or {})
-    return params
 
 
 def _spawn(values, namespace, domain_id, folder):
@@ -89,7 +79,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         nodes.append(client)
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(client)
-        values = [planner_values(scn, r, i, seed, planner_params, intents)
+        values = [planner_values(r, robot_seed(seed, i), planner_params, intents)
                   for i, r in enumerate(scn.robots)]
         for r, v in zip(scn.robots, values):
             if processes:
@@ -108,13 +98,8 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
                     raise RuntimeError(f'the planner of {r.name} did not come up '
                                        f'(log: {folder.name})')
                 executor.spin_once(timeout_sec=0.05)
-        world_values = node_file_parameters('fake_world.yaml', 'fake_world')
-        world_values.update(world_params or {})
-        world_values.update(scenario=str(scenario_path), lockstep=not realtime,
-                            trajectory_file=str(trajectory_file), per_goal_runs=False)
-        if realtime:
-            world_values.update(publish_rate=REALTIME_RATE)
-        world = FakeWorldNode(context=context, parameter_overrides=overrides(world_values))
+        world = benchmark_world(context, scenario_path, trajectory_file, world_params,
+                                realtime)
         nodes.append(world)
         executor.add_node(world)
         ticks = {r.name: [] for r in scn.robots}

@@ -53,6 +53,30 @@ REALTIME_RATE = 100.0
 lockstep): the planner's timer runs on that clock, so it is the tick timing's grain."""
 
 
+def planner_values(robot, seed, planner_params=None, intents=True):
+    """The parameters of a benchmark run's planner for ``robot`` (a RobotSpec) seeded
+    ``seed``: config/planner.yaml, the robot's radius and goal tolerance, simulated time,
+    then ``planner_params``."""
+    params = node_file_parameters('planner.yaml', 'spsoipf_planner')
+    params.update(goal_tolerance=robot.goal_tolerance, robot_radius=robot.radius,
+                  seed=seed, use_sim_time=True, share_intents=intents)
+    params.update(planner_params or {})
+    return params
+
+
+def benchmark_world(context, scenario_path, trajectory_file, world_params=None,
+                    realtime=False):
+    """The fake world of a benchmark run: one run to the scenario's goals, in lockstep (or
+    real time), ``world_params`` over config/fake_world.yaml."""
+    values = node_file_parameters('fake_world.yaml', 'fake_world')
+    values.update(world_params or {})
+    values.update(scenario=str(scenario_path), lockstep=not realtime,
+                  trajectory_file=str(trajectory_file), per_goal_runs=False)
+    if realtime:
+        values.update(publish_rate=REALTIME_RATE)
+    return FakeWorldNode(context=context, parameter_overrides=overrides(values))
+
+
 def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
         domain_id=None, world_params=None, realtime=False, bag=None, record=None):
     """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
@@ -71,18 +95,10 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
     rclpy.init(context=context, domain_id=domain_id)
     nodes = []
     try:
-        params = node_file_parameters('planner.yaml', 'spsoipf_planner')
-        params.update(goal_tolerance=scn.goal_tolerance, robot_radius=scn.robot_radius,
-                      seed=seed, use_sim_time=True)
-        params.update(planner_params or {})
-        world_values = node_file_parameters('fake_world.yaml', 'fake_world')
-        world_values.update(world_params or {})
-        world_values.update(scenario=str(scenario_path), lockstep=not realtime,
-                            trajectory_file=str(trajectory_file), per_goal_runs=False)
-        if realtime:
-            world_values.update(publish_rate=REALTIME_RATE)
-        world = FakeWorldNode(context=context, parameter_overrides=overrides(world_values))
-        planner = PlannerNode(context=context, parameter_overrides=overrides(params))
+        world = benchmark_world(context, scenario_path, trajectory_file, world_params,
+                                realtime)
+        planner = PlannerNode(context=context, parameter_overrides=overrides(
+            planner_values(scn.robots[0], seed, planner_params)))
         client = Node('spsoipf_run', context=context, parameter_overrides=overrides(
             {'use_sim_time': True}))
         nodes = [world, planner, client]
