@@ -116,3 +116,17 @@ def test_a_faster_walker_repels_from_farther():
                     preferred_speed=0.8)
         costs.append(evaluate(p, np.array([[0.5, 0.0]]))[1]['repulsion'][0])
     assert 0 == costs[0] < costs[1] < costs[2]
+
+
+def test_a_candidate_and_a_manoeuvre_driving_the_same_commands_score_the_same():
+    # a constant candidate rolled out is also a command sequence; given as a manoeuvre it
+    # must cost the same on every term (speed and smoothness once used the candidate's
+    # target but the manoeuvre's first ramped step)
+    p, _ = problem(3)
+    targets = np.array([[0.8, 0.5], [0.0, -0.5], [0.2, 0.0]])
+    _, _, b = evaluate(p, targets)
+    total, parts, _ = evaluate(p, targets, b.commands.copy())
+    n = len(targets)
+    for name, cost in parts.items():
+        np.testing.assert_allclose(cost[:n], cost[n:], rtol=1e-12, atol=1e-12, err_msg=name)
+    np.testing.assert_allclose(total[:n], total[n:], rtol=1e-12)

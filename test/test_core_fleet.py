@@ -139,15 +139,15 @@ def test_intent_rejects_bad_input():
 
 @pytest.mark.parametrize('intents', [True, False])
 def test_a_symmetric_head_on_swap_succeeds(scenario_dir, intents):
-    world, decisions = run_fleet(load_scenario(scenario_dir / 'swap_2.yaml'), PlannerConfig(),
-                                 intents=intents)
+    world, decisions = run_fleet(load_scenario(scenario_dir / 'fleet' / 'swap_2.yaml'),
+                                 PlannerConfig(), intents=intents)
     assert [b.status for b in world.bodies] == ['success', 'success']
     assert min(b.min_clearance for b in world.bodies) > 0
     assert all(len(d) > 10 for d in decisions)
 
 
 def swap_paths(scenario_dir, priority):
-    world, _ = run_fleet(load_scenario(scenario_dir / 'swap_2.yaml'),
+    world, _ = run_fleet(load_scenario(scenario_dir / 'fleet' / 'swap_2.yaml'),
                          PlannerConfig(fleet_priority=priority), seeds=[0, 0])
     assert [b.status for b in world.bodies] == ['success', 'success']
     return [np.array(b.rows)[:, 1:3] for b in world.bodies]

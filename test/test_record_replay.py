@@ -114,7 +114,7 @@ def test_animation_writes_a_gif_with_a_frame_per_fifth_of_a_second(recorded, sce
     traj = read_trajectory(csv)
     gif = tmp_path / 'run.gif'
     n = animate(load_scenario(scenario_dir / 'crossing_walker.yaml'), traj, None, gif)
-    assert n == len(frame_times(traj)) == int(round(traj[-1, 0] / 0.2)) + 1
+    assert n == len(frame_times(traj)) == int(np.floor(traj[-1, 0] / 0.2 + 1e-9)) + 1
     with Image.open(gif) as im:
         assert im.n_frames == n and im.size[0] > 300
 

@@ -126,7 +126,7 @@ def test_planners_publish_intents_and_use_the_peers(tmp_path):
 
 
 def test_two_planners_in_namespaces_swap_head_on_refereed(scenario_dir, tmp_path):
-    scn = scenario_dir / 'swap_2.yaml'
+    scn = scenario_dir / 'fleet' / 'swap_2.yaml'
     traj = tmp_path / 'traj'
     traj.mkdir()
     out = run(scn, seed=0, trajectory_file=str(traj / 'swap_2__spsoipf__s0.csv'),
@@ -166,7 +166,7 @@ def test_spsoipf_run_drives_a_fleet_with_a_planner_process_per_robot(
         scenario_dir, tmp_path, capsys, monkeypatch):
     from spsoipf_ros.ros.run_scenario import main
     monkeypatch.setenv('ROS_DOMAIN_ID', str(next_domain()))
-    assert main([str(scenario_dir / 'swap_2.yaml'), '--out', str(tmp_path)]) == 0
+    assert main([str(scenario_dir / 'fleet' / 'swap_2.yaml'), '--out', str(tmp_path)]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out['status'] == 'success' and out['tick_ms_p50'] > 0
     assert sorted(p.name for p in tmp_path.iterdir()) == [

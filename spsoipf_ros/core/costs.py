@@ -294,15 +294,19 @@ def kinematic(p, b):
 
 def speed(p, b):
     """Preference for the speed v_des that still lets the robot brake and turn into the goal:
-    ((v - v_des) / v_max)^2."""
-    return ((b.targets[:, 0] - p.preferred_speed) / p.cfg.max_linear_velocity) ** 2
+    ((v - v_des) / v_max)^2 of the mean linear command v over the rollout's steps up to its
+    end, so a constant candidate and a manoeuvre are scored on the same quantity."""
+    v = np.where(b.active, b.commands[..., 0], 0.0).sum(axis=1) / b.active.sum(axis=1)
+    return ((v - p.preferred_speed) / p.cfg.max_linear_velocity) ** 2
 
 
 def smoothness(p, b):
-    """Change of the command from the previous tick, normalised by the bounds."""
+    """Change from the command in force to the rollout's first step (what would be
+    published, for a constant candidate and a manoeuvre alike), normalised by the
+    bounds."""
     cfg = p.cfg
-    dv = (b.targets[:, 0] - p.command[0]) / cfg.max_linear_velocity
-    dw = (b.targets[:, 1] - p.command[1]) / cfg.max_angular_velocity
+    dv = (b.commands[:, 0, 0] - p.command[0]) / cfg.max_linear_velocity
+    dw = (b.commands[:, 0, 1] - p.command[1]) / cfg.max_angular_velocity
     return dv ** 2 + dw ** 2
 
 

@@ -356,7 +356,8 @@ class PlannerNode(Node):
         self.publish_command(decision.command)
         self.set_status('navigating')
         self.publish_views(decision, now)
-        if self.intents_pub is not None and decision.step is not None:
+        if self.intents_pub is not None and decision.step is not None \
+                and self.intents_pub.get_subscription_count() > 1:    # a peer, not only us
             self.intents_pub.publish(convert.intent_message(
                 self.robot_id, np.vstack([[state.x, state.y, state.yaw], decision.step.path]),
                 self.cfg.rollout_dt, self.odom_frame, convert.sec_to_stamp(now)))
