@@ -30,6 +30,11 @@ from spsoipf_ros.ros.run_scenario import benchmark_world, overrides, planner_val
 from spsoipf_ros.ros.send_goal import GoalSender
 
 PLANNER_MAIN = 'import sys; from spsoipf_ros.ros.planner_node import main; sys.exit(main())'
+LOCKSTEP_TIMEOUT = 10.0
+"""Wall time [s] the world waits for every running robot's command before advancing
+anyway. N planners share the cores: with the fake world's default (0.5 s, for one
+planner) the world ran ahead of a slow fleet, its commands held for several periods
+(16 robots on 2 cores ticked one period in four and collided, driving)."""
 STOP_WAIT = 10.0
 """Wall time [s] a planner process gets to stop after SIGINT before it is killed."""
 
@@ -46,6 +51,13 @@ def _spawn(values, namespace, domain_id, folder):
     return subprocess.Popen([sys.executable, '-c', PLANNER_MAIN, '--ros-args', '-r',
                              f'__ns:={namespace}', '--params-file', str(path)], env=env,
                             stdout=log, stderr=subprocess.STDOUT)
+
+
+def _tail(folder, robot, lines=5):
+    """The last lines of a planner process's log."""
+    path = pathlib.Path(folder) / f'{robot}.log'
+    text = path.read_text(errors='replace').splitlines() if path.exists() else []
+    return ' | '.join(text[-lines:])
 
 
 def _stop(procs):
@@ -95,10 +107,11 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         for r in scn.robots:                                  # every planner listens
             while senders[r.name].pub.get_subscription_count() == 0:
                 if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
-                    raise RuntimeError(f'the planner of {r.name} did not come up '
-                                       f'(log: {folder.name})')
+                    raise RuntimeError(f'the planner of {r.name} did not come up: '
+                                       f'{_tail(folder.name, r.name)}')
                 executor.spin_once(timeout_sec=0.05)
-        world = benchmark_world(context, scenario_path, trajectory_file, world_params,
+        world = benchmark_world(context, scenario_path, trajectory_file,
+                                {'lockstep_timeout': LOCKSTEP_TIMEOUT, **(world_params or {})},
                                 realtime)
         nodes.append(world)
         executor.add_node(world)
@@ -117,6 +130,10 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
                 raise RuntimeError(f'the planner of {r.name} did not subscribe to goal_pose')
         while outcome.get('status', 'running') == 'running' and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
+            dead = [r.name for r, p in zip(scn.robots, procs) if p.poll() is not None]
+            if dead:
+                raise RuntimeError(f'the planner of {dead[0]} stopped during the run: '
+                                   f'{_tail(folder.name, dead[0])}')
             done = [s.statuses[-1] in ('reached', 'blocked') if s.statuses else False
                     for s in senders.values()]
             running = [b.status == 'running' for b in world.world.bodies]
