@@ -17,6 +17,8 @@ setup(
         (f'share/{PACKAGE}/scenarios', glob('scenarios/*.yaml')),
         (f'share/{PACKAGE}/scenarios/barn', glob('scenarios/barn/*.yaml')),
         (f'share/{PACKAGE}/scenarios/dense_crowd', glob('scenarios/dense_crowd/*.yaml')),
+        (f'share/{PACKAGE}/scenarios/fleet', glob('scenarios/fleet/*.yaml')),
+        (f'share/{PACKAGE}/scenarios/barn_scattered', glob('scenarios/barn_scattered/*.yaml')),
     ],
     install_requires=['setuptools', 'numpy', 'pyyaml'],
     zip_safe=True,

@@ -45,6 +45,8 @@ def test_ament_index_and_share(install):
             'assert (share / "config" / "planner.yaml").is_file(); '
             'assert (share / "config" / "fake_world.yaml").is_file(); '
             'assert list((share / "scenarios").glob("*.yaml")); '
+            'assert (share / "scenarios" / "fleet" / "swap_2.yaml").is_file(); '
+            'assert (share / "config" / "planners" / "spsoipf_no_intents.yaml").is_file(); '
             'from spsoipf_ros.ros.parameters import default_params_file; '
             'print(default_params_file("planner.yaml"))')
     out = subprocess.run([sys.executable, '-c', code], env=env_for(install), cwd='/',
