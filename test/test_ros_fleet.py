@@ -171,3 +171,28 @@ def test_spsoipf_run_drives_a_fleet_with_a_planner_process_per_robot(
     assert out['status'] == 'success' and out['tick_ms_p50'] > 0
     assert sorted(p.name for p in tmp_path.iterdir()) == [
         'swap_2.png', 'swap_2__r0.csv', 'swap_2__r1.csv']
+
+
+def test_lockstep_waits_for_every_running_robot_but_not_a_released_one(scenario_dir):
+    from geometry_msgs.msg import Twist
+    with ros_context() as (context, executor, _):
+        world = FakeWorldNode(context=context, parameter_overrides=[
+            Parameter('scenario', value=str(scenario_dir / 'fleet' / 'swap_2.yaml')),
+            Parameter('per_goal_runs', value=False), Parameter('lockstep', value=True),
+            Parameter('lockstep_timeout', value=30.0)])
+        probe = Node('probe', context=context)
+        executor.add_node(world)
+        executor.add_node(probe)
+        r0 = probe.create_publisher(Twist, '/r0/cmd_vel', 10)
+        assert spin_until(executor, lambda: r0.get_subscription_count() > 0)
+        msg = Twist()
+        msg.linear.x = 0.5
+        r0.publish(msg)
+        spin_until(executor, lambda: False, 0.5)
+        assert world.world.t == 0.0                  # r1 has not answered: no step
+        world.release('r1')
+        r0.publish(msg)
+        assert spin_until(executor, lambda: world.world.t > 0.0, 5)
+        assert world.world.bodies[0].x > -3.0 and world.world.bodies[1].x == 3.0
+        world.destroy_node()
+        probe.destroy_node()

@@ -69,6 +69,7 @@ class Port:
 
     def clear(self):
         self.command, self.command_time, self.pending = (0.0, 0.0), None, False
+        self.released = False          # no command will come: not waited for, stopped
         self.next_scan = 0.0
         self.faults.clear()
 
@@ -143,7 +144,8 @@ class FakeWorldNode(Node):
     def answered(self):
         """Lockstep: every robot that runs has sent a command since the last advance (with
         none running, per goal, any has)."""
-        running = [p for p, b in zip(self.ports, self.world.bodies) if b.status == 'running']
+        running = [p for p, b in zip(self.ports, self.world.bodies)
+                   if b.status == 'running' and not p.released]
         if running:
             return all(p.pending for p in running)
         return self.per_goal and any(p.pending for p in self.ports)
@@ -187,6 +189,13 @@ class FakeWorldNode(Node):
             self.step(self.values['lockstep_period'])
         else:
             self.step(1.0 / self.values['publish_rate'])
+
+    def release(self, robot):
+        """For an in-process harness that knows no command will come from robot
+        ``robot``'s (name) planner (it stopped: reached, blocked): stop the robot and do
+        not wait for it in lockstep (the others would wait lockstep_timeout a step)."""
+        port = next(p for p in self.ports if p.name == robot)
+        port.released, port.command = True, (0.0, 0.0)
 
     def stand_still_to_the_end(self):
         """Simulate the rest of the run at once with the robots stopped (moving obstacles

@@ -137,6 +137,9 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
             done = [s.statuses[-1] in ('reached', 'blocked') if s.statuses else False
                     for s in senders.values()]
             running = [b.status == 'running' for b in world.world.bodies]
+            for r, d, on in zip(scn.robots, done, running):
+                if d and on:
+                    world.release(r.name)          # its planner stopped commanding
             if not any(r and not d for r, d in zip(running, done)):
                 world.stand_still_to_the_end()     # no command will come
         if outcome.get('status', 'running') == 'running':
