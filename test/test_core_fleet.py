@@ -194,3 +194,16 @@ def test_a_robots_laser_sees_the_other_robots():
     assert np.isclose(scan.ranges[ahead], 3.0 - 0.3, atol=0.01)
     _, hit = world.scan(LaserSpec(noise=0.0), LaserPose(), np.random.default_rng(0), 1)
     assert not np.any(hit == 0)                   # r0 is behind r1, outside its 270 deg
+
+
+def test_every_peer_keeps_its_intent_in_the_assumed_paths_beside_one_that_gives_way():
+    board = IntentBoard('r1', priority='name')
+    t = np.arange(5) * 0.5
+    board.add(Intent('r2', t, np.column_stack([2.0 + t, 0 * t])))      # gives way to r1
+    board.add(Intent('r0', t, np.column_stack([0 * t, 3.0 + t])))      # goes before r1
+    tracks = Tracks(np.array([[2.0, 0.0], [0.0, 3.0]]), np.array([0.2, 0.2]))
+    out, matched = board.apply(tracks, 0.0, goal=np.array([9.0, 9.0]), radius=0.2)
+    assert list(matched.items()) == [('r2', 0), ('r0', 1)]    # the yielding peer first
+    at = out.predicted(1.0, assumed=True)
+    assert np.allclose(at[0], [2.0, 0.0])                 # r2 assumed standing
+    assert np.allclose(at[1], [0.0, 4.0])                 # r0 along its intent

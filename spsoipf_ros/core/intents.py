@@ -8,9 +8,8 @@ constant velocity. With the ``name`` priority a robot predicts the peers it has 
 over (:func:`has_priority`) as standing where they are, so they, seeing its intent,
 yield, and it does not yield back: at a door one goes first instead of both waiting. That
 is what the objective plans with (Tracks.assumed); the braking check takes every peer
-where its intent puts it. But
-a peer within GOAL_ZONE of the robot's goal is predicted along its intent: standing there
-it would wait for the robot forever, the robot for it.
+where its intent puts it. But a peer within GOAL_ZONE of the robot's goal is predicted
+along its intent: standing there it would wait for the robot forever, the robot for it.
 """
 import re
 from dataclasses import dataclass
@@ -93,20 +92,16 @@ class IntentBoard:
                         if now - i.times[0] <= self.timeout}
         return list(self.intents.values())
 
-    def _rule(self, intent, center, t, clear):
-        """What the objective assumes of a matched peer seen at ``center`` (2,) [m], at
-        times ``t`` (P,) [s] from now, by the priority rule: standing where this robot
-        goes first (but not nearer its goal than GOAL_ZONE, ``clear`` [m]), else None
-        (its intent)."""
-        if self.priority == 'name' and has_priority(self.own, intent.robot) \
-                and clear > GOAL_ZONE:
-            return np.tile(center, (len(t), 1))
-        return None
+    def _yields(self, robot, clear):
+        """By the priority rule, the objective assumes peer ``robot`` stands where it is:
+        this robot goes first, and the peer is farther than GOAL_ZONE (``clear`` [m], its
+        clearance to this robot at its goal) from this robot's goal."""
+        return self.priority == 'name' and has_priority(self.own, robot) and clear > GOAL_ZONE
 
     def apply(self, tracks, now, goal=None, radius=0.0):
         """``tracks`` (core.types.Tracks, predicted to now [s]) with the matched peers'
         paths and, as their velocity, the one their path has now (d0 reads it), and what
-        the priority rule has the objective assume (:meth:`_rule`; ``goal`` (2,) [m] and
+        the priority rule has the objective assume (:meth:`_yields`; ``goal`` (2,) [m] and
         ``radius`` [m], this robot's) as ``assumed``; returns (Tracks, {robot: track
         index})."""
         intents = self.fresh(now)
@@ -124,22 +119,24 @@ class IntentBoard:
         if not matched:
             return tracks, {}
         path = tracks.constant_velocity_path(PATH_STEPS)
-        assumed = None
         velocities, observed = tracks.velocities.copy(), tracks.observed.copy()
         times = now + np.arange(PATH_STEPS) * PATH_DT
         by_robot = {i.robot: i for i in intents}
+        rules = {}
         for robot, m in matched.items():
-            intent = by_robot[robot]
-            points = intent.at(times)
+            points = by_robot[robot].at(times)
             path[m] = points - points[0] + tracks.centers[m]    # from where it is seen
             velocities[m] = (points[1] - points[0]) / PATH_DT
             observed[m] = True
-            rule = self._rule(intent, tracks.centers[m], times - now,
-                              np.hypot(*(tracks.centers[m] - goal)) - tracks.radii[m] - radius
-                              if goal is not None else np.inf)
-            if rule is not None:
-                assumed = path.copy() if assumed is None else assumed
-                assumed[m] = rule
+            clear = np.inf if goal is None else \
+                np.hypot(*(tracks.centers[m] - goal)) - tracks.radii[m] - radius
+            if self._yields(robot, clear):
+                rules[m] = tracks.centers[m]
+        assumed = None
+        if rules:                       # every peer's own path first, then the rule's rows
+            assumed = path.copy()
+            for m, center in rules.items():
+                assumed[m] = center
         return Tracks.trusted(tracks.centers, tracks.radii, velocities, observed,
                               tracks.position_std, tracks.velocity_std, tracks.still_for,
                               path=path, assumed=assumed), matched
