@@ -5,11 +5,8 @@ from collections import defaultdict
 
 import numpy as np
 
+from spsoipf_ros.bench.cells import fmt
 from spsoipf_ros.core.config import PARAMETERS
-
-
-def _fmt(x, digits=2):
-    return '-' if x is None or not np.isfinite(x) else f'{x:.{digits}f}'
 
 
 def fleet_runs(rows):
@@ -52,10 +49,10 @@ def fleet_table(rows):
             f'{sum(r["robot_contact"] for r in robots)} | '
             f'{sum(r["collision"] and not r["robot_contact"] for r in robots)} | '
             f'{sum(r["moving_contact"] for r in robots)} | '
-            f'{_fmt(np.median(makespan) if ok else None)} | '
-            f'{_fmt(max(makespan) if ok else None)} | '
-            f'{_fmt(np.median(arrival) if ok else None)} | '
-            f'{_fmt(np.median(path) if ok else None)} | '
+            f'{fmt(np.median(makespan) if ok else None)} | '
+            f'{fmt(max(makespan) if ok else None)} | '
+            f'{fmt(np.median(arrival) if ok else None)} | '
+            f'{fmt(np.median(path) if ok else None)} | '
             f'{sum(any(r["stuck"] for r in rs) for rs in runs)} | '
-            f'{_fmt(np.nanmedian([r["tick_ms_p50"] for r in robots]))} |')
+            f'{fmt(np.nanmedian([r["tick_ms_p50"] for r in robots]))} |')
     return '\n'.join(lines)

@@ -7,6 +7,7 @@ from collections import defaultdict
 
 import numpy as np
 
+from spsoipf_ros.bench.cells import fmt
 from spsoipf_ros.bench.fleet_report import fleet_table
 from spsoipf_ros.bench.metrics import people_metrics, trajectory_metrics
 from spsoipf_ros.bench.plot import plot_runs, read_trajectory
@@ -105,26 +106,26 @@ def _row(scn, robot, planner, seed, perception, out, traj, ticks, late, optimal,
         metrics.update(people_metrics(scn, traj, status == 'collision',
                                       robot and robot.radius))
     return dict(
-            scenario=scn.name, family=family(scn.name), planner=planner,
-            perception=perception, seed=seed, robot=robot.name if robot else '',
-            status=status, success=status == 'success', collision=status == 'collision',
-            timeout=status == 'timeout', time_s=out.get('time', math.nan),
-            path_length_m=metrics.get('path_length_m', math.nan),
-            optimal_length_m=optimal,
-            min_clearance_m=out.get('min_clearance') if out.get('min_clearance') is not None
-            else math.inf,
-            mean_abs_w=metrics.get('mean_abs_w', math.nan), tv_w=metrics.get('tv_w', math.nan),
-            jerk=metrics.get('jerk', math.nan), ticks=len(ticks),
-            contact_speed=metrics.get('contact_speed', math.nan),
-            moving_contact=metrics.get('moving_contact', False),
-            min_moving_clearance_m=metrics.get('min_moving_clearance_m', math.nan),
-            intimate_s=metrics.get('intimate_s', math.nan),
-            tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99),
-            tick_ms_max=max(ticks, default=math.nan),
-            tick_late_ms_p99=percentile(late, 99),
-            straight_s=straight_time(robot or scn.robots[0]), robot_contact=False,
-            stuck=stuck(traj, status),
-            **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING})
+        scenario=scn.name, family=family(scn.name), planner=planner,
+        perception=perception, seed=seed, robot=robot.name if robot else '',
+        status=status, success=status == 'success', collision=status == 'collision',
+        timeout=status == 'timeout', time_s=out.get('time', math.nan),
+        path_length_m=metrics.get('path_length_m', math.nan),
+        optimal_length_m=optimal,
+        min_clearance_m=out.get('min_clearance') if out.get('min_clearance') is not None
+        else math.inf,
+        mean_abs_w=metrics.get('mean_abs_w', math.nan), tv_w=metrics.get('tv_w', math.nan),
+        jerk=metrics.get('jerk', math.nan), ticks=len(ticks),
+        contact_speed=metrics.get('contact_speed', math.nan),
+        moving_contact=metrics.get('moving_contact', False),
+        min_moving_clearance_m=metrics.get('min_moving_clearance_m', math.nan),
+        intimate_s=metrics.get('intimate_s', math.nan),
+        tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99),
+        tick_ms_max=max(ticks, default=math.nan),
+        tick_late_ms_p99=percentile(late, 99),
+        straight_s=straight_time(robot or scn.robots[0]), robot_contact=False,
+        stuck=stuck(traj, status),
+        **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING})
 
 
 def mark_robot_contacts(scn, rows, trajs):
@@ -168,11 +169,6 @@ def read_csv(path):
         return [{k: parse(k, v) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
-def _fmt(x, digits=2):
-    return '-' if x is None or (isinstance(x, float) and not math.isfinite(x)) \
-        else f'{x:.{digits}f}'
-
-
 def summary_table(rows):
     """Markdown table per planner and family: runs, success, collisions (and those while
     driving, bench.metrics.MOVING_CONTACT), timeouts, path over optimal and time (medians
@@ -201,12 +197,12 @@ def summary_table(rows):
                 f'| {p} | {name} | {len(rs)} | {len(ok) / len(rs):.0%} | '
                 f'{sum(r["collision"] for r in rs)} | {sum(r["moving_contact"] for r in rs)} | '
                 f'{sum(r["timeout"] for r in rs)} | '
-                f'{_fmt(np.median(ratio) if ratio else None, 3)} | '
-                f'{_fmt(np.median([r["time_s"] for r in ok]) if ok else None)} | '
-                f'{_fmt(np.nanmean([r["intimate_s"] for r in rs]))} | '
-                f'{_fmt(np.mean([r["tv_w"] for r in rs]))} | '
-                f'{_fmt(np.mean([r["jerk"] for r in rs]))} | '
-                f'{_fmt(np.nanmedian([r["tick_ms_p50"] for r in rs]))} |')
+                f'{fmt(np.median(ratio) if ratio else None, 3)} | '
+                f'{fmt(np.median([r["time_s"] for r in ok]) if ok else None)} | '
+                f'{fmt(np.nanmean([r["intimate_s"] for r in rs]))} | '
+                f'{fmt(np.mean([r["tv_w"] for r in rs]))} | '
+                f'{fmt(np.mean([r["jerk"] for r in rs]))} | '
+                f'{fmt(np.nanmedian([r["tick_ms_p50"] for r in rs]))} |')
     return '\n'.join(lines)
 
 
@@ -235,11 +231,11 @@ def timing_table(rows):
             return [r[key] for r in rs]
         lines.append(
             f'| {p} | {fam} | {len(rs)} | '
-            f'{_fmt(np.nanmedian(col("tick_ms_p50")))} | '
-            f'{_fmt(np.nanmedian(col("tick_ms_p99")))} | {_fmt(np.nanmax(col("tick_ms_p99")))} '
-            f'| {_fmt(np.nanmax(col("tick_ms_max")))} | '
-            f'{_fmt(np.nanmedian(col("tick_late_ms_p99")))} | '
-            f'{_fmt(np.nanmax(col("tick_late_ms_p99")))} |')
+            f'{fmt(np.nanmedian(col("tick_ms_p50")))} | '
+            f'{fmt(np.nanmedian(col("tick_ms_p99")))} | {fmt(np.nanmax(col("tick_ms_p99")))} '
+            f'| {fmt(np.nanmax(col("tick_ms_max")))} | '
+            f'{fmt(np.nanmedian(col("tick_late_ms_p99")))} | '
+            f'{fmt(np.nanmax(col("tick_late_ms_p99")))} |')
     return '\n'.join(lines) if groups else ''
 
 
@@ -254,11 +250,11 @@ def tracking_table(rows):
     for p, fam, rs in groups:
         lines.append(
             f'| {p} | {fam} | {len(rs)} | '
-            f'{_fmt(np.nanmedian([r["track_pos_rmse"] for r in rs]), 3)} | '
-            f'{_fmt(np.nanmedian([r["track_vel_rmse"] for r in rs]), 3)} | '
-            f'{_fmt(np.mean([r["track_missed"] for r in rs]), 3)} | '
-            f'{_fmt(np.mean([r["track_false"] for r in rs]), 3)} | '
-            f'{_fmt(np.mean([r["track_id_switches"] for r in rs]), 1)} |')
+            f'{fmt(np.nanmedian([r["track_pos_rmse"] for r in rs]), 3)} | '
+            f'{fmt(np.nanmedian([r["track_vel_rmse"] for r in rs]), 3)} | '
+            f'{fmt(np.mean([r["track_missed"] for r in rs]), 3)} | '
+            f'{fmt(np.mean([r["track_false"] for r in rs]), 3)} | '
+            f'{fmt(np.mean([r["track_id_switches"] for r in rs]), 1)} |')
     return '\n'.join(lines) if groups else ''
 
 
@@ -276,7 +272,7 @@ def fault_table(rows):
         lines.append(f'| {planner} | {fault} | {len(rs)} | {len(ok) / len(rs):.0%} | '
                      f'{sum(r["collision"] for r in rs)} | '
                      f'{sum(r["moving_contact"] for r in rs)} | {sum(r["timeout"] for r in rs)} | '
-                     f'{_fmt(np.median(ok) if ok else None)} |')
+                     f'{fmt(np.median(ok) if ok else None)} |')
     return '\n'.join(lines)
 
 
@@ -371,7 +367,7 @@ def oracle_table(rows, scenarios, oracle_dir):
     for p in dict.fromkeys(r['planner'] for r in rows):
         rs = [r for r in rows if r['planner'] == p and r['scenario'] in best]
         ratio = [r['time_s'] / best[r['scenario']] for r in rs if r['success']]
-        q = (lambda x: _fmt(percentile(ratio, x))) if ratio else (lambda x: '-')
+        q = (lambda x: fmt(percentile(ratio, x))) if ratio else (lambda x: '-')
         lines.append(f'| {p} | {len(rs)} | {len(ratio) / max(1, len(rs)):.0%} | {q(50)} | '
                      f'{q(90)} | {q(100)} | {sum(x <= 1.25 for x in ratio)} |')
     return '\n'.join(lines)

@@ -424,7 +424,8 @@ def keep_right(p, b):
     clearance, D = ``keep_right_distance``; two robots meeting head-on both veer to their
     right and pass left side to left side instead of mirroring each other."""
     cfg, tracks = p.cfg, p.tracks
-    idx = b.near[p.moving[b.near]]
+    among = np.flatnonzero(p.moving[b.near])              # positions in b.near, its order
+    idx = b.near[among]
     if not idx.size:
         return np.zeros(len(b.targets))
     u = tracks.velocities[idx]                                            # (M', 2)
@@ -442,7 +443,7 @@ def keep_right(p, b):
     right = dx * s - dy * c
     both = p.radii[:, idx[sel]].T[:, None, :] + cfg.robot_radius          # (M'', 1, K)
     d = cfg.keep_right_distance
-    near = 1.0 - np.clip(b.clearances[np.flatnonzero(np.isin(b.near, idx[sel]))], 0.0, d) / d
+    near = 1.0 - np.clip(b.clearances[among[sel]], 0.0, d) / d
     cost = np.where(ahead > -both, np.clip(right / both, 0.0, 1.0) * near, 0.0).max(axis=0)
     return np.where(b.active, cost, 0.0).sum(axis=-1) / b.active.sum(axis=-1)
 

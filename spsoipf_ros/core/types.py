@@ -150,9 +150,9 @@ class Tracks:
         return self.radii + gain * np.hypot(self.position_std, t * self.velocity_std)
 
     def predicted(self, t, assumed=False):
-        """Predicted centres at times t from now: (...,) [s] -> (..., M, 2) [m], along
-        ``path`` (with ``assumed``, along ``assumed`` where there is one) where there is
-        one (linear between its points), else at constant velocity."""
+        """Predicted centres at times t from now: (...,) [s] -> (..., M, 2) [m], linear
+        between the points of ``path`` (of ``assumed`` instead, with ``assumed`` and one
+        there), else at constant velocity."""
         t = np.asarray(t, dtype=float)
         path = self.assumed if assumed and self.assumed is not None else self.path
         if path is None:

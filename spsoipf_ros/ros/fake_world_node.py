@@ -32,6 +32,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
+from spsoipf_ros.core.closed_loop import robot_seed
 from spsoipf_ros.core.faults import Faults
 from spsoipf_ros.core.laser import PRESETS, LaserPose, LaserSpec
 from spsoipf_ros.core.scenario import load_scenario
@@ -97,7 +98,7 @@ class FakeWorldNode(Node):
         self.tracks_out = v['perception'] != 'scan'
         self.scan_out = v['perception'] != 'tracks'
         self.ports = [Port(self, i, r, Faults(
-            np.random.default_rng(v['fault_seed'] + 7919 * i), v['odom_noise'],
+            np.random.default_rng(robot_seed(v['fault_seed'], i)), v['odom_noise'],
             v['track_noise'], v['track_dropout'], v['message_delay'], v['cmd_loss']))
             for i, r in enumerate(self.scenario.robots)]
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)

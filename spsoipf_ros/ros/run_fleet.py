@@ -41,16 +41,17 @@ STOP_WAIT = 10.0
 
 def _spawn(values, namespace, domain_id, folder):
     """A planner process in ``namespace`` with ``values``; its log goes to folder/."""
-    path = pathlib.Path(folder) / f'{namespace.strip("/")}.yaml'
+    stem = pathlib.Path(folder) / namespace.strip('/')
+    path = stem.with_suffix('.yaml')
     path.write_text(yaml.safe_dump({'/**': {'ros__parameters': values}}))
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE=os.environ.get(
         'ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST'))
     if domain_id is not None:
         env['ROS_DOMAIN_ID'] = str(domain_id)
-    log = open(pathlib.Path(folder) / f'{namespace.strip("/")}.log', 'w')
-    return subprocess.Popen([sys.executable, '-c', PLANNER_MAIN, '--ros-args', '-r',
-                             f'__ns:={namespace}', '--params-file', str(path)], env=env,
-                            stdout=log, stderr=subprocess.STDOUT)
+    with open(stem.with_suffix('.log'), 'w') as log:     # the child keeps its own handle
+        return subprocess.Popen([sys.executable, '-c', PLANNER_MAIN, '--ros-args', '-r',
+                                 f'__ns:={namespace}', '--params-file', str(path)], env=env,
+                                stdout=log, stderr=subprocess.STDOUT)
 
 
 def _tail(folder, robot, lines=5):
@@ -58,6 +59,11 @@ def _tail(folder, robot, lines=5):
     path = pathlib.Path(folder) / f'{robot}.log'
     text = path.read_text(errors='replace').splitlines() if path.exists() else []
     return ' | '.join(text[-lines:])
+
+
+def _dead(scn, procs):
+    """The robots whose planner process has ended."""
+    return [r.name for r, p in zip(scn.robots, procs) if p.poll() is not None]
 
 
 def _stop(procs):
@@ -106,9 +112,11 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         deadline = time.monotonic() + wall_timeout
         for r in scn.robots:                                  # every planner listens
             while senders[r.name].pub.get_subscription_count() == 0:
-                if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
-                    raise RuntimeError(f'the planner of {r.name} did not come up: '
-                                       f'{_tail(folder.name, r.name)}')
+                dead = _dead(scn, procs)
+                if time.monotonic() > deadline or dead:
+                    who = dead[0] if dead else r.name
+                    raise RuntimeError(f'the planner of {who} did not come up: '
+                                       f'{_tail(folder.name, who)}')
                 executor.spin_once(timeout_sec=0.05)
         world = benchmark_world(context, scenario_path, trajectory_file,
                                 {'lockstep_timeout': LOCKSTEP_TIMEOUT, **(world_params or {})},
@@ -130,7 +138,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
                 raise RuntimeError(f'the planner of {r.name} did not subscribe to goal_pose')
         while outcome.get('status', 'running') == 'running' and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
-            dead = [r.name for r, p in zip(scn.robots, procs) if p.poll() is not None]
+            dead = _dead(scn, procs)
             if dead:
                 raise RuntimeError(f'the planner of {dead[0]} stopped during the run: '
                                    f'{_tail(folder.name, dead[0])}')

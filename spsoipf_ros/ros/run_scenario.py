@@ -195,10 +195,7 @@ def main(args=None):
     result = run(a.scenario, params, a.seed, csv, world_params={'perception': a.perception},
                  bag=a.bag, record=recording)
     result.pop('tick_late_ms')
-    ticks = sorted(result.pop('tick_ms'))
-    if ticks:
-        result['tick_ms_p50'] = round(ticks[len(ticks) // 2], 3)
-        result['tick_ms_p99'] = round(ticks[min(len(ticks) - 1, int(0.99 * len(ticks)))], 3)
+    result.update(tick_percentiles(result.pop('tick_ms')))
     from spsoipf_ros.bench.plot import plot_runs, read_trajectory
     png = out / f'{scn.name}.png'
     plot_runs(scn, {'spsoipf': read_trajectory(csv)}, png)
@@ -211,6 +208,15 @@ def main(args=None):
     return 0 if result['status'] == 'success' else 1
 
 
+def tick_percentiles(ticks):
+    """{'tick_ms_p50', 'tick_ms_p99'} of tick times [ms] (none without ticks)."""
+    ticks = sorted(ticks)
+    if not ticks:
+        return {}
+    return {'tick_ms_p50': round(ticks[len(ticks) // 2], 3),
+            'tick_ms_p99': round(ticks[min(len(ticks) - 1, int(0.99 * len(ticks)))], 3)}
+
+
 def run_fleet_main(a, scn, params, csv):
     """spsoipf-run on a scenario with several robots: the world here, a planner process per
     robot (ros.run_fleet); one CSV per robot, one picture of them all."""
@@ -218,10 +224,8 @@ def run_fleet_main(a, scn, params, csv):
     from spsoipf_ros.ros.run_fleet import run as run_fleet
     result = run_fleet(a.scenario, params, a.seed, csv,
                        world_params={'perception': a.perception})
-    ticks = [t for robot in result.pop('ticks').values() for t in robot]
-    if ticks:
-        result['tick_ms_p50'] = round(float(np.percentile(ticks, 50)), 3)
-        result['tick_ms_p99'] = round(float(np.percentile(ticks, 99)), 3)
+    result.update(tick_percentiles([t for robot in result.pop('ticks').values()
+                                    for t in robot]))
     files = {r.name: csv.with_name(f'{csv.stem}__{r.name}.csv') for r in scn.robots}
     png = csv.with_suffix('.png')
     plot_runs(scn, {name: read_trajectory(f) for name, f in files.items() if f.exists()}, png)
