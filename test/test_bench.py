@@ -118,3 +118,35 @@ def test_people_metrics_contact_speed_and_intimate_time_match_the_referee(tmp_pa
         pytest.skip('the shared referee is not on this machine')
     assert judged[0]['collision'] and judged[0]['moving_contact']
     assert judged[0]['contact_speed'] == pytest.approx(m['contact_speed'], abs=1e-6)
+
+
+def test_command_accelerations_read_the_strictest_rate_from_the_rows():
+    import numpy as np
+
+    from spsoipf_ros.bench.metrics import command_accelerations
+    t = np.round(np.arange(0, 1.0001, 0.02), 6)          # rows every physics step
+    v = np.zeros_like(t)
+    w = np.zeros_like(t)
+    v[t > 0.1 + 1e-9] = 0.05                               # +0.05 m/s after 0.1 s: 0.5 m/s^2
+    v[t > 0.2 + 1e-9] = 0.10
+    v[t > 0.6 + 1e-9] = 0.25                               # held 0.4 s, then +0.15 in a tick
+    w[t > 0.4 + 1e-9] = -0.3                               # 0.3 rad/s after 0.4 s at rest
+    traj = np.column_stack([t, np.zeros((len(t), 3)), v, w])
+    acc_v, acc_w = command_accelerations(traj, 0.1)
+    assert acc_v == pytest.approx(1.5)                     # 0.15 over one period, not 0.4 s
+    assert acc_w == pytest.approx(3.0)
+    # with a long period, over the time since the last change of either component (0.2 s)
+    assert command_accelerations(traj, 0.5) == pytest.approx((0.75, 1.5))
+
+
+def test_a_planner_variant_sets_parameters_and_names_a_bad_one():
+    from spsoipf_ros.bench.planners import control_period, planner_overrides
+    base = planner_overrides('spsoipf')
+    variant = planner_overrides('spsoipf:control_frequency=20,particles=32')
+    assert variant == {**base, 'control_frequency': 20, 'particles': 32}
+    assert control_period('spsoipf:control_frequency=20') == pytest.approx(0.05)
+    assert control_period('spsoipf') == pytest.approx(0.1)
+    with pytest.raises(ValueError, match='teleport'):
+        planner_overrides('spsoipf:teleport=1')
+    with pytest.raises(ValueError, match='not param=value'):
+        planner_overrides('spsoipf:control_frequency')

@@ -23,7 +23,7 @@ def problem(cfg, pose, command, tracks):
 
 def test_braking_sequence_holds_one_step_then_ramps_to_rest():
     lim = PlannerConfig().limits                       # 1 m/s^2, 1.5 rad/s^2
-    seq = braking_sequences(np.array([[0.8, -0.4], [-0.2, 0.0]]), lim, 0.1, 12)
+    seq = braking_sequences(np.array([[0.8, -0.4], [-0.2, 0.0]]), lim, 0.1 * np.arange(1, 13))
     assert np.allclose(seq[:, 0], [[0.8, -0.4], [-0.2, 0.0]])
     assert np.allclose(seq[0, 1:4, 0], [0.7, 0.6, 0.5])
     assert np.allclose(seq[0, 1:4, 1], [-0.25, -0.1, 0.0])

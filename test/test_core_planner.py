@@ -77,6 +77,30 @@ def test_acceleration_limit_bounds_the_change_of_command():
     assert abs(step.command[1]) <= 0.15 + 1e-12
 
 
+@pytest.mark.parametrize('period,hold', [(0.05, 0.05), (1 / 30, 1 / 30), (0.2, 0.2),
+                                         (0.13, 0.1)])
+def test_the_rollout_starts_with_the_published_command_held_until_the_next_tick(period, hold):
+    # whatever the control period, the pose predicted after the first step is where the
+    # published command takes the robot by the next tick, and the command ramps from the
+    # one in force over the time since it was sent; for the swarm, the constant candidates
+    # and the manoeuvres alike
+    cfg = CFG.with_values(max_linear_acceleration=1.0, max_angular_acceleration=1.5)
+    chosen = set()
+    for goal, prev, obstacles in (([6.0, 1.0], [0.4, 0.0], 4), ([-4.0, 0.5], [0.0, 0.0], 4),
+                                  ([3.0, 4.0], [0.6, 0.2], 4), ([0.6, -0.4], [0.4, 0.0], 0),
+                                  ([0.3, 1.0], [0.2, 0.3], 0), ([0.3, 1.0], [0.0, 0.0], 0)):
+        state = RobotState(0.0, 0.0, 0.2, *prev)
+        step = plan(state, goal, field(obstacles), cfg, np.random.default_rng(1),
+                    previous_command=prev, period=period, hold=hold)
+        chosen.add(step.info['best_from'])
+        assert step.times[0] == pytest.approx(hold)
+        np.testing.assert_allclose(np.diff(step.times), cfg.rollout_dt)
+        np.testing.assert_allclose(step.path[0],
+                                   arc_step(0.0, 0.0, 0.2, *step.command, hold), atol=1e-12)
+        assert np.all(np.abs(step.command - prev) <= np.array([1.0, 1.5]) * period + 1e-12)
+    assert chosen == {'swarm', 'candidate', 'manoeuvre'}
+
+
 @pytest.mark.parametrize('kwargs,field_name', [
     (dict(goal=[np.nan, 0.0]), 'goal'),
     (dict(goal=[np.inf, 0.0]), 'goal'),
@@ -167,7 +191,7 @@ def test_arc_step_is_the_circular_arc(w):
 def test_pursuit_turns_in_place_then_drives_to_the_target_and_stops():
     lim = Limits(v_max=0.8, w_max=np.pi / 6, acc_v=1.0, acc_w=1.5)
     pose, target = np.array([0.0, 0.0, 0.0]), np.array([0.0, 1.5])      # 90 deg to the left
-    cmds = pursuit(pose, np.zeros(2), target, 0.8, lim, 0.1, 60, [0.1, np.pi], 2.0)
+    cmds = pursuit(pose, np.zeros(2), target, 0.8, lim, np.full(60, 0.1), [0.1, np.pi], 2.0)
     path = rollout(pose, cmds, 0.1)
     pivot, sweep = cmds
     turning = np.flatnonzero(np.abs(pivot[:, 1]) > 0.05)
@@ -185,7 +209,7 @@ def test_pursuit_along_a_path_keeps_to_it_round_a_bend_and_stops_at_its_end():
     s = np.linspace(0.0, np.pi, 40)                    # a half circle of radius 1.5 m
     bend = np.column_stack([1.5 * np.sin(s), 1.5 - 1.5 * np.cos(s)])
     pose = np.array([0.0, 0.0, 0.0])
-    cmds = pursuit(pose, np.zeros(2), bend, 0.8, lim, 0.1, 150, [np.pi / 2], 2.0, 0.5)
+    cmds = pursuit(pose, np.zeros(2), bend, 0.8, lim, np.full(150, 0.1), [np.pi / 2], 2.0, 0.5)
     poses = rollout(pose, cmds, 0.1)[0]
     off = np.abs(np.hypot(poses[:, 0], poses[:, 1] - 1.5) - 1.5)
     assert off.max() < 0.2 and poses[:, 0].max() > 1.4    # round the bend, on it

@@ -110,7 +110,8 @@ def test_planners_publish_intents_and_use_the_peers(tmp_path):
                                                      'odom', stamp))
             poses = np.column_stack([3.0 - 0.08 * np.arange(20), np.zeros(20),
                                      np.full(20, np.pi)])
-            peer.publish(convert.intent_message('r1', poses, 0.1, 'odom', stamp))
+            peer.publish(convert.intent_message('r1', poses, 0.1 * np.arange(20), 'odom',
+                                                stamp))
             return any(m.joint_names == ['r0'] for m in said) and any(used)
         feed()
         goal.publish(convert.path(np.array([[5.0, 0.0, 0.0]]), 'odom',

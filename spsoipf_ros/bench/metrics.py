@@ -14,21 +14,43 @@ from spsoipf_ros.core.laser import LaserPose
 from spsoipf_ros.core.scenario import obstacle_positions, obstacle_velocities
 from spsoipf_ros.core.world import World
 
+JERK_PERIOD = 0.1
+"""Sampling period [s] of the linear command for the jerk, whatever the control rate (the
+second difference over a shorter period is larger for the same ramps)."""
+
+
+def command_accelerations(traj, control_period):
+    """(acc_v, acc_w): the largest change of the linear [m/s^2] and angular [rad/s^2]
+    command in force between the trajectory's rows (T, 6) where it changes, over the time
+    since the change before, at most ``control_period`` [s] (a command held for several
+    ticks may still only change by one period's worth: the strict reading)."""
+    t, cmd = traj[:, 0], traj[:, 4:6]
+    change = np.flatnonzero(np.any(np.diff(cmd, axis=0) != 0.0, axis=1)) + 1
+    if not change.size:
+        return 0.0, 0.0
+    start = t[change - 1]                     # a row's command is in force since the row before
+    dt = np.minimum(np.diff(start, prepend=t[0]), control_period)
+    rate = np.abs(cmd[change] - cmd[change - 1]) / np.maximum(dt, 1e-9)[:, None]
+    return float(rate[:, 0].max()), float(rate[:, 1].max())
+
 
 def trajectory_metrics(traj, control_period=0.1):
-    """traj: (T, 6) rows t, x, y, yaw, v, w. Returns a dict of
-    path_length_m, mean_abs_w [rad/s], tv_w [rad/s] (sum of |change| of w between rows) and
-    jerk (RMS of the second difference of v at the control period, [m/s^3])."""
+    """traj: (T, 6) rows t, x, y, yaw, v, w; control_period: the planner's [s]. Returns a
+    dict of path_length_m, mean_abs_w [rad/s], tv_w [rad/s] (sum of |change| of w between
+    rows), jerk (RMS of the second difference of v every JERK_PERIOD, [m/s^3]) and acc_v,
+    acc_w (:func:`command_accelerations`)."""
     t, xy, v, w = traj[:, 0], traj[:, 1:3], traj[:, 4], traj[:, 5]
     length = float(np.hypot(*np.diff(xy, axis=0).T).sum()) if len(traj) > 1 else 0.0
-    ticks = np.arange(t[0], t[-1] + 1e-9, control_period) if len(t) else np.zeros(0)
+    ticks = np.arange(t[0], t[-1] + 1e-9, JERK_PERIOD) if len(t) else np.zeros(0)
     v_tick = v[np.clip(np.searchsorted(t, ticks + 1e-9, side='right') - 1, 0, None)] \
         if len(t) else ticks
-    jerk = np.diff(v_tick, n=2) / control_period ** 2
+    jerk = np.diff(v_tick, n=2) / JERK_PERIOD ** 2
+    acc_v, acc_w = command_accelerations(traj, control_period) if len(t) else (0.0, 0.0)
     return dict(path_length_m=length,
                 mean_abs_w=float(np.abs(w).mean()) if len(w) else 0.0,
                 tv_w=float(np.abs(np.diff(w)).sum()),
-                jerk=float(np.sqrt(np.mean(jerk ** 2))) if jerk.size else 0.0)
+                jerk=float(np.sqrt(np.mean(jerk ** 2))) if jerk.size else 0.0,
+                acc_v=acc_v, acc_w=acc_w)
 
 
 INTIMATE = 0.45

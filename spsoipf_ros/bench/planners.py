@@ -4,7 +4,8 @@ import pathlib
 
 import yaml
 
-from spsoipf_ros.ros.parameters import default_params_file, node_section
+from spsoipf_ros.core.config import PARAMETERS
+from spsoipf_ros.ros.parameters import PLANNER_NODE, default_params_file, node_section
 
 PLANNERS = ('spsoipf', 'spsoipf_local', 'spsoipf_unchecked', 'pso', 'ipf', 'pso_pf', 'apf', 'dwa',
             'dwa_guided')
@@ -22,6 +23,24 @@ def planner_file(name):
 
 
 def planner_overrides(name):
-    """{parameter: value} the planner ``name`` sets on the planner node."""
-    data = yaml.safe_load(pathlib.Path(planner_file(name)).read_text())
-    return node_section(data, 'spsoipf_planner')
+    """{parameter: value} the planner ``name`` sets on the planner node: its file's, and
+    for a variant ``NAME:param=value,param=value`` (``spsoipf:control_frequency=20``) those
+    values over them (YAML scalars). ValueError naming what is wrong."""
+    base, _, variant = name.partition(':')
+    data = yaml.safe_load(pathlib.Path(planner_file(base)).read_text())
+    values = dict(node_section(data, 'spsoipf_planner'))
+    for item in filter(None, variant.split(',')):
+        key, eq, text = item.partition('=')
+        if not eq or not key.strip() or not text.strip():
+            raise ValueError(f'planner {name!r}: {item!r} is not param=value')
+        if key.strip() not in PARAMETERS and key.strip() not in PLANNER_NODE:
+            raise ValueError(f'planner {name!r}: no planner parameter {key.strip()!r}')
+        values[key.strip()] = yaml.safe_load(text)
+    return values
+
+
+def control_period(name):
+    """The control period [s] of planner ``name`` (its control_frequency, else the planner
+    node's default)."""
+    return 1.0 / float(planner_overrides(name).get(
+        'control_frequency', PLANNER_NODE['control_frequency'].default))

@@ -10,6 +10,7 @@ import numpy as np
 from spsoipf_ros.bench.cells import fmt
 from spsoipf_ros.bench.fleet_report import fleet_table
 from spsoipf_ros.bench.metrics import people_metrics, trajectory_metrics
+from spsoipf_ros.bench.planners import control_period
 from spsoipf_ros.bench.plot import plot_runs, read_trajectory
 from spsoipf_ros.core.config import PARAMETERS
 from spsoipf_ros.core.scenario import obstacle_positions
@@ -20,7 +21,7 @@ TRACKING = ('pos_rmse', 'vel_rmse', 'missed', 'false', 'id_switches')
 COLUMNS = ('scenario', 'family', 'planner', 'seed', 'robot', 'perception', 'status', 'success',
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
            'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
-           'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'ticks', 'tick_ms_p50',
+           'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'acc_v', 'acc_w', 'ticks', 'tick_ms_p50',
            'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99', 'straight_s', 'robot_contact',
            'stuck', 'wall_s') + tuple(f'track_{k}' for k in TRACKING)
 
@@ -101,7 +102,8 @@ def result_rows(results, trajectory_dir, perception='tracks'):
 def _row(scn, robot, planner, seed, perception, out, traj, ticks, late, optimal, tracking):
     """One row of results.csv: a robot's (None: the one robot's) run."""
     status = out.get('status', 'error')
-    metrics = trajectory_metrics(traj) if traj is not None else {}
+    metrics = trajectory_metrics(traj, control_period(planner.split('+')[0])) \
+        if traj is not None else {}
     if traj is not None:
         metrics.update(people_metrics(scn, traj, status == 'collision',
                                       robot and robot.radius))
@@ -115,7 +117,8 @@ def _row(scn, robot, planner, seed, perception, out, traj, ticks, late, optimal,
         min_clearance_m=out.get('min_clearance') if out.get('min_clearance') is not None
         else math.inf,
         mean_abs_w=metrics.get('mean_abs_w', math.nan), tv_w=metrics.get('tv_w', math.nan),
-        jerk=metrics.get('jerk', math.nan), ticks=len(ticks),
+        jerk=metrics.get('jerk', math.nan), acc_v=metrics.get('acc_v', math.nan),
+        acc_w=metrics.get('acc_w', math.nan), ticks=len(ticks),
         contact_speed=metrics.get('contact_speed', math.nan),
         moving_contact=metrics.get('moving_contact', False),
         min_moving_clearance_m=metrics.get('min_moving_clearance_m', math.nan),

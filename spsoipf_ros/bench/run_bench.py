@@ -19,7 +19,7 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
-from spsoipf_ros.bench.planners import PLANNERS, planner_overrides
+from spsoipf_ros.bench.planners import PLANNERS, control_period, planner_overrides
 from spsoipf_ros.core.closed_loop import PERCEPTIONS
 from spsoipf_ros.core.scenario import load_scenario
 
@@ -59,7 +59,7 @@ def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault,
     from spsoipf_ros.bench.animate import Recording
     from spsoipf_ros.ros.run_scenario import run
     t0 = time.monotonic()
-    world = {'perception': perception}
+    world = {'perception': perception, 'lockstep_period': control_period(planner)}
     if fault is not None:
         world.update({fault[0]: fault[1], 'fault_seed': seed})
     if load_scenario(scenario_path).fleet:          # a planner process per robot
@@ -162,7 +162,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog='spsoipf-bench', description=__doc__.splitlines()[0])
     ap.add_argument('scenarios', nargs='+', metavar='SCENARIO_OR_DIR')
     ap.add_argument('--planner', action='append', dest='planners',
-                    help=f'planner to run (repeatable; default all: {", ".join(PLANNERS)})')
+                    help=f'planner to run (repeatable; default all: {", ".join(PLANNERS)}); '
+                    'NAME:param=value,... runs a variant (spsoipf:control_frequency=20; in '
+                    'lockstep the world then steps the variant\'s control period)')
     ap.add_argument('--seeds', type=int, default=1, help='seeds 0..N-1 (default 1)')
     ap.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
     ap.add_argument('--out', required=True, help='output folder')

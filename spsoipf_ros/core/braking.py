@@ -31,7 +31,7 @@ def passes(problem, commands):
     cfg = problem.cfg
     if problem.tracks.assumed is not None and not problem.safety:
         problem = replace(problem, safety=True)        # the best guess, not a fleet's rule
-    seq = braking_sequences(commands, cfg.limits, cfg.rollout_dt, len(problem.times))
+    seq = braking_sequences(commands, cfg.limits, problem.times)
     batch = Batch(problem, np.zeros((0, 2)), seq)
     clear = batch.min_clearance                                          # (C, K)
     before = np.concatenate([np.full((len(clear), 1), problem.start_clearance),

@@ -73,13 +73,13 @@ class _Driver:
             self.nav.goal = None
         return self.command
 
-    def intent(self, name, now, body, dt):
+    def intent(self, name, now, body):
         """This robot's plan of the last tick as an Intent, or None."""
         step = self.decisions[-1].step if self.decisions else None
         if step is None or step.path is None:
             return None
         points = np.vstack([[body.x, body.y], step.path[:, :2]])
-        return Intent(name, now + dt * np.arange(len(points)), points)
+        return Intent(name, now + np.concatenate([[0.0], step.times]), points)
 
 
 def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None,
@@ -107,7 +107,7 @@ def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None,
                     if world.bodies[i].status == 'running' else np.zeros(2)
                     for i, d in enumerate(drivers)]
         if intents and len(drivers) > 1:
-            said = [d.intent(r.name, world.t, b, d.cfg.rollout_dt)
+            said = [d.intent(r.name, world.t, b)
                     for d, r, b in zip(drivers, scenario.robots, world.bodies)]
             for d in drivers:
                 for intent in said:

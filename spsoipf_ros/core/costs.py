@@ -22,13 +22,17 @@ class Problem:
     goal: (2,) [m]; target: (2,) the point the attraction pulls to (the goal, or a
     guidance point) [m]; target_offset: path length from the target on to the goal (0 for
     the goal itself) [m]; tracks: the obstacles considered (core.types.Tracks);
-    times: (K,) end time of each rollout step [s]; preferred_speed: v_des [m/s];
+    times: (K,) end time of each rollout step [s] from now: the first step is the command
+    to publish, in force until the next tick, the others last ``rollout_dt`` each;
+    preferred_speed: v_des [m/s];
     map_field: static map walls (core.map_field.MapField) or None; cost_to_go: the
     guidance's distance to the goal through the static world
     (core.static_world.CostToGo) or None; static_reach: the largest d0 [m] of the map's
     walls and of the tracks standing still (for ``static_time`` or more); safety: the
     obstacles are where they are best guessed to go (the braking check), not where a
-    fleet's rule has the objective assume them (Tracks.assumed).
+    fleet's rule has the objective assume them (Tracks.assumed); elapsed: the time [s]
+    since the command in force was sent, over which the first step's command may change
+    from it at the acceleration limits (None: the first step's duration).
     """
 
     cfg: object
@@ -44,6 +48,19 @@ class Problem:
     cost_to_go: object = None
     static_reach: float = np.inf
     safety: bool = False
+    elapsed: float = None
+
+    @cached_property
+    def durations(self):
+        """(K,) how long each rollout step's command is in force [s]."""
+        return np.diff(self.times, prepend=0.0)
+
+    @cached_property
+    def ramp_times(self):
+        """(K,) how long [s] each step's command has had to change from the command in
+        force: the time since it was sent, then ``rollout_dt`` more each step."""
+        first = self.times[0] if self.elapsed is None else self.elapsed
+        return self.times - self.times[0] + first
 
     def _influence(self, velocities, observed):
         cfg = self.cfg
@@ -115,13 +132,13 @@ class Batch:
 
     def __init__(self, problem, targets, sequences=None):
         self.problem = problem
-        dt = problem.cfg.rollout_dt
-        self.commands = ramp(problem.command, targets, problem.cfg.limits, problem.times)
+        self.commands = ramp(problem.command, targets, problem.cfg.limits,
+                             problem.ramp_times)
         if sequences is not None and len(sequences):           # manoeuvres, step by step
             self.commands = np.concatenate([self.commands, sequences])
             targets = np.concatenate([targets, sequences[:, 0]])
         self.targets = targets
-        self.poses = rollout(problem.pose, self.commands, dt)
+        self.poses = rollout(problem.pose, self.commands, problem.durations)
         self.x = np.ascontiguousarray(self.poses[..., 0])
         self.y = np.ascontiguousarray(self.poses[..., 1])
 

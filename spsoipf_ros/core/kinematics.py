@@ -65,57 +65,75 @@ def ramp(current, target, limits, t):
     component moves at its acceleration limit until it reaches its target.
     """
     t = np.asarray(t, dtype=float)
-    step = np.stack([limits.acc_v * t, limits.acc_w * t], axis=-1)          # (K, 2)
+    step = _change(limits, t)                                               # (K, 2)
     delta = np.asarray(target)[..., None, :] - current                      # (..., 1, 2)
     return current + clip(delta, -step, step)
 
 
-def braking_sequences(commands, limits, dt, steps):
-    """(C, K, 2): each of (C, 2) ``commands`` held over the first rollout step of dt [s],
-    then braked to (0, 0) at the acceleration limits over the remaining K - 1 steps (an
-    unbounded limit stops within one step)."""
+def _change(limits, t):
+    """(..., 2) the most (v, w) may change over times t (...) [s]: the acceleration limits
+    times t, 0 at t = 0 even for an unbounded limit."""
+    t = t[..., None]
+    return np.where(t > 0, np.array([limits.acc_v, limits.acc_w]) * np.maximum(t, 1e-300),
+                    0.0)
+
+
+def braking_sequences(commands, limits, times):
+    """(C, K, 2): each of (C, 2) ``commands`` held over the first rollout step, then braked
+    to (0, 0) at the acceleration limits over the remaining K - 1 steps (an unbounded
+    limit stops within one step); times: (K,) the steps' end times [s]."""
     commands = np.asarray(commands, dtype=float)
-    t = dt * np.arange(1, steps)                                       # (K - 1,)
-    rate = np.array([limits.acc_v, limits.acc_w])
-    brake = np.maximum(np.abs(commands[:, None, :]) - rate * t[:, None], 0.0) \
+    t = np.asarray(times, dtype=float)[1:] - times[0]                  # (K - 1,)
+    brake = np.maximum(np.abs(commands[:, None, :]) - _change(limits, t), 0.0) \
         * np.sign(commands[:, None, :])                                  # (C, K - 1, 2)
     return np.concatenate([commands[:, None, :], brake], axis=1)
 
 
-def pursuit(pose, current, target, v, limits, dt, steps, aligned, gain, lookahead=0.0):
+def pursuit(pose, current, target, v, limits, durations, aligned, gain, lookahead=0.0,
+            ramp_dt=None):
     """Commands that drive a pose to a target point, or along a path, and stop at its end:
     (E, K, 2).
 
     pose: (3,); current: (2,) command in force; target: (2,) [m], or a path (P, 2) [m]
     followed by pure pursuit: each step aims at its first point ``lookahead`` [m] or more
     from the pose reached, never going back along it; v: top speed [m/s];
-    aligned: (E,) [rad], one per variant. Each step, from the pose reached so far, the
-    command moves at the acceleration limits towards w = gain * bearing (clipped to
-    w_max) and, within ``aligned`` of the bearing, v * cos(bearing) limited so the robot
+    aligned: (E,) [rad], one per variant; durations: (K,) how long each step's command is
+    in force [s]; ramp_dt: (K,) over how long [s] each step's command may change from the
+    one before at the acceleration limits (default: ``durations``; the first step's is
+    the time since the command in force was sent). Each step, from the pose reached so
+    far, the command moves at the acceleration limits towards w = gain * bearing (clipped
+    to w_max) and, within ``aligned`` of the bearing, v * cos(bearing) limited so the robot
     can brake to a stop at the end and turn into the point aimed at (its turning radius
     no larger than the circle through robot and point tangent to its heading), else 0
-    (turn in place first); dt [s], steps K. A sequential recurrence over a few variants,
-    which numpy would only slow down: compiled (core.compiled.jit).
+    (turn in place first). A sequential recurrence over a few variants, which numpy would
+    only slow down: compiled (core.compiled.jit).
     """
     points = np.asarray(target, dtype=float).reshape(-1, 2)
     rest = np.concatenate([np.cumsum(np.hypot(*np.diff(points[::-1], axis=0).T))[::-1], [0.0]])
     brake = limits.acc_v if math.isfinite(limits.acc_v) else 1.0
+    durations = np.asarray(durations, dtype=float).reshape(-1)
+    change = _change(limits, durations if ramp_dt is None
+                     else np.asarray(ramp_dt, dtype=float).reshape(-1))
     return _pursue(np.asarray(pose, dtype=float), float(current[0]), float(current[1]),
                    points, rest, float(v), limits.v_min, limits.v_max, limits.w_max,
-                   limits.acc_v * dt, limits.acc_w * dt, brake, float(dt), int(steps),
-                   np.asarray(aligned, dtype=float), float(gain), float(lookahead))
+                   np.ascontiguousarray(change[:, 0]), np.ascontiguousarray(change[:, 1]),
+                   brake, durations, np.asarray(aligned, dtype=float), float(gain),
+                   float(lookahead))
 
 
 @jit
-def _pursue(pose, v0, w0, points, rest, v, v_min, v_max, w_max, rate_v, rate_w, brake, dt,
-            steps, aligned, gain, lookahead):
-    """:func:`pursuit`'s recurrence; rest (P,): path length after each point [m]."""
-    out = np.empty((len(aligned), steps, 2))
+def _pursue(pose, v0, w0, points, rest, v, v_min, v_max, w_max, rate_v, rate_w, brake, dts,
+            aligned, gain, lookahead):
+    """:func:`pursuit`'s recurrence; rest (P,): path length after each point [m]; rate_v,
+    rate_w, dts (K,): each step's largest change of v [m/s] and w [rad/s] and its
+    duration [s]."""
+    out = np.empty((len(aligned), len(dts), 2))
     for e in range(len(aligned)):
         x, y, yaw = pose[0], pose[1], pose[2]
         cv, cw = v0, w0
         j = 0
-        for k in range(steps):
+        for k in range(len(dts)):
+            dt = dts[k]
             while j < len(points) - 1 and \
                     math.hypot(points[j, 0] - x, points[j, 1] - y) < lookahead:
                 j += 1
@@ -129,11 +147,11 @@ def _pursue(pose, v0, w0, points, rest, v, v_min, v_max, w_max, rate_v, rate_w, 
                             w_max * dist / sin_b if sin_b > 1e-9 else math.inf) \
                     * math.cos(bearing)
             turn = min(max(gain * bearing, -w_max), w_max)
-            cv = min(max(cv + min(max(speed - cv, -rate_v), rate_v), v_min), v_max)
-            cw += min(max(turn - cw, -rate_w), rate_w)
+            cv = min(max(cv + min(max(speed - cv, -rate_v[k]), rate_v[k]), v_min), v_max)
+            cw += min(max(turn - cw, -rate_w[k]), rate_w[k])
             out[e, k, 0], out[e, k, 1] = cv, cw
             half = cw * dt / 2
-            length = cv * dt * (math.sin(half) / half if cw != 0.0 else 1.0)
+            length = cv * dt * (math.sin(half) / half if half != 0.0 else 1.0)
             mid = yaw + half
             x, y, yaw = x + length * math.cos(mid), y + length * math.sin(mid), yaw + cw * dt
     return out
@@ -158,7 +176,8 @@ def rollout(pose, commands, dt):
     """Integrate piecewise-constant commands from a pose, exactly.
 
     pose: (3,) x [m], y [m], yaw [rad]; commands: (P, K, 2), the command during each step;
-    dt: step length [s]. Returns (P, K, 3): the pose at the end of each step.
+    dt: step length [s], one for all or (K,) one per step. Returns (P, K, 3): the pose at
+    the end of each step.
     """
     length, turn = chord(commands[..., 0], commands[..., 1], dt)      # (P, K)
     out = np.empty(commands.shape[:-1] + (3,))

@@ -108,12 +108,12 @@ class Navigator:
         self.swarm = None
         return Decision(np.zeros(2), status, mode, reason)
 
-    def tick(self, now, state, tracks, still, map_field=None, period=None):
+    def tick(self, now, state, tracks, still, map_field=None, period=None, hold=None):
         """One control tick at time now [s]: state (RobotState); tracks (Tracks) all
         obstacles; still (Tracks) those that stand still; map_field: the static map
         (core.map_field.MapField) or None; period: time [s] since the command in force was
         sent (None: ``rollout_dt``), over which the new one may change by the acceleration
-        limits."""
+        limits; hold: the control period [s], until the next tick (None: ``period``)."""
         cfg, goal = self.cfg, self.goal
         self.inside = self.inside + 1 if goal_reached(state, goal, cfg.goal_tolerance) else 0
         if self.inside >= GOAL_CONFIRM:
@@ -169,6 +169,6 @@ class Navigator:
                                      + FOLLOW_LOOKAHEAD) if cfg.guidance or external else None
         step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
                     left, map_field, field if cfg.guidance_cost_to_go else None,
-                    max(reach, cfg.safety_margin), sighted, follow, period)
+                    max(reach, cfg.safety_margin), sighted, follow, period, hold)
         self.swarm, self.command = step.swarm, step.command
         return Decision(step.command, 'navigating', 'plan', step=step, info=info)

@@ -29,7 +29,8 @@ class StepResult:
 
     command: (2,) (v, w) to publish, finite and within the limits; target: (2,) the chosen
     target command it ramps towards; swarm: state to pass to the next tick (None for the
-    optimisers without one); path: (K, 3) predicted poses of the chosen command;
+    optimisers without one); path: (K, 3) predicted poses of the chosen command, at
+    times (K,) [s] from now;
     ends: (N, 2) rollout end points of every command scored this tick [m];
     cost, terms: its total and weighted per-term costs; info: scalar diagnostics.
     """
@@ -38,6 +39,7 @@ class StepResult:
     target: np.ndarray
     swarm: Swarm
     path: np.ndarray
+    times: np.ndarray
     ends: np.ndarray
     cost: float
     terms: dict
@@ -119,23 +121,26 @@ FOLLOW_LOOKAHEAD = 0.5
 to the path round the bends where the path keeps clear of obstacles."""
 
 
-def manoeuvres(state, target, previous, cfg, v_des, steps, path=None):
+def manoeuvres(state, target, previous, cfg, v_des, problem, path=None):
     """Command sequences scored beside the constant commands: (E, K, 2), driving to the
     target and stopping there, one turning in place first (unless the robot faces the
     target already, when the two are the same), one turning as it drives; and with a
     ``path`` (P, 2) [m] ahead, following it by pure pursuit (turning in place first where
-    it lies behind). No constant command can do any of these; a passage at an angle, a gap
-    just before the target with clutter behind it, a bend round an obstacle beside the
-    robot need them."""
+    it lies behind), each over the steps of ``problem`` (costs.Problem). No constant
+    command can do any of these; a passage at an angle, a gap just before the target with
+    clutter behind it, a bend round an obstacle beside the robot need them."""
     pose = np.array([state.x, state.y, state.yaw])
     facing = abs(bearing_to(state, target)) < PIVOT_ALIGNED
-    moves = pursuit(pose, previous, target, v_des, cfg.limits, cfg.rollout_dt, steps,
-                    [math.pi] if facing else [PIVOT_ALIGNED, math.pi], TURN_GAIN)
+    steps = dict(durations=problem.durations, ramp_dt=np.diff(problem.ramp_times,
+                                                              prepend=0.0))
+    moves = pursuit(pose, previous, target, v_des, cfg.limits,
+                    aligned=[math.pi] if facing else [PIVOT_ALIGNED, math.pi],
+                    gain=TURN_GAIN, **steps)
     if path is None or len(path) < 2:
         return moves
     return np.concatenate([moves, pursuit(pose, previous, path, v_des, cfg.limits,
-                                          cfg.rollout_dt, steps, [0.5 * math.pi], TURN_GAIN,
-                                          FOLLOW_LOOKAHEAD)])
+                                          aligned=[0.5 * math.pi], gain=TURN_GAIN,
+                                          lookahead=FOLLOW_LOOKAHEAD, **steps)])
 
 
 def _validate(state, goal, tracks, cfg):
@@ -148,7 +153,7 @@ def _validate(state, goal, tracks, cfg):
 
 def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, target=None,
          target_offset=0.0, map_field=None, cost_to_go=None, static_reach=math.inf,
-         pursue=None, follow=None, period=None):
+         pursue=None, follow=None, period=None, hold=None):
     """Run one control tick.
 
     state: RobotState; goal: (2,) [m]; tracks: Tracks; cfg: PlannerConfig;
@@ -163,7 +168,9 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     pursuit manoeuvres drive to [m] (defaults to the target); follow: (P, 2) the guidance
     path ahead of the robot [m] for the path-following manoeuvre, or None; period: how long
     [s] since the command in force was sent (the published command changes from it by at
-    most the acceleration limits times this; default ``rollout_dt``).
+    most the acceleration limits times this; default ``rollout_dt``); hold: how long [s]
+    the published command will be in force, until the next tick (the rollout's first
+    step; default ``period``).
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
@@ -176,21 +183,24 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                         else finite_array('previous_command', previous_command, (2,)))
     considered, relevant = select_tracks(tracks, state.position, cfg)
     steps = max(1, int(round(cfg.horizon / cfg.rollout_dt)))
+    dt = max(cfg.rollout_dt if period is None else float(finite_array('period', period, ())),
+             0.0)
+    hold = (dt or cfg.rollout_dt) if hold is None else float(finite_array('hold', hold, ()))
+    if hold <= 0:
+        raise ValueError(f'hold: must be > 0, got {hold}')
     problem = Problem(cfg=cfg, pose=np.array([state.x, state.y, state.yaw]), command=prev,
                       goal=goal, target=target, tracks=considered,
-                      times=cfg.rollout_dt * np.arange(1, steps + 1),
+                      times=hold + cfg.rollout_dt * np.arange(steps), elapsed=dt,
                       preferred_speed=preferred_speed(state, target, cfg, target_offset),
                       target_offset=target_offset, map_field=map_field,
                       cost_to_go=cost_to_go, static_reach=float(static_reach))
     fixed = candidates(state, target, prev, cfg, problem.preferred_speed)
     pursue = target if pursue is None else finite_array('pursue', pursue, (2,))
     follow = None if follow is None else finite_array('follow', follow, (None, 2))
-    moves = manoeuvres(state, pursue, prev, cfg, problem.preferred_speed, steps, follow) \
+    moves = manoeuvres(state, pursue, prev, cfg, problem.preferred_speed, problem, follow) \
         if cfg.manoeuvres else None
     _, swarm, info, (total, parts, batch, i) = OPTIMISERS[cfg.optimizer](
         problem, fixed, moves, swarm, rng)
-    dt = max(cfg.rollout_dt if period is None else float(finite_array('period', period, ())),
-             0.0)
     published = limits.clamp(ramp(prev, batch.targets, limits, [dt])[:, 0])
     j, path = i, None
     if cfg.braking_check:
@@ -207,7 +217,8 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                 preferred_speed=problem.preferred_speed)
     k = j if j >= 0 else i                  # the braking has no score: the chosen's
     return StepResult(command=command, target=batch.targets[j] if j >= 0 else command,
-                      swarm=swarm, path=path, ends=batch.end[:, :2], cost=float(total[k]),
+                      swarm=swarm, path=path, times=problem.times, ends=batch.end[:, :2],
+                      cost=float(total[k]),
                       terms={name: float(v[k]) for name, v in parts.items()}, info=info)
 
 

@@ -261,16 +261,16 @@ def path_points(msg):
     return pts, msg.header.frame_id
 
 
-def intent_message(robot, poses, dt, frame_id, stamp):
+def intent_message(robot, poses, times, frame_id, stamp):
     """A robot's intent -> trajectory_msgs/MultiDOFJointTrajectory: joint_names [robot],
-    one point per pose of ``poses`` (P, 3) (x [m], y [m], yaw [rad]), the first at
-    ``stamp`` and each ``dt`` [s] after the one before (time_from_start)."""
+    one point per pose of ``poses`` (P, 3) (x [m], y [m], yaw [rad]), each at its
+    ``times`` (P,) [s] after ``stamp`` (time_from_start)."""
     msg = MultiDOFJointTrajectory()
     msg.header.frame_id, msg.header.stamp, msg.joint_names = frame_id, stamp, [robot]
-    for k, (x, y, yaw) in enumerate(np.asarray(poses, dtype=float)):
+    for (x, y, yaw), when in zip(np.asarray(poses, dtype=float), times):
         point = MultiDOFJointTrajectoryPoint()
         point.transforms = [_transform(x, y, yaw)]
-        t = sec_to_stamp(k * dt)
+        t = sec_to_stamp(float(when))
         point.time_from_start = Duration(sec=t.sec, nanosec=t.nanosec)
         msg.points.append(point)
     return msg

@@ -104,8 +104,8 @@ class PlannerNode(Node):
         self.worker = GuidanceWorker(guidance_search, self.get_logger().error) \
             if self.values['guidance_in_background'] else None
         self.configure()
-        pursuit(np.zeros(3), np.zeros(2), np.ones(2), 0.5, self.cfg.limits, 0.1, 2, [0.1],
-                1.0)          # compile (or load) the core's numba kernel now, not in a tick
+        pursuit(np.zeros(3), np.zeros(2), np.ones(2), 0.5, self.cfg.limits, [0.1, 0.1],
+                [0.1], 1.0)   # compile (or load) the core's numba kernel now, not in a tick
         self.set_status('idle')
 
     # -- configuration ---------------------------------------------------------------
@@ -347,7 +347,7 @@ class PlannerNode(Node):
             self.intents_used = len(matched)
         decision = self.nav.tick(
             now, state, tracks, concat_tracks(s.tracks(now, still_for) for s in seen),
-            combine(self.walls(), self.perception.walls()), period)
+            combine(self.walls(), self.perception.walls()), period, nominal)
         if decision.status != 'navigating':
             if decision.reason:
                 self.get_logger().error(f'{decision.status}: {decision.reason}; goal dropped')
@@ -360,7 +360,8 @@ class PlannerNode(Node):
                 and self.intents_pub.get_subscription_count() > 1:    # a peer, not only us
             self.intents_pub.publish(convert.intent_message(
                 self.robot_id, np.vstack([[state.x, state.y, state.yaw], decision.step.path]),
-                self.cfg.rollout_dt, self.odom_frame, convert.sec_to_stamp(now)))
+                np.concatenate([[0.0], decision.step.times]), self.odom_frame,
+                convert.sec_to_stamp(now)))
         return decision
 
     def destroy_node(self):
