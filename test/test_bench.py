@@ -143,10 +143,15 @@ def test_a_planner_variant_sets_parameters_and_names_a_bad_one():
     from spsoipf_ros.bench.planners import control_period, planner_overrides
     base = planner_overrides('spsoipf')
     variant = planner_overrides('spsoipf:control_frequency=20,particles=32')
-    assert variant == {**base, 'control_frequency': 20, 'particles': 32}
+    assert variant == {**base, 'control_frequency': 20.0, 'particles': 32}
+    assert type(variant['control_frequency']) is float       # as the node declares it
     assert control_period('spsoipf:control_frequency=20') == pytest.approx(0.05)
     assert control_period('spsoipf') == pytest.approx(0.1)
     with pytest.raises(ValueError, match='teleport'):
         planner_overrides('spsoipf:teleport=1')
+    with pytest.raises(ValueError, match='control_frequency.*outside'):
+        planner_overrides('spsoipf:control_frequency=1000')
+    with pytest.raises(ValueError, match='particles'):
+        planner_overrides('spsoipf:particles=0')
     with pytest.raises(ValueError, match='not param=value'):
         planner_overrides('spsoipf:control_frequency')

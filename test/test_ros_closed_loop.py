@@ -1,10 +1,12 @@
 """Planner and fake world in one executor, lockstep simulated time, judged by the referee."""
 import math
 
+import numpy as np
 import pytest
 from referee import referee
 from ros_fixtures import next_domain
 
+from spsoipf_ros.bench.metrics import command_accelerations
 from spsoipf_ros.ros.run_scenario import run
 
 
@@ -22,6 +24,8 @@ def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
     rounding = 5e-7                                   # the CSV keeps 6 decimals
     assert all(0.0 <= x <= 0.8 + rounding for x in v)
     assert all(abs(x) <= math.pi / 6 + rounding for x in w)
+    acc_v, acc_w = command_accelerations(np.array(rows, dtype=float), 0.1)
+    assert acc_v <= 1.0 + 1e-4 and acc_w <= 1.5 + 1e-4       # config/planner.yaml's limits
     res = referee([scenario_dir / f'{name}.yaml'], tmp_path, tmp_path)
     if res is not None:     # the shared referee recomputes the outcome from the CSV alone
         assert len(res) == 1 and res[0]['success'] and not res[0]['collision']
@@ -35,7 +39,7 @@ def test_faults_injected_by_the_fake_world_leave_commands_safe(scenario_dir, tmp
                   cmd_loss=0.2, fault_seed=3)
     out = run(scenario_dir / 'crossing_walker.yaml', seed=0, trajectory_file=csv,
               domain_id=next_domain(), wall_timeout=240, world_params=faults)
-    assert out['status'] in ('success', 'timeout'), out       # never a collision
+    assert out['status'] == 'success', out
     rows = [list(map(float, line.split(','))) for line in csv.read_text().splitlines()[1:]]
     rounding = 5e-7                                   # the CSV keeps 6 decimals
     assert all(0.0 <= r[4] <= 0.8 + rounding and abs(r[5]) <= math.pi / 6 + rounding

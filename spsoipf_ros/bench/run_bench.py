@@ -54,8 +54,17 @@ def _init_worker(domains):
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 
-def _run_one(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception,
-             realtime, bag, gif):
+def _run_one(*args):
+    """:func:`_run_once` in a worker; an exception comes back as a RuntimeError naming it
+    (some of rclpy's cannot be unpickled, which would break the whole pool)."""
+    try:
+        return _run_once(*args)
+    except Exception as exc:
+        raise RuntimeError(f'{type(exc).__name__}: {exc}') from None
+
+
+def _run_once(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception,
+              realtime, bag, gif):
     from spsoipf_ros.bench.animate import Recording
     from spsoipf_ros.ros.run_scenario import run
     t0 = time.monotonic()
