@@ -3,6 +3,7 @@ and its numbers against the shared referee."""
 import csv
 import os
 
+import numpy as np
 import pytest
 from referee import referee
 
@@ -37,7 +38,15 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
     assert (out / 'gnron__spsoipf__s0.gif').stat().st_size > 10000
     assert not (out / 'crossing_walker__spsoipf__s0.gif').exists()
     summary = (out / 'summary.md').read_text()
-    assert 'broken.yaml' in summary and '| spsoipf | **all** | 2 | 100% |' in summary
+    assert 'broken.yaml' in summary
+    for planner in ('spsoipf', 'pso'):           # the summary's numbers are the rows'
+        mine = [r for r in rows if r['planner'] == planner]
+        cells = summary_cells(summary, planner, '**all**')
+        assert int(cells['runs']) == len(mine)
+        assert float(cells['success'].rstrip('%')) == pytest.approx(
+            100 * sum(r['success'] for r in mine) / len(mine))
+        assert float(cells['time [s]']) == pytest.approx(
+            np.median([r['time_s'] for r in mine if r['success']]), abs=0.01)
     judged = referee(files, out / 'trajectories', tmp_path)
     if judged is None:
         pytest.skip('the shared referee is not on this machine')
@@ -50,6 +59,18 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
         assert j['path_length'] == pytest.approx(r['path_length_m'], rel=1e-3)
         assert j['tv_w'] == pytest.approx(r['tv_w'], rel=1e-3, abs=1e-4)
         assert j['mean_abs_w'] == pytest.approx(r['mean_abs_w'], rel=1e-3, abs=1e-4)
+
+
+def summary_cells(summary, planner, family):
+    """{column: cell} of the first summary.md table row for ``planner`` and ``family``."""
+    lines = summary.splitlines()
+    for i, line in enumerate(lines):
+        cells = [c.strip() for c in line.strip('|').split('|')]
+        if cells[:2] == [planner, family]:
+            header = next(lines[j] for j in range(i, -1, -1) if lines[j].startswith(
+                '| planner |'))
+            return dict(zip([c.strip() for c in header.strip('|').split('|')], cells))
+    raise AssertionError(f'no summary row for {planner} / {family}')
 
 
 def test_oracle_table_reads_arrival_times_and_ratios(scenario_dir, tmp_path):
@@ -68,8 +89,6 @@ def test_oracle_table_reads_arrival_times_and_ratios(scenario_dir, tmp_path):
 
 
 def test_an_oracle_run_through_an_obstacle_does_not_count():
-    import numpy as np
-
     from spsoipf_ros.bench.report import arrival_time
     from spsoipf_ros.core.scenario import parse_scenario
     scn = parse_scenario({'name': 'rock', 'robot': {'start': [0, 0, 0], 'radius': 0.2},
@@ -88,7 +107,6 @@ def test_people_metrics_contact_speed_and_intimate_time_match_the_referee(tmp_pa
     # a walker passes a standing robot 0.30 m edge to edge (in its intimate zone for
     # 2 * sqrt(0.9^2 - 0.75^2) / 1 m/s = 0.995 s); then the robot drives into a rock at
     # 0.5 m/s: a moving contact, as the referee reads it too
-    import numpy as np
 
     from spsoipf_ros.bench.metrics import people_metrics
     from spsoipf_ros.core.scenario import parse_scenario
@@ -121,8 +139,6 @@ def test_people_metrics_contact_speed_and_intimate_time_match_the_referee(tmp_pa
 
 
 def test_command_accelerations_read_the_strictest_rate_from_the_rows():
-    import numpy as np
-
     from spsoipf_ros.bench.metrics import command_accelerations
     t = np.round(np.arange(0, 1.0001, 0.02), 6)          # rows every physics step
     v = np.zeros_like(t)

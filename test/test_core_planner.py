@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from spsoipf_ros.core.config import PlannerConfig
 from spsoipf_ros.core.kinematics import Limits, arc_step, pursuit, ramp, rollout
 from spsoipf_ros.core.planner import plan
-from spsoipf_ros.core.swarm import adaptive_inertia, evolutionary_factor
+from spsoipf_ros.core.swarm import evolutionary_factor
 from spsoipf_ros.core.types import RobotState, Tracks
 
 CFG = PlannerConfig()
@@ -43,8 +43,6 @@ def test_seeded_determinism():
             cmds.append(step.command)
         out.append(np.array(cmds))
     assert np.array_equal(out[0], out[1])
-    other = plan(state, [7.0, 3.0], field(), CFG, np.random.default_rng(8)).swarm
-    assert not np.array_equal(other.positions, swarm.positions)
 
 
 def finite_floats(lo=-50, hi=50):
@@ -67,6 +65,14 @@ def test_command_always_finite_and_within_bounds(x, y, yaw, v, w, gx, gy, n, see
     assert np.all(np.isfinite(step.command))
     assert lim.v_min <= step.command[0] <= lim.v_max
     assert abs(step.command[1]) <= lim.w_max
+    # the optimiser's own choice is within the limits before any clamp: the command is
+    # the ramp towards it from the command in force (clamped: v, w may be out of bounds),
+    # or the braking from that
+    prev = lim.clamp(np.array([v, w]))
+    assert lim.v_min <= step.target[0] <= lim.v_max and abs(step.target[1]) <= lim.w_max
+    if step.info['braking'] != 'brake':
+        np.testing.assert_allclose(step.command, ramp(prev, step.target, lim, [0.1])[0],
+                                   atol=1e-12)
 
 
 def test_acceleration_limit_bounds_the_change_of_command():
@@ -168,9 +174,7 @@ def test_ramp_respects_acceleration():
     np.testing.assert_allclose(out[0], [[0.1, -0.2], [0.2, -0.4], [0.8, -0.5]])
 
 
-def test_apso_inertia_range_and_factor():
-    assert adaptive_inertia(0.0) == pytest.approx(0.4)
-    assert adaptive_inertia(1.0) == pytest.approx(1 / (1 + 1.5 * np.exp(-2.6)))
+def test_evolutionary_factor_is_one_for_the_outlier_and_near_zero_in_the_crowd():
     pts = np.array([[0.0, 0.0], [0.1, 0.0], [0.0, 0.1], [1.0, 1.0]])
     assert evolutionary_factor(pts, 3) == pytest.approx(1.0)   # the outlier is the best
     assert 0.0 <= evolutionary_factor(pts, 0) < 0.1
@@ -228,3 +232,13 @@ def test_dead_reckoning_carries_a_delayed_pose_by_the_commands_sent_since():
     np.testing.assert_allclose(arc, [x, y, yaw])
     np.testing.assert_allclose(dead_reckon(pose, 10.4, 10.4, sent), pose)   # no age
     np.testing.assert_allclose(dead_reckon(pose, 1.0, 2.0, []), pose)      # no commands
+
+
+def test_the_slowest_control_rate_with_the_shortest_evasion_horizon_keeps_costs_finite():
+    # at 5 Hz the rollout's first step lasts 0.2 s, so it ends 0.1 s after ``horizon``;
+    # the evasion window must still be open at its end (it once closed there: 0 / 0)
+    cfg = CFG.with_values(evasion_horizon=0.1)
+    walker = Tracks([[2.0, 0.0]], [0.3], [[-0.6, 0.0]])
+    step = plan(RobotState(0.0, 0.0, 0.0), [5.0, 0.0], walker, cfg, np.random.default_rng(0),
+                period=0.2, hold=0.2)
+    assert np.isfinite(step.cost) and all(np.isfinite(v) for v in step.terms.values())

@@ -397,9 +397,9 @@ def struck_at_rest(p, points, t):
     """(N,) (1 - s / T)^2 for the soonest s in [0, T] after times t (N,) [s] at which a
     moving obstacle's predicted disc (constant velocity, grown as at t, plus the safety
     margin) would touch the robot standing at points (N, 2) [m] from then on; the window
-    T = ``horizon`` + ``evasion_horizon`` - t ends at the same instant for every point
-    (a rollout that ends early, at the goal, looks as far ahead as one that does not);
-    0 where none would."""
+    T = the rollout's last time + ``evasion_horizon`` - t ends at the same instant for
+    every point (a rollout that ends early, at the goal, looks as far ahead as one that
+    does not); 0 where none would."""
     cfg, tracks = p.cfg, p.tracks
     idx = np.flatnonzero(np.any(tracks.velocities != 0.0, axis=1))
     if not idx.size:
@@ -416,7 +416,7 @@ def struck_at_rest(p, points, t):
         s = np.where(c <= 0, 0.0, np.where((half_b < 0) & (disc >= 0),
                                            (-half_b - np.sqrt(np.maximum(disc, 0.0))) / a,
                                            np.inf))
-    window = cfg.horizon + cfg.evasion_horizon - t
+    window = p.times[-1] + cfg.evasion_horizon - t
     return (1.0 - np.minimum(s.min(axis=1), window) / window) ** 2
 
 
