@@ -73,7 +73,7 @@ def ramp(current, target, limits, t):
 def _change(limits, t):
     """(..., 2) the most (v, w) may change over times t (...) [s]: the acceleration limits
     times t, 0 at t = 0 even for an unbounded limit."""
-    t = t[..., None]
+    t = t[..., None]                       # the floor: inf * 0 is never computed
     return np.where(t > 0, np.array([limits.acc_v, limits.acc_w]) * np.maximum(t, 1e-300),
                     0.0)
 
