@@ -10,13 +10,18 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-_domains = itertools.count(1 + (os.getpid() * 7) % 150)
+_WORKER = os.environ.get('PYTEST_XDIST_WORKER', 'gw0')[2:]
+_SPAN = 200 // max(1, int(os.environ.get('PYTEST_XDIST_WORKER_COUNT', '1')))
+"""Domains 1..200 are split between the xdist workers, one range each: two tests running
+at once never share a domain (with ranges offset by the process id alone they could, and
+one test's fleet then heard another's intents)."""
+_domains = itertools.count((os.getpid() * 7) % _SPAN)
 
 
 def next_domain():
-    worker = os.environ.get('PYTEST_XDIST_WORKER', 'gw0')
-    offset = int(worker[2:]) * 50 if worker[2:].isdigit() else 0
-    return (next(_domains) + offset) % 200 + 1
+    """A ROS domain for one test, in this worker's own range of 1..200."""
+    worker = int(_WORKER) if _WORKER.isdigit() else 0
+    return 1 + worker * _SPAN + next(_domains) % _SPAN
 
 
 @contextlib.contextmanager

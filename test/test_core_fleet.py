@@ -207,3 +207,26 @@ def test_every_peer_keeps_its_intent_in_the_assumed_paths_beside_one_that_gives_
     at = out.predicted(1.0, assumed=True)
     assert np.allclose(at[0], [2.0, 0.0])                 # r2 assumed standing
     assert np.allclose(at[1], [0.0, 4.0])                 # r0 along its intent
+
+
+def test_the_braking_check_also_takes_a_peer_standing_whatever_its_intent_says():
+    # r1 stands 0.75 m ahead of r0, which drives at it at 0.6 m/s; r1's intent says it is
+    # leaving sideways at 0.8 m/s. Trusting the intent, braking from full speed would pass;
+    # a robot may stop at any time, so the check also takes r1 where it is, and r0 slows
+    from spsoipf_ros.core.braking import passes, safety_problem
+    from spsoipf_ros.core.costs import Problem
+    cfg = PlannerConfig()
+    board = IntentBoard('r0')
+    times = np.arange(20) * 0.1
+    board.add(Intent('r1', times, np.column_stack([np.full(20, 0.75), 0.8 * times])))
+    tracks, matched = board.apply(Tracks([[0.75, 0.0]], [0.2]), 0.0)
+    assert matched == {'r1': 0} and tracks.peer.tolist() == [True]
+    p = Problem(cfg=cfg, pose=np.zeros(3), command=np.array([0.6, 0.0]),
+                goal=np.array([4.0, 0.0]), target=np.array([4.0, 0.0]), tracks=tracks,
+                times=0.1 * np.arange(1, 21), preferred_speed=0.8)
+    assert len(safety_problem(p).tracks) == 2                  # its path, and standing
+    assert not passes(p, np.array([[0.8, 0.0]]))[0][0]
+    trusting = Problem(**{**p.__dict__, 'tracks': Tracks.trusted(
+        tracks.centers, tracks.radii, tracks.velocities, tracks.observed,
+        tracks.position_std, tracks.velocity_std, tracks.still_for, path=tracks.path)})
+    assert passes(trusting, np.array([[0.8, 0.0]]))[0][0]      # the intent alone: passes

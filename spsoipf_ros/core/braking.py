@@ -10,9 +10,10 @@ moves and its clearance shrinks (so a robot already within the margin, of a trac
 grown disc say, may still back or turn away). A disc turning in place covers no new
 ground, so once v is 0 the check ends.
 Peers of a fleet are checked where their intents put them, whatever the priority rule has
-the objective assume of them (core.intents). The check sits after the optimiser, as
-Nav2's collision monitor sits after its controller: when the chosen command fails, the
-best-scoring one that passes is taken, else the hardest braking.
+the objective assume of them (core.intents), and standing where they are. The check sits
+after the optimiser, as Nav2's collision monitor sits after its controller: when the
+chosen command fails, the best-scoring one that passes is taken, else the hardest
+braking.
 """
 from dataclasses import replace
 
@@ -20,17 +21,31 @@ import numpy as np
 
 from .costs import Batch, struck_at_rest
 from .kinematics import braking_sequences, ramp
+from .types import concat_tracks
 
 CANDIDATES = 32
 """Best-scoring distinct commands checked when the chosen one fails."""
+
+
+def safety_problem(problem):
+    """``problem`` as the braking check sees it: every obstacle where it is best guessed to
+    go, not where a fleet's rule has the objective assume it, and each robot of the fleet
+    also standing where it is now (it may stop whatever its intent said: two robots each
+    trusting the other's plan to clear the way drove into each other)."""
+    tracks = problem.tracks
+    if tracks.peer is not None and tracks.peer.any():
+        tracks = concat_tracks([tracks, tracks.standing(tracks.peer)])
+    elif tracks.assumed is None:
+        return problem
+    return replace(problem, tracks=tracks, safety=True)
 
 
 def passes(problem, commands):
     """(C,) True where braking from each of (C, 2) ``commands`` keeps the margin, with the
     braking rollouts' Batch (for their poses)."""
     cfg = problem.cfg
-    if problem.tracks.assumed is not None and not problem.safety:
-        problem = replace(problem, safety=True)        # the best guess, not a fleet's rule
+    if not problem.safety:
+        problem = safety_problem(problem)
     seq = braking_sequences(commands, cfg.limits, problem.times)
     batch = Batch(problem, np.zeros((0, 2)), seq)
     clear = batch.min_clearance                                          # (C, K)

@@ -100,10 +100,10 @@ class IntentBoard:
 
     def apply(self, tracks, now, goal=None, radius=0.0):
         """``tracks`` (core.types.Tracks, predicted to now [s]) with the matched peers'
-        paths and, as their velocity, the one their path has now (d0 reads it), and what
-        the priority rule has the objective assume (:meth:`_yields`; ``goal`` (2,) [m] and
-        ``radius`` [m], this robot's) as ``assumed``; returns (Tracks, {robot: track
-        index})."""
+        paths and, as their velocity, the one their path has now (d0 reads it), marked as
+        ``peer``, and what the priority rule has the objective assume (:meth:`_yields`;
+        ``goal`` (2,) [m] and ``radius`` [m], this robot's) as ``assumed``; returns
+        (Tracks, {robot: track index})."""
         intents = self.fresh(now)
         if not intents or not len(tracks):
             return tracks, {}
@@ -137,6 +137,8 @@ class IntentBoard:
             assumed = path.copy()
             for m, center in rules.items():
                 assumed[m] = center
+        peer = np.zeros(len(tracks), dtype=bool)
+        peer[list(matched.values())] = True
         return Tracks.trusted(tracks.centers, tracks.radii, velocities, observed,
                               tracks.position_std, tracks.velocity_std, tracks.still_for,
-                              path=path, assumed=assumed), matched
+                              path=path, assumed=assumed, peer=peer), matched

@@ -66,7 +66,9 @@ class Tracks:
     that said where they go, core.intents; the others' rows at constant velocity);
     assumed: None, or (M, P, 2) on the same times, what the objective is to plan with
     where a rule of the fleet differs from the best guess (``path``): a peer that gives
-    way is assumed to stand; the braking check always takes the best guess.
+    way is assumed to stand; the braking check always takes the best guess; peer: None, or
+    (M,) bool, True for the robots of a fleet matched to an intent (the braking check also
+    takes them standing where they are: a robot may stop at any time, whatever it said).
     """
 
     centers: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
@@ -78,6 +80,7 @@ class Tracks:
     still_for: np.ndarray = None
     path: np.ndarray = None
     assumed: np.ndarray = None
+    peer: np.ndarray = None
 
     def __post_init__(self):
         c = finite_array('tracks.centers', self.centers)
@@ -116,17 +119,22 @@ class Tracks:
                 raise ValueError('tracks.assumed: only with a path')
             object.__setattr__(self, 'assumed', finite_array('tracks.assumed', self.assumed,
                                                              self.path.shape))
+        if self.peer is not None:
+            peer = np.asarray(self.peer, dtype=bool)
+            if peer.shape != (m,):
+                raise ValueError(f'tracks.peer: expected shape ({m},), got {peer.shape}')
+            object.__setattr__(self, 'peer', peer)
 
     @classmethod
     def trusted(cls, centers, radii, velocities, observed, position_std, velocity_std,
-                still_for, path=None, assumed=None):
+                still_for, path=None, assumed=None, peer=None):
         """Tracks of arrays the core made itself (shapes and values already right: subsets,
         concatenations, the trackers' own tables), without the validation a tick would
         otherwise pay for each of them."""
         t = object.__new__(cls)
-        for name, value in zip(_FIELDS + ('path', 'assumed'), (
+        for name, value in zip(_FIELDS + _EXTRA, (
                 centers, radii, velocities, observed, position_std, velocity_std, still_for,
-                path, assumed)):
+                path, assumed, peer)):
             object.__setattr__(t, name, value)
         return t
 
@@ -136,8 +144,15 @@ class Tracks:
     def subset(self, index):
         """Tracks at ``index`` (an integer index array or a boolean mask)."""
         return Tracks.trusted(*(getattr(self, name)[index] for name in _FIELDS),
-                              *(None if a is None else a[index]
-                                for a in (self.path, self.assumed)))
+                              *(None if getattr(self, name) is None
+                                else getattr(self, name)[index] for name in _EXTRA))
+
+    def standing(self, index):
+        """The tracks at ``index`` standing where they are now (no path, no velocity)."""
+        m = len(self.centers[index])
+        return Tracks.trusted(self.centers[index], self.radii[index], np.zeros((m, 2)),
+                              np.ones(m, dtype=bool), self.position_std[index],
+                              self.velocity_std[index], np.zeros(m))
 
     def constant_velocity_path(self, steps):
         """(M, steps, 2) the constant-velocity centres at ``k * PATH_DT`` [s], k < steps."""
@@ -170,6 +185,7 @@ PATH_DT = 0.1
 
 _FIELDS = ('centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std',
            'still_for')
+_EXTRA = ('path', 'assumed', 'peer')
 
 
 def concat_tracks(parts):
@@ -183,7 +199,9 @@ def concat_tracks(parts):
         if steps else None
     assumed = None if all(t.assumed is None for t in parts) else np.concatenate(
         [p if t.assumed is None else t.assumed for t, p in zip(parts, paths)])
+    peer = None if all(t.peer is None for t in parts) else np.concatenate(
+        [np.zeros(len(t), dtype=bool) if t.peer is None else t.peer for t in parts])
     return Tracks.trusted(*(np.concatenate([getattr(t, name) for t in parts])
                             for name in _FIELDS),
                           path=None if paths is None else np.concatenate(paths),
-                          assumed=assumed)
+                          assumed=assumed, peer=peer)
