@@ -4,6 +4,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import yaml
@@ -103,15 +104,23 @@ def test_planners_publish_intents_and_use_the_peers(tmp_path):
         assert spin_until(executor, lambda: goal.get_subscription_count() > 0
                           and peer.get_subscription_count() > 1)
 
+        fed = [-1.0]
+
         def feed():
-            stamp = planner.get_clock().now().to_msg()
-            odom.publish(convert.odometry(0.0, 0.0, 0.0, 0.0, 0.0, 'odom', 'base_link', stamp))
-            obstacles.publish(convert.circle_markers('obstacles', [7], [[3.0, 0.0]], [0.2],
-                                                     'odom', stamp))
-            poses = np.column_stack([3.0 - 0.08 * np.arange(20), np.zeros(20),
-                                     np.full(20, np.pi)])
-            peer.publish(convert.intent_message('r1', poses, 0.1 * np.arange(20), 'odom',
-                                                stamp))
+            # at 20 Hz, as a peer would: fed at every spin, r1's intents flooded the
+            # probe's queue (depth 10) and pushed r0's out before they were taken
+            now = time.monotonic()
+            if now - fed[0] >= 0.05:
+                fed[0] = now
+                stamp = planner.get_clock().now().to_msg()
+                odom.publish(convert.odometry(0.0, 0.0, 0.0, 0.0, 0.0, 'odom', 'base_link',
+                                              stamp))
+                obstacles.publish(convert.circle_markers('obstacles', [7], [[3.0, 0.0]],
+                                                         [0.2], 'odom', stamp))
+                poses = np.column_stack([3.0 - 0.08 * np.arange(20), np.zeros(20),
+                                         np.full(20, np.pi)])
+                peer.publish(convert.intent_message('r1', poses, 0.1 * np.arange(20), 'odom',
+                                                    stamp))
             return any(m.joint_names == ['r0'] for m in said) and any(used)
         feed()
         goal.publish(convert.path(np.array([[5.0, 0.0, 0.0]]), 'odom',
