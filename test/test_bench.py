@@ -171,3 +171,13 @@ def test_a_planner_variant_sets_parameters_and_names_a_bad_one():
         planner_overrides('spsoipf:particles=0')
     with pytest.raises(ValueError, match='not param=value'):
         planner_overrides('spsoipf:control_frequency')
+
+
+def test_step_bench_times_the_pure_loop_on_scenario_files(scenario_dir, capsys):
+    from spsoipf_ros.bench.step_timing import main as step_bench
+    step_bench(['--loop', str(scenario_dir / 'gnron.yaml')])
+    row = [c.strip() for c in capsys.readouterr().out.splitlines()[-1].strip('|').split('|')]
+    name, status, simulated, wall, per_tick, speed = row
+    assert (name, status) == ('gnron', 'success')
+    assert float(speed) == pytest.approx(float(simulated) / float(wall), rel=0.05)
+    assert float(per_tick) > 0

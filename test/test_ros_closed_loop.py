@@ -18,6 +18,7 @@ def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
               domain_id=next_domain(), wall_timeout=240)
     assert out['status'] == 'success', out
     assert out['ticks'] > 10
+    assert out['speed'] > 1.0          # simulated over wall time: lockstep outruns the clock
     rows = [line.split(',') for line in csv.read_text().splitlines()[1:]]
     v = [float(r[4]) for r in rows]
     w = [float(r[5]) for r in rows]

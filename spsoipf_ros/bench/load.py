@@ -76,8 +76,8 @@ def run(tracks=2000, rate=20.0, odom_rate=100.0, duration=60.0, params=None, dom
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.parameter import Parameter
 
+    from spsoipf_ros.ros.parameters import node_file_parameters
     from spsoipf_ros.ros.planner_node import PlannerNode
-    from spsoipf_ros.ros.run_scenario import node_file_parameters
     from spsoipf_ros.ros.send_goal import GoalSender
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     pub = multiprocessing.get_context('spawn').Process(

@@ -6,7 +6,10 @@ the table reports how many that was, and how many the narrow phase then kept on 
 (those within reach of the rollouts' bounding boxes). Usage: ``spsoipf-step-bench [--repeats N]``.
 With ``--beside-search``, a guidance search (400 still discs over 20 m, across it) runs
 over and over in a thread of the same process meanwhile: what the tick would suffer if
-the guidance ran in a thread rather than in its worker process.
+the guidance ran in a thread rather than in its worker process. With ``--loop SCENARIO...``
+it times the pure closed loop instead (``core.closed_loop.run``, the planner of
+config/planner.yaml, the guidance inline): simulated over wall time per scenario, after
+one run to warm up.
 """
 import argparse
 import contextlib
@@ -74,9 +77,33 @@ def main(argv=None):
     ap.add_argument('--obstacles', type=int, nargs='+', default=[10, 100, 1000])
     ap.add_argument('--beside-search', action='store_true',
                     help='time the steps while a guidance search loops in a thread')
+    ap.add_argument('--loop', nargs='+', metavar='SCENARIO',
+                    help='time the pure closed loop on these scenario files instead')
     a = ap.parse_args(argv)
+    if a.loop:
+        return time_loop(a.loop)
     with search_beside() if a.beside_search else contextlib.nullcontext():
         table(a)
+
+
+def time_loop(paths):
+    """Print simulated over wall time of core.closed_loop.run on each scenario file."""
+    from spsoipf_ros.core.closed_loop import run
+    from spsoipf_ros.core.config import PARAMETERS
+    from spsoipf_ros.core.scenario import load_scenario
+    from spsoipf_ros.ros.parameters import node_file_parameters
+    values = node_file_parameters('planner.yaml', 'spsoipf_planner')
+    cfg = PlannerConfig(**{k: v for k, v in values.items() if k in PARAMETERS})
+    print('| scenario | status | simulated [s] | wall [s] | ms / tick | x real time |')
+    print('|---|---|---:|---:|---:|---:|')
+    for path in paths:
+        scn = load_scenario(path)
+        run(scn, cfg)
+        t0 = time.perf_counter()
+        world, decisions = run(scn, cfg)
+        wall = time.perf_counter() - t0
+        print(f'| {scn.name} | {world.status} | {world.t:.1f} | {wall:.2f} | '
+              f'{1e3 * wall / len(decisions):.2f} | {world.t / wall:.1f} |', flush=True)
 
 
 def table(a):

@@ -4,6 +4,7 @@ and the default parameter files under config/."""
 import math
 import pathlib
 
+import yaml
 from rcl_interfaces.msg import (
     FloatingPointRange,
     IntegerRange,
@@ -195,6 +196,14 @@ def node_section(data, node_name):
         if key in data:
             return dict((data[key] or {}).get('ros__parameters') or {})
     return {}
+
+
+def node_file_parameters(name, node_name):
+    """The ros__parameters of ``node_name`` in config/<name> as a dict."""
+    path = default_params_file(name)
+    if path is None:
+        return {}
+    return node_section(yaml.safe_load(pathlib.Path(path).read_text()), node_name)
 
 
 def with_default_params(args, name):

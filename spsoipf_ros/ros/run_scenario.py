@@ -30,18 +30,10 @@ from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.bag import Recorder
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
-from spsoipf_ros.ros.parameters import default_params_file, node_section
+from spsoipf_ros.ros.parameters import node_file_parameters
 from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.qos import LATCHED
 from spsoipf_ros.ros.send_goal import GoalSender
-
-
-def node_file_parameters(name, node_name):
-    """The ros__parameters of ``node_name`` in config/<name> as a dict."""
-    path = default_params_file(name)
-    if path is None:
-        return {}
-    return node_section(yaml.safe_load(pathlib.Path(path).read_text()), node_name)
 
 
 def overrides(values):
@@ -81,7 +73,9 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         domain_id=None, world_params=None, realtime=False, bag=None, record=None):
     """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
     tick statistics (``ticks``; ``tick_ms``, ``tick_late_ms``: per tick, its time and how
-    late it started against its timer's schedule [ms]) and, when the
+    late it started against its timer's schedule [ms]), ``speed`` (simulated time over
+    wall time from the goal to the outcome: how much faster than real time the lockstep
+    loop runs) and, when the
     world simulates a laser, the tracking quality of the planner's laser tracks against the
     truth (``tracking``: bench.metrics.tracking_metrics).
     world_params: fake-world parameter overrides (the injected faults, ``perception``);
@@ -129,12 +123,16 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
             executor.spin_once(timeout_sec=0.05)
         if not sender.send(executor, *scn.goal, frame=world.values['frame_id']):
             raise RuntimeError('the planner did not subscribe to goal_pose')
+        started = time.monotonic()
         while outcome.get('status', 'running') == 'running' and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
             if planner.status in ('blocked', 'reached'):   # it stopped: no command will come
                 world.stand_still_to_the_end()     # (reached on noisy odometry may be short)
         if outcome.get('status', 'running') == 'running':
             outcome['status'] = 'wall_timeout'
+        elif 'time' in outcome:                # simulated over wall time, goal to outcome
+            outcome['speed'] = round(outcome['time'] / max(time.monotonic() - started,
+                                                           1e-9), 2)
         if recorder is not None:                 # the last messages (the outcome) in too
             for _ in range(20):
                 executor.spin_once(timeout_sec=0.01)
