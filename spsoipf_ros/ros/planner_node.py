@@ -9,6 +9,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import LaserScan
@@ -46,6 +47,8 @@ DIAGNOSTIC_NAME = '{}: control loop'
 planners of a fleet share the topic)."""
 VIEWS_PERIOD = 0.2
 """Least time [s] between two publications of ``~/plan`` and ``~/swarm`` (for RViz)."""
+SHUTDOWN_ACK = 2.0
+"""Longest wait [s] on shutdown for the zero command to be acknowledged by its subscribers."""
 
 
 class PlannerNode(Node):
@@ -370,9 +373,13 @@ class PlannerNode(Node):
         return super().destroy_node()
 
     def on_shutdown(self):
-        """The node is stopping: leave the robot standing, not at its last command."""
+        """The node is stopping: leave the robot standing, not at its last command; waits
+        (at most SHUTDOWN_ACK) until every subscriber has the zero, as the context going
+        down after it could otherwise drop it under load."""
         self.publish_command(np.zeros(2))
-        self.get_logger().info('shutting down: zero velocity published')
+        acked = self.cmd_pub.wait_for_all_acked(Duration(seconds=SHUTDOWN_ACK))
+        self.get_logger().info('shutting down: zero velocity published'
+                               + ('' if acked else ' (not acknowledged by every subscriber)'))
 
     def halt(self, status, reason=None):
         if not self.stopped:
