@@ -1,5 +1,6 @@
 """The benchmark's planners: each a parameter file config/planners/<name>.yaml for the one
 planner node (overrides of config/planner.yaml), so plumbing, limits and timing are shared."""
+import functools
 import pathlib
 
 import yaml
@@ -56,8 +57,9 @@ def planner_overrides(name):
     return values
 
 
+@functools.lru_cache(maxsize=None)
 def control_period(name):
     """The control period [s] of planner ``name`` (its control_frequency, else the planner
-    node's default)."""
+    node's default); read once per name (the report asks for every row)."""
     return 1.0 / float(planner_overrides(name).get(
         'control_frequency', PLANNER_NODE['control_frequency'].default))

@@ -44,7 +44,7 @@ def passes(problem, commands):
     """(C,) True where braking from each of (C, 2) ``commands`` keeps the margin, with the
     braking rollouts' Batch (for their poses)."""
     cfg = problem.cfg
-    if not problem.safety:
+    if not problem.safety:                 # a no-op for one robot (or already done)
         problem = safety_problem(problem)
     seq = braking_sequences(commands, cfg.limits, problem.times)
     batch = Batch(problem, np.zeros((0, 2)), seq)
@@ -67,7 +67,8 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     Returns (command (2,), index into published or -1 for the braking, the braking's
     rollout poses (K, 3) when it is -1 else None, info)."""
     cfg = problem.cfg
-    if passes(problem, published[chosen][None])[0][0]:   # the common case: one rollout
+    check = safety_problem(problem)                      # once for both checks below
+    if passes(check, published[chosen][None])[0][0]:     # the common case: one rollout
         return published[chosen], chosen, None, dict(braking='kept')
     order = np.argsort(scores, kind='stable')
     order = order[order != chosen]
@@ -75,7 +76,7 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     picked = np.concatenate([[chosen], order[np.sort(first)][:CANDIDATES - 1]])
     stop = cfg.limits.clamp(ramp(problem.command, np.zeros(2), cfg.limits,
                                  [period])[0])
-    ok, batch = passes(problem, np.vstack([published[picked], stop]))
+    ok, batch = passes(check, np.vstack([published[picked], stop]))
     hits = np.flatnonzero(ok[:-1])
     if hits.size:
         j = int(picked[hits[0]])

@@ -122,7 +122,7 @@ class IntentBoard:
         velocities, observed = tracks.velocities.copy(), tracks.observed.copy()
         times = now + np.arange(PATH_STEPS) * PATH_DT
         by_robot = {i.robot: i for i in intents}
-        rules = {}
+        yielding = []                    # rows the rule has the objective assume standing
         for robot, m in matched.items():
             points = by_robot[robot].at(times)
             path[m] = points - points[0] + tracks.centers[m]    # from where it is seen
@@ -131,12 +131,11 @@ class IntentBoard:
             clear = np.inf if goal is None else \
                 np.hypot(*(tracks.centers[m] - goal)) - tracks.radii[m] - radius
             if self._yields(robot, clear):
-                rules[m] = tracks.centers[m]
+                yielding.append(m)
         assumed = None
-        if rules:                       # every peer's own path first, then the rule's rows
+        if yielding:                    # every peer's own path first, then the rule's rows
             assumed = path.copy()
-            for m, center in rules.items():
-                assumed[m] = center
+            assumed[yielding] = tracks.centers[yielding, None]
         peer = np.zeros(len(tracks), dtype=bool)
         peer[list(matched.values())] = True
         return Tracks.trusted(tracks.centers, tracks.radii, velocities, observed,
