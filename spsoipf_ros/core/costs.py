@@ -10,6 +10,15 @@ from functools import cached_property
 import numpy as np
 
 from .influence import influence_affine
+from .kernels import (
+    barrier_cost,
+    disc_clearances,
+    first_within,
+    mean_to_end,
+    near_obstacles,
+    repulsion_squares,
+    soonest_contact,
+)
 from .kinematics import ramp, rollout, wrap_angle
 from .potentials import attractive_from_distance, goal_factor, influence_gap
 
@@ -53,7 +62,9 @@ class Problem:
     @cached_property
     def durations(self):
         """(K,) how long each rollout step's command is in force [s]."""
-        return np.diff(self.times, prepend=0.0)
+        out = self.times.copy()
+        out[1:] -= self.times[:-1]
+        return out
 
     @cached_property
     def ramp_times(self):
@@ -118,6 +129,25 @@ class Problem:
         the objective assumes, unless ``safety``)."""
         return self.tracks.predicted(self.times, assumed=not self.safety)
 
+    @cached_property
+    def reach(self):
+        """(M,) the clearance [m] beyond which an obstacle costs nothing: the barrier's
+        margin, the proximity distance, its largest d0 (eq. 8 at the top speed), for the
+        terms that are on."""
+        p, cfg = self, self.cfg
+        reach = np.full(len(p.tracks), max(cfg.safety_margin, cfg.braking_margin))
+        if 'proximity' in cfg.cost_terms:
+            reach = np.maximum(reach, cfg.proximity_distance)
+        if 'people' in cfg.cost_terms:
+            reach = np.maximum(reach, np.where(p.moving, cfg.people_distance, 0.0))
+        if 'keep_right' in cfg.cost_terms:
+            reach = np.maximum(reach, np.where(p.moving, cfg.keep_right_distance, 0.0))
+        if 'repulsion' in cfg.cost_terms:
+            base, slope = p.influence
+            top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
+            reach = np.maximum(reach, base + slope * top)
+        return reach
+
 
 class Batch:
     """N candidate target commands, their rollouts and the derived quantities, lazily.
@@ -152,13 +182,16 @@ class Batch:
     def end_index(self):
         """(N,) the step at which the rollout ends: the first within the goal tolerance
         (the run is over there), else the last."""
-        near = self.goal_distance <= self.problem.cfg.goal_tolerance
-        return np.where(near.any(axis=1), near.argmax(axis=1), near.shape[1] - 1)
+        return first_within(self.goal_distance, self.problem.cfg.goal_tolerance)
 
     @cached_property
     def active(self):
         """(N, K) True for the steps up to and including the end step."""
         return np.arange(self.poses.shape[1]) <= self.end_index[:, None]
+
+    def mean_to_end(self, values):
+        """(N,) the mean of (N, K) per-step values over each rollout's steps up to its end."""
+        return mean_to_end(values, self.end_index)
 
     @cached_property
     def end(self):
@@ -171,26 +204,6 @@ class Batch:
         return self.commands[np.arange(len(self.poses)), self.end_index, 0]
 
     @cached_property
-    def reach(self):
-        """(M,) the clearance [m] beyond which an obstacle costs nothing: the barrier's
-        margin, the proximity distance, its largest d0 (eq. 8 at the top speed), for the
-        terms that are on."""
-        p = self.problem
-        cfg = p.cfg
-        reach = np.full(len(p.tracks), max(cfg.safety_margin, cfg.braking_margin))
-        if 'proximity' in cfg.cost_terms:
-            reach = np.maximum(reach, cfg.proximity_distance)
-        if 'people' in cfg.cost_terms:
-            reach = np.maximum(reach, np.where(p.moving, cfg.people_distance, 0.0))
-        if 'keep_right' in cfg.cost_terms:
-            reach = np.maximum(reach, np.where(p.moving, cfg.keep_right_distance, 0.0))
-        if 'repulsion' in cfg.cost_terms:
-            base, slope = p.influence
-            top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
-            reach = np.maximum(reach, base + slope * top)
-        return reach
-
-    @cached_property
     def near(self):
         """Indices of the obstacles within :attr:`reach` of some rollout pose (narrow phase).
 
@@ -199,29 +212,19 @@ class Batch:
         """
         p = self.problem
         obs = p.obstacle_positions                                        # (K, M, 2)
-        ox, oy = obs[..., 0], obs[..., 1]
-        gx = np.maximum(np.maximum(self.x.min(axis=0)[:, None] - ox,
-                                   ox - self.x.max(axis=0)[:, None]), 0.0)
-        gy = np.maximum(np.maximum(self.y.min(axis=0)[:, None] - oy,
-                                   oy - self.y.max(axis=0)[:, None]), 0.0)
-        gap = np.hypot(gx, gy) - p.radii - p.cfg.robot_radius            # (K, M)
-        return np.flatnonzero((gap <= self.reach).any(axis=0))
+        ox, oy = np.ascontiguousarray(obs[..., 0]), np.ascontiguousarray(obs[..., 1])
+        return np.flatnonzero(near_obstacles(self.x, self.y, ox, oy, p.radii,
+                                             p.reach + p.cfg.robot_radius))
 
     @cached_property
     def clearances(self):
         """(M', N, K) signed clearance to each near predicted obstacle [m]
         (the obstacles :attr:`near` lists, in that order)."""
         p = self.problem
-        obs = p.obstacle_positions[:, self.near].transpose(2, 1, 0)       # (2, M', K)
-        rad = p.radii[:, self.near].T + p.cfg.robot_radius               # (M', K)
-        dx = self.x - obs[0][:, None, :]                                  # (M', N, K)
-        dy = self.y - obs[1][:, None, :]
-        dx *= dx
-        dy *= dy
-        dx += dy
-        np.sqrt(dx, out=dx)
-        dx -= rad[:, None, :]
-        return dx
+        obs = p.obstacle_positions[:, self.near]                          # (K, M', 2)
+        ox, oy, radii = (np.ascontiguousarray(a) for a in (   # one layout: one compile
+            obs[..., 0], obs[..., 1], p.radii[:, self.near] + p.cfg.robot_radius))
+        return disc_clearances(self.x, self.y, ox, oy, radii)
 
     @cached_property
     def wall_clearance(self):
@@ -275,13 +278,9 @@ def repulsion(p, b):
     speed = np.abs(b.commands[..., 0])                                    # (N, K)
     squares = np.zeros(speed.shape)
     if len(b.near):
-        base, slope = (a[b.near, None, None] for a in p.influence)
-        d0 = base + slope * speed                                         # (M', N, K)
-        if np.isfinite(p.static_reach):
-            np.minimum(d0, p.influence_cap[b.near, None, None], out=d0)
-        gap = influence_gap(np.maximum(b.clearances, cfg.min_clearance), d0, out=d0)
-        gap *= gap
-        squares += gap.sum(axis=0)
+        base, slope = (a[b.near] for a in p.influence)
+        squares += repulsion_squares(b.clearances, speed, base, slope,
+                                     p.influence_cap[b.near], cfg.min_clearance)
     if b.wall_clearance is not None:
         base, slope = p.wall_influence
         gap = influence_gap(np.maximum(b.wall_clearance, cfg.min_clearance),
@@ -291,7 +290,7 @@ def repulsion(p, b):
         return np.zeros(len(b.targets))
     factor = goal_factor(b.goal_distance, cfg.repulsion_goal_power, cfg.repulsion_goal_cap)[0]
     u = (0.5 * cfg.repulsion_gain) * squares * factor                    # (N, K)
-    return np.where(b.active, u, 0.0).sum(axis=-1) / b.active.sum(axis=-1)
+    return b.mean_to_end(u)
 
 
 def kinematic(p, b):
@@ -300,11 +299,10 @@ def kinematic(p, b):
     thetadot = ((qdot_g - qdot) . J (q_g - q)) / (rho_g^2 + eps0), qdot_g = 0;
     cost = (max(0, |thetadot| - w_max) / w_max)^2.
     """
-    q, yaw = b.end[:, :2], b.end[:, 2]
-    qdot = b.end_speed[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
-    d = p.goal - q
-    j_d = np.stack([-d[:, 1], d[:, 0]], axis=-1)
-    rate = np.sum(-qdot * j_d, axis=-1) / (np.sum(d * d, axis=-1) + p.cfg.line_of_sight_epsilon)
+    yaw = b.end[:, 2]
+    dx, dy = p.goal[0] - b.end[:, 0], p.goal[1] - b.end[:, 1]                # q_g - q
+    rate = b.end_speed * (np.cos(yaw) * dy - np.sin(yaw) * dx) \
+        / (dx * dx + dy * dy + p.cfg.line_of_sight_epsilon)                 # -qdot . J d
     w_max = p.cfg.max_angular_velocity
     return (np.maximum(0.0, np.abs(rate) - w_max) / w_max) ** 2
 
@@ -313,7 +311,7 @@ def speed(p, b):
     """Preference for the speed v_des that still lets the robot brake and turn into the goal:
     ((v - v_des) / v_max)^2 of the mean linear command v over the rollout's steps up to its
     end, so a constant candidate and a manoeuvre are scored on the same quantity."""
-    v = np.where(b.active, b.commands[..., 0], 0.0).sum(axis=1) / b.active.sum(axis=1)
+    v = b.mean_to_end(b.commands[..., 0])
     return ((v - p.preferred_speed) / p.cfg.max_linear_velocity) ** 2
 
 
@@ -350,27 +348,18 @@ def barrier(p, b):
     command collides with the grown discs, as with walkers the laser saw only lately,
     those that would meet a walker's expected path lose first.
     """
-    cost = _barrier(p, b, b.clearances)
     grown = p.radii[:, b.near].T - p.tracks.radii[b.near, None]         # (M', K)
-    if len(b.clearances) and np.any(grown > 0):
-        cost += _barrier(p, b, b.clearances + grown[:, None, :])
+    cost = _barrier(p, b, np.zeros_like(grown))
+    if len(b.near) and np.any(grown > 0):
+        cost += _barrier(p, b, grown)
     return cost
 
 
-def _barrier(p, b, clearances):
-    """:func:`barrier` for per-obstacle ``clearances`` (M', N, K) and the walls."""
-    margin = p.cfg.safety_margin
-    viol = np.maximum(margin - clearances, 0.0).sum(axis=0) if len(clearances) else \
-        np.zeros(b.x.shape)                                              # (N, K)
-    nearest = clearances.min(axis=0) if len(clearances) else np.full(b.x.shape, np.inf)
-    if b.wall_clearance is not None:
-        viol += np.maximum(margin - b.wall_clearance, 0.0)
-        nearest = np.minimum(nearest, b.wall_clearance)
-    hit = (nearest < margin) & b.active
-    viol = np.where(b.active, viol, 0.0)
-    k = hit.shape[1]
-    first = np.where(hit.any(axis=1), hit.argmax(axis=1), k)
-    return np.where(first < k, 1.0 + (k - first) / k, 0.0) + viol.mean(axis=1) / max(margin, 0.01)
+def _barrier(p, b, shift):
+    """:func:`barrier` for the clearances to the near obstacles each raised by shift
+    (M', K) [m], and the walls."""
+    walls = b.wall_clearance if b.wall_clearance is not None else np.full(b.x.shape, np.inf)
+    return barrier_cost(b.clearances, shift, walls, b.end_index, p.cfg.safety_margin)
 
 
 def proximity(p, b):
@@ -401,23 +390,12 @@ def struck_at_rest(p, points, t):
     every point (a rollout that ends early, at the goal, looks as far ahead as one that
     does not); 0 where none would."""
     cfg, tracks = p.cfg, p.tracks
-    idx = np.flatnonzero(np.any(tracks.velocities != 0.0, axis=1))
-    if not idx.size:
-        return np.zeros(len(points))
-    u = tracks.velocities[idx]                                            # (M', 2)
-    d = tracks.centers[idx] + t[:, None, None] * u - points[:, None, :]   # (N, M', 2)
-    reach = tracks.inflated_radii(t, cfg.track_uncertainty_gain)[:, idx] \
-        + cfg.robot_radius + cfg.safety_margin                           # (N, M')
-    a = np.sum(u * u, axis=-1)
-    half_b = np.sum(d * u, axis=-1)
-    c = np.sum(d * d, axis=-1) - reach ** 2
-    disc = half_b ** 2 - a * c
-    with np.errstate(invalid='ignore', divide='ignore'):
-        s = np.where(c <= 0, 0.0, np.where((half_b < 0) & (disc >= 0),
-                                           (-half_b - np.sqrt(np.maximum(disc, 0.0))) / a,
-                                           np.inf))
+    columns = (points[:, 0], points[:, 1], np.asarray(t, dtype=float), *tracks.centers.T,
+               *tracks.velocities.T, tracks.radii, tracks.position_std, tracks.velocity_std)
+    s = soonest_contact(*(np.ascontiguousarray(a, dtype=float) for a in columns),
+                        cfg.track_uncertainty_gain, cfg.robot_radius + cfg.safety_margin)
     window = p.times[-1] + cfg.evasion_horizon - t
-    return (1.0 - np.minimum(s.min(axis=1), window) / window) ** 2
+    return (1.0 - np.minimum(s, window) / window) ** 2
 
 
 def evasion(p, b):
@@ -462,7 +440,7 @@ def keep_right(p, b):
     d = cfg.keep_right_distance
     near = 1.0 - np.clip(b.clearances[among[sel]], 0.0, d) / d
     cost = np.where(ahead > -both, np.clip(right / both, 0.0, 1.0) * near, 0.0).max(axis=0)
-    return np.where(b.active, cost, 0.0).sum(axis=-1) / b.active.sum(axis=-1)
+    return b.mean_to_end(cost)
 
 
 TERMS = {f.__name__: f for f in (attraction, goal_distance, repulsion, kinematic, speed,

@@ -319,9 +319,10 @@ class KalmanTracker:
         vel_std = np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
         moving = moving[rows]
         observed = moving | ~np.isnan(self.since[rows])
-        return Tracks(x[:, :2], self.radius[rows], np.where(moving[:, None], x[:, 2:], 0.0),
-                      observed, pos_std, np.where(moving, vel_std, 0.0),
-                      np.nan_to_num(np.maximum(now - self.since[rows], 0.0)))
+        return Tracks.trusted(x[:, :2], self.radius[rows],
+                              np.where(moving[:, None], x[:, 2:], 0.0), observed, pos_std,
+                              np.where(moving, vel_std, 0.0),
+                              np.nan_to_num(np.maximum(now - self.since[rows], 0.0)))
 
     def track_ids(self, confirmed_only=False):
         """(T,) ids in the order :meth:`tracks` gives them (without ``still_for``)."""

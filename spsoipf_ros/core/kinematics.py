@@ -64,18 +64,37 @@ def ramp(current, target, limits, t):
     current: (2,) (v, w); target: (..., 2); t: (K,) [s]. Returns (..., K, 2): each
     component moves at its acceleration limit until it reaches its target.
     """
-    t = np.asarray(t, dtype=float)
     step = _change(limits, t)                                               # (K, 2)
-    delta = np.asarray(target)[..., None, :] - current                      # (..., 1, 2)
-    return current + clip(delta, -step, step)
+    target = np.asarray(target, dtype=float)
+    out = _ramp(np.asarray(current, dtype=float), target.reshape(-1, 2), step)
+    return out.reshape(target.shape[:-1] + step.shape)
+
+
+@jit
+def _ramp(current, targets, step):
+    """:func:`ramp` for (P, 2) targets and (K, 2) largest changes -> (P, K, 2)."""
+    out = np.empty((targets.shape[0], step.shape[0], 2))
+    for p in range(targets.shape[0]):
+        for k in range(step.shape[0]):
+            for c in range(2):
+                out[p, k, c] = current[c] + min(max(targets[p, c] - current[c],
+                                                    -step[k, c]), step[k, c])
+    return out
 
 
 def _change(limits, t):
-    """(..., 2) the most (v, w) may change over times t (...) [s]: the acceleration limits
+    """(K, 2) the most (v, w) may change over times t (K,) [s]: the acceleration limits
     times t, 0 at t = 0 even for an unbounded limit."""
-    t = t[..., None]                       # the floor: inf * 0 is never computed
-    return np.where(t > 0, np.array([limits.acc_v, limits.acc_w]) * np.maximum(t, 1e-300),
-                    0.0)
+    return _largest_change(limits.acc_v, limits.acc_w, np.asarray(t, dtype=float).reshape(-1))
+
+
+@jit
+def _largest_change(acc_v, acc_w, t):
+    out = np.zeros((len(t), 2))
+    for k in range(len(t)):
+        if t[k] > 0.0:                     # inf * 0 is never computed
+            out[k, 0], out[k, 1] = acc_v * t[k], acc_w * t[k]
+    return out
 
 
 def braking_sequences(commands, limits, times):
@@ -87,6 +106,17 @@ def braking_sequences(commands, limits, times):
     brake = np.maximum(np.abs(commands[:, None, :]) - _change(limits, t), 0.0) \
         * np.sign(commands[:, None, :])                                  # (C, K - 1, 2)
     return np.concatenate([commands[:, None, :], brake], axis=1)
+
+
+@jit
+def arc_step(x, y, yaw, v, w, dt):
+    """Exact unicycle motion over dt [s] with constant (v, w) from (x [m], y [m], yaw
+    [rad]) -> (x, y, yaw): the robot moves the arc's chord, ``v dt sinc(w dt / 2)``, along
+    the heading it has half-way (exact for any w, w = 0 included). Scalars; compiled."""
+    half = 0.5 * w * dt
+    length = v * dt * (math.sin(half) / half if half != 0.0 else 1.0)
+    mid = yaw + half
+    return x + length * math.cos(mid), y + length * math.sin(mid), yaw + w * dt
 
 
 def pursuit(pose, current, target, v, limits, durations, aligned, gain, lookahead=0.0,
@@ -150,43 +180,33 @@ def _pursue(pose, v0, w0, points, rest, v, v_min, v_max, w_max, rate_v, rate_w, 
             cv = min(max(cv + min(max(speed - cv, -rate_v[k]), rate_v[k]), v_min), v_max)
             cw += min(max(turn - cw, -rate_w[k]), rate_w[k])
             out[e, k, 0], out[e, k, 1] = cv, cw
-            half = cw * dt / 2
-            length = cv * dt * (math.sin(half) / half if half != 0.0 else 1.0)
-            mid = yaw + half
-            x, y, yaw = x + length * math.cos(mid), y + length * math.sin(mid), yaw + cw * dt
+            x, y, yaw = arc_step(x, y, yaw, cv, cw, dt)
     return out
 
 
-def chord(v, w, dt):
-    """Length [m] and turn [rad] of the exact unicycle arc over dt [s] at constant (v, w):
-    the robot moves ``length`` along the heading it has half-way, ``yaw + turn / 2``.
-    Broadcasts; exact for any w, w = 0 included (the sinc)."""
-    turn = w * dt
-    return v * dt * np.sinc(turn / (2.0 * np.pi)), turn
-
-
-def arc_step(x, y, yaw, v, w, dt):
-    """Exact unicycle motion over dt [s] with constant (v, w); broadcasts. -> (x, y, yaw)."""
-    length, turn = chord(v, w, dt)
-    mid = yaw + 0.5 * turn
-    return x + length * np.cos(mid), y + length * np.sin(mid), yaw + turn
-
-
 def rollout(pose, commands, dt):
-    """Integrate piecewise-constant commands from a pose, exactly.
+    """Integrate piecewise-constant commands from a pose, exactly (:func:`arc_step`).
 
     pose: (3,) x [m], y [m], yaw [rad]; commands: (P, K, 2), the command during each step;
     dt: step length [s], one for all or (K,) one per step. Returns (P, K, 3): the pose at
     the end of each step.
     """
-    length, turn = chord(commands[..., 0], commands[..., 1], dt)      # (P, K)
-    out = np.empty(commands.shape[:-1] + (3,))
-    yaw = np.cumsum(turn, axis=-1, out=out[..., 2])
-    yaw += pose[2]
-    mid = yaw - 0.5 * turn
-    for axis, trig in ((0, np.cos), (1, np.sin)):
-        np.cumsum(length * trig(mid), axis=-1, out=out[..., axis])
-        out[..., axis] += pose[axis]
+    commands = np.ascontiguousarray(commands, dtype=float)
+    dt = np.asarray(dt, dtype=float)
+    if dt.ndim == 0:
+        dt = np.full(commands.shape[1], float(dt))
+    return _rollout(np.asarray(pose, dtype=float), commands, dt)
+
+
+@jit
+def _rollout(pose, commands, dt):
+    """:func:`rollout`'s recurrence over (P, K, 2) commands and (K,) durations."""
+    out = np.empty(commands.shape[:2] + (3,))
+    for p in range(commands.shape[0]):
+        x, y, yaw = pose[0], pose[1], pose[2]
+        for k in range(commands.shape[1]):
+            x, y, yaw = arc_step(x, y, yaw, commands[p, k, 0], commands[p, k, 1], dt[k])
+            out[p, k, 0], out[p, k, 1], out[p, k, 2] = x, y, yaw
     return out
 
 

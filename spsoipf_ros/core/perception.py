@@ -21,6 +21,9 @@ from .local_map import LocalMap, LocalMapConfig
 from .segmentation import SegmentationConfig, circles
 from .types import Tracks
 
+NO_TRACKS = Tracks()
+"""What a tracker without tracks gives (immutable, built once)."""
+
 
 def in_view(scan, origin, centers, radii):
     """(M,) bool: which discs (centers (M, 2), radii (M,) [m]) the ``scan``, taken from
@@ -101,7 +104,7 @@ class Perception:
     def tracks(self, now, still_for=None):
         """Every track, tentative ones included (core.types.Tracks), predicted to now [s]."""
         self.tracker.expire(now)
-        return self.tracker.tracks(now, still_for) if len(self.tracker) else Tracks()
+        return self.tracker.tracks(now, still_for) if len(self.tracker) else NO_TRACKS
 
     def walls(self):
         """The occupancy grid's occupied cells as a core.map_field.MapField, or None."""

@@ -10,7 +10,9 @@ import numpy as np
 from .braking import safe_command
 from .costs import Problem, evaluate
 from .kinematics import pursuit, ramp, wrap_angle
+from .map_field import MapField
 from .potentials import attractive_force, repulsive_force, repulsive_force_from_clearance
+from .static_world import CostToGo
 from .swarm import (
     Swarm,
     adaptive_inertia,
@@ -131,8 +133,9 @@ def manoeuvres(state, target, previous, cfg, v_des, problem, path=None):
     clutter behind it, a bend round an obstacle beside the robot need them."""
     pose = np.array([state.x, state.y, state.yaw])
     facing = abs(bearing_to(state, target)) < PIVOT_ALIGNED
-    steps = dict(durations=problem.durations, ramp_dt=np.diff(problem.ramp_times,
-                                                              prepend=0.0))
+    ramp_dt = problem.ramp_times.copy()
+    ramp_dt[1:] -= problem.ramp_times[:-1]
+    steps = dict(durations=problem.durations, ramp_dt=ramp_dt)
     moves = pursuit(pose, previous, target, v_des, cfg.limits,
                     aligned=[math.pi] if facing else [PIVOT_ALIGNED, math.pi],
                     gain=TURN_GAIN, **steps)
@@ -302,3 +305,18 @@ def _gradient(problem, fixed, moves, swarm, rng):
 
 
 OPTIMISERS = {'swarm': _swarm, 'grid': _grid, 'gradient': _gradient}
+
+
+def warm_up(cfg):
+    """One tick of ``cfg`` on a made-up scene (a walker coming at the robot, a disc
+    standing, a wall, a path to follow, a cost-to-go), so that the core's compiled kernels
+    (core.compiled) are compiled, or loaded from numba's cache, before a real tick would
+    wait for them (a second each, the first time). Returns its StepResult."""
+    tracks = Tracks(np.array([[0.9, 0.2], [1.5, -0.8]]), np.array([0.3, 0.2]),
+                    np.array([[-0.8, 0.0], [0.0, 0.0]]))
+    wall = np.zeros((30, 30), dtype=bool)
+    wall[:, 25] = True
+    return plan(RobotState(0.0, 0.0, 0.0, 0.5, 0.0), np.array([3.0, 0.0]), tracks, cfg,
+                np.random.default_rng(0), map_field=MapField(wall, 0.1, (-0.5, -1.5)),
+                cost_to_go=CostToGo(np.ones((4, 4)), np.zeros(2), 1.0, np.array([3.0, 0.0])),
+                follow=np.array([[0.0, 0.0], [1.0, 0.5], [3.0, 0.0]]))

@@ -15,6 +15,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
+from .kernels import cost_to_go_at
 from .world import box_clearance
 
 DETOUR = 0.5
@@ -163,16 +164,9 @@ class CostToGo:
         cell centres). Points with no free cell around them get the largest distance of the
         grid plus their straight distance to the goal, more than any reachable point."""
         pts = np.asarray(points, dtype=float)
-        flat = pts.reshape(-1, 2)
-        ny, nx = self.distance.shape
-        ij = np.floor((flat - self.lo) / self.resolution).astype(int)[:, ::-1]   # (P, 2) i, j
-        best = np.full(len(flat), np.inf)
-        for di in (-1, 0, 1):
-            i = np.clip(ij[:, 0] + di, 0, ny - 1)
-            for dj in (-1, 0, 1):
-                j = np.clip(ij[:, 1] + dj, 0, nx - 1)
-                centre = self.lo + (np.stack([j, i], axis=1) + 0.5) * self.resolution
-                best = np.minimum(best, self.distance[i, j] + np.hypot(*(flat - centre).T))
+        flat = np.ascontiguousarray(pts.reshape(-1, 2))
+        best = cost_to_go_at(flat, np.ascontiguousarray(self.distance), float(self.lo[0]),
+                             float(self.lo[1]), float(self.resolution))
         stuck = ~np.isfinite(best)
         if stuck.any():
             top = self.distance[np.isfinite(self.distance)].max(initial=0.0)

@@ -210,6 +210,7 @@ class TrackTable:
         ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)
         std = np.sqrt(self._pos_std[rows] ** 2 + (ahead * self._vel_std[rows]) ** 2
                       + (0.5 * UNSEEN_ACCEL * ahead ** 2) ** 2)
-        return Tracks(self._pos[rows] + ahead[:, None] * self._vel[rows], self._radius[rows],
-                      self._vel[rows], self._observed[rows], std, self._vel_std[rows],
-                      np.nan_to_num(np.maximum(now - self._since[rows], 0.0)))
+        return Tracks.trusted(self._pos[rows] + ahead[:, None] * self._vel[rows],
+                              self._radius[rows], self._vel[rows], self._observed[rows], std,
+                              self._vel_std[rows],
+                              np.nan_to_num(np.maximum(now - self._since[rows], 0.0)))

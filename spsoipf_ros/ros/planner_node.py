@@ -21,10 +21,11 @@ from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
 from spsoipf_ros.core.guidance import search
 from spsoipf_ros.core.guidance_worker import GuidanceWorker
 from spsoipf_ros.core.intents import IntentBoard
-from spsoipf_ros.core.kinematics import dead_reckon, pursuit
+from spsoipf_ros.core.kinematics import dead_reckon
 from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.perception import Perception
+from spsoipf_ros.core.planner import warm_up
 from spsoipf_ros.core.pose_history import PoseHistory
 from spsoipf_ros.core.tracking import TrackTable
 from spsoipf_ros.core.types import RobotState, concat_tracks
@@ -107,8 +108,7 @@ class PlannerNode(Node):
         self.worker = GuidanceWorker(guidance_search, self.get_logger().error) \
             if self.values['guidance_in_background'] else None
         self.configure()
-        pursuit(np.zeros(3), np.zeros(2), np.ones(2), 0.5, self.cfg.limits, [0.1, 0.1],
-                [0.1], 1.0)   # compile (or load) the core's numba kernel now, not in a tick
+        warm_up(self.cfg)             # compile (or load) the core's kernels now, not in a tick
         self.set_status('idle')
 
     # -- configuration ---------------------------------------------------------------

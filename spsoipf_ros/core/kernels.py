@@ -1,0 +1,175 @@
+"""The objective's loops over rollouts and obstacles, compiled (core.compiled.jit).
+
+Each is one pass where numpy would take a dozen small array operations of a few
+microseconds each; the cost terms (core.costs) call them and keep their own names,
+weights and switches.
+"""
+import math
+
+import numpy as np
+
+from .compiled import jit
+
+
+@jit
+def soonest_contact(px, py, t, cx, cy, ux, uy, radii, position_std, velocity_std, gain,
+                    extra):
+    """(N,) the soonest time s >= 0 [s] after times t (N,) at which an obstacle moving
+    from centre (cx, cy) (M,) [m] at constant velocity (ux, uy) (M,) [m/s] comes within
+    ``radius + gain * hypot(position_std, t * velocity_std) + extra`` [m] of the point
+    (px, py) (N,) [m] standing; inf where none does. Obstacles at rest are skipped."""
+    out = np.full(len(px), np.inf)
+    for i in range(len(px)):
+        for j in range(len(cx)):
+            a = ux[j] * ux[j] + uy[j] * uy[j]
+            if a == 0.0:
+                continue
+            dx = cx[j] + t[i] * ux[j] - px[i]
+            dy = cy[j] + t[i] * uy[j] - py[i]
+            reach = radii[j] + gain * math.hypot(position_std[j], t[i] * velocity_std[j]) \
+                + extra
+            c = dx * dx + dy * dy - reach * reach
+            if c <= 0.0:
+                out[i] = 0.0
+                break
+            half_b = dx * ux[j] + dy * uy[j]
+            disc = half_b * half_b - a * c
+            if half_b < 0.0 and disc >= 0.0:
+                out[i] = min(out[i], (-half_b - math.sqrt(disc)) / a)
+    return out
+
+
+@jit
+def near_obstacles(x, y, ox, oy, radii, reach):
+    """(M,) True for the obstacles whose disc, centre (ox, oy) (K, M) [m] and radius
+    radii (K, M) [m] at each of K steps, comes within reach (M,) [m] of the box round
+    the N poses (x, y) (N, K) [m] of that step at some step: a lower bound of its
+    distance to every pose, so the obstacles left out are farther than reach from all."""
+    n, steps = x.shape
+    out = np.zeros(ox.shape[1], dtype=np.bool_)
+    if n == 0:
+        return out
+    for k in range(steps):
+        x0 = x1 = x[0, k]
+        y0 = y1 = y[0, k]
+        for i in range(1, n):
+            x0, x1 = min(x0, x[i, k]), max(x1, x[i, k])
+            y0, y1 = min(y0, y[i, k]), max(y1, y[i, k])
+        for j in range(len(out)):
+            if not out[j]:
+                gx = max(x0 - ox[k, j], ox[k, j] - x1, 0.0)
+                gy = max(y0 - oy[k, j], oy[k, j] - y1, 0.0)
+                out[j] = math.sqrt(gx * gx + gy * gy) - radii[k, j] <= reach[j]
+    return out
+
+
+@jit
+def disc_clearances(x, y, ox, oy, radii):
+    """(M, N, K) clearance [m] of the N poses (x, y) (N, K) [m] to M discs of centres
+    (ox, oy) (K, M) [m] and radii (K, M) [m] (the robot's radius included) at each step."""
+    n, steps = x.shape
+    out = np.empty((ox.shape[1], n, steps))
+    for j in range(ox.shape[1]):
+        for i in range(n):
+            for k in range(steps):
+                dx, dy = x[i, k] - ox[k, j], y[i, k] - oy[k, j]
+                out[j, i, k] = math.sqrt(dx * dx + dy * dy) - radii[k, j]
+    return out
+
+
+@jit
+def repulsion_squares(clearances, speed, base, slope, cap, floor):
+    """(N, K) the sum over the M obstacles of eq. 4's squared gap,
+    ``max(1 / max(c, floor) - 1 / d0, 0)^2`` (core.potentials.influence_gap), with
+    clearances c (M, N, K) [m] and d0 = min(base + slope * speed, cap) per obstacle
+    (base, slope, cap (M,)) at each rollout step's speed (N, K) [m/s]."""
+    m, n, steps = clearances.shape
+    out = np.zeros((n, steps))
+    for j in range(m):
+        for i in range(n):
+            for k in range(steps):
+                d0 = min(base[j] + slope[j] * speed[i, k], cap[j])
+                gap = 1.0 / max(clearances[j, i, k], floor) - 1.0 / d0
+                if gap > 0.0:
+                    out[i, k] += gap * gap
+    return out
+
+
+@jit
+def barrier_cost(clearances, shift, walls, end, margin):
+    """(N,) the collision barrier of core.costs.barrier: 1 + (K - k) / K for the first
+    step k at which the least clearance falls short of ``margin`` [m] (0 if none), plus
+    the mean over the K steps of the shortfalls summed over the obstacles and the walls,
+    over ``max(margin, 0.01)``; clearances (M, N, K) [m] to the obstacles, each raised by
+    shift (M, K) [m]; walls (N, K) [m]; only the steps up to end (N,) count."""
+    m, n, steps = clearances.shape
+    out = np.zeros(n)
+    for i in range(n):
+        first = steps
+        total = 0.0
+        for k in range(end[i] + 1):
+            short = 0.0
+            least = np.inf
+            for j in range(m):
+                c = clearances[j, i, k] + shift[j, k]
+                if c < margin:
+                    short += margin - c
+                least = min(least, c)
+            if walls[i, k] < margin:
+                short += margin - walls[i, k]
+            least = min(least, walls[i, k])
+            if least < margin and first == steps:
+                first = k
+            total += short
+        if first < steps:
+            out[i] = 1.0 + (steps - first) / steps
+        out[i] += total / steps / max(margin, 0.01)
+    return out
+
+
+@jit
+def mean_to_end(values, end):
+    """(N,) the mean of values (N, K) over each row's steps up to and including end (N,)."""
+    out = np.zeros(values.shape[0])
+    for i in range(values.shape[0]):
+        for k in range(end[i] + 1):
+            out[i] += values[i, k]
+        out[i] /= end[i] + 1
+    return out
+
+
+@jit
+def first_within(distances, tolerance):
+    """(N,) per row of distances (N, K) the first step within ``tolerance``, else K - 1."""
+    n, steps = distances.shape
+    out = np.full(n, steps - 1)
+    for i in range(n):
+        for k in range(steps):
+            if distances[i, k] <= tolerance:
+                out[i] = k
+                break
+    return out
+
+
+@jit
+def cost_to_go_at(points, distance, lo_x, lo_y, resolution):
+    """(P,) for points (P, 2) [m]: over the 3 x 3 cells of the grid ``distance`` (H, W)
+    [m] (cells of ``resolution`` [m], cell (0, 0) centred at lo + resolution / 2) around
+    each point, clamped to the grid, the least of the cell's distance plus the straight
+    line to its centre; inf where all nine are inf."""
+    ny, nx = distance.shape
+    out = np.full(points.shape[0], np.inf)
+    for p in range(points.shape[0]):
+        x, y = points[p, 0], points[p, 1]
+        i0 = int(math.floor((y - lo_y) / resolution))
+        j0 = int(math.floor((x - lo_x) / resolution))
+        for di in range(-1, 2):
+            i = min(max(i0 + di, 0), ny - 1)
+            for dj in range(-1, 2):
+                j = min(max(j0 + dj, 0), nx - 1)
+                d = distance[i, j]
+                if d < out[p]:
+                    cx = lo_x + (j + 0.5) * resolution
+                    cy = lo_y + (i + 0.5) * resolution
+                    out[p] = min(out[p], d + math.hypot(x - cx, y - cy))
+    return out
