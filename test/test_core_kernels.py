@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from spsoipf_ros.core import kernels
+from spsoipf_ros.core.map_field import MapField
 from spsoipf_ros.core.static_world import CostToGo
 
 
@@ -114,3 +115,18 @@ def test_the_plain_python_fallback_gives_what_the_compiled_code_gives(seed):
         if not hasattr(compiled, 'py_func'):
             pytest.skip('numba is not installed: nothing compiled')
         np.testing.assert_allclose(compiled.py_func(*args), compiled(*args), atol=1e-12)
+
+
+def test_the_map_clearance_is_the_bilinear_interpolant_of_its_field():
+    rng = np.random.default_rng(5)
+    occupied = rng.uniform(size=(12, 9)) < 0.2
+    field = MapField(occupied, 0.2, (1.0, -2.0))
+    points = rng.uniform([-1.0, -4.0], [4.0, 1.0], (200, 2))    # inside, and out of, the map
+    row, col = field._cells(points)
+    r0, c0 = row.astype(int), col.astype(int)
+    fr, fc = row - r0, col - c0
+    f = field.field
+    expect = (1 - fr) * ((1 - fc) * f[r0, c0] + fc * f[r0, c0 + 1]) \
+        + fr * ((1 - fc) * f[r0 + 1, c0] + fc * f[r0 + 1, c0 + 1])
+    np.testing.assert_allclose(field.clearance(points), expect, atol=1e-12)
+    assert field.clearance(points.reshape(10, 20, 2)).shape == (10, 20)

@@ -3,8 +3,9 @@ import numpy as np
 import pytest
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
+from rclpy.serialization import deserialize_message
 
-from spsoipf_ros.ros import convert
+from spsoipf_ros.ros import cdr_writer, convert
 
 
 def test_occupancy_grid_round_trip_keeps_rows_bottom_first():
@@ -33,8 +34,8 @@ def test_bad_maps_are_refused_naming_the_field(spoil, field):
 
 
 def test_path_points_and_refusals():
-    msg = convert.path(np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]]), 'odom',
-                       convert.sec_to_stamp(0.0))
+    msg = deserialize_message(cdr_writer.path(np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]]),
+                                              'odom', (0, 0)), Path)
     pts, frame = convert.path_points(msg)
     assert pts == pytest.approx(np.array([[0, 0], [1, 0], [2, 1]])) and frame == 'odom'
     msg.poses[1].pose.position.y = float('inf')

@@ -123,8 +123,10 @@ def test_planners_publish_intents_and_use_the_peers(tmp_path):
                                                     stamp))
             return any(m.joint_names == ['r0'] for m in said) and any(used)
         feed()
-        goal.publish(convert.path(np.array([[5.0, 0.0, 0.0]]), 'odom',
-                                  planner.get_clock().now().to_msg()).poses[0])
+        target = PoseStamped()
+        target.header.frame_id, target.header.stamp = 'odom', planner.get_clock().now().to_msg()
+        target.pose.position.x, target.pose.orientation.w = 5.0, 1.0
+        goal.publish(target)
         assert spin_until(executor, feed, 10)
         own = [m for m in said if m.joint_names == ['r0']]
         assert own and own[-1].header.frame_id == 'odom' and len(own[-1].points) > 5

@@ -6,6 +6,7 @@ import subprocess
 import sys
 import threading
 
+import numpy as np
 import pytest
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray
@@ -19,7 +20,7 @@ from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.core.config import PARAMETERS
-from spsoipf_ros.ros import convert
+from spsoipf_ros.ros import cdr_writer, convert
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, PLANNER_NODE, default_params_file
 from spsoipf_ros.ros.planner_node import PlannerNode
@@ -272,7 +273,8 @@ def test_external_plan_and_map_are_taken_bad_ones_dropped(rig):
     map_pub.publish(convert.occupancy_grid([[True, True]], 0.1, (2.0, 2.0), 'odom', stamp))
     assert drive(executor, probe, lambda: planner.map_field is not None)
     probe.send_odom()
-    plan_pub.publish(convert.path([[0.0, 0.0], [1.0, 1.0], [3.0, 0.0]], 'odom', stamp))
+    plan_pub.publish(cdr_writer.path(np.array([[0.0, 0.0], [1.0, 1.0], [3.0, 0.0]]), 'odom',
+                                     (stamp.sec, stamp.nanosec)))
     assert drive(executor, probe, lambda: len(probe.cmds) > 3)
     assert planner.nav.goal.tolist() == [3.0, 0.0] and planner.status == 'navigating'
     assert planner.nav.external is not None

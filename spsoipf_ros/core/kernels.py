@@ -173,3 +173,20 @@ def cost_to_go_at(points, distance, lo_x, lo_y, resolution):
                     cy = lo_y + (i + 0.5) * resolution
                     out[p] = min(out[p], d + math.hypot(x - cx, y - cy))
     return out
+
+
+@jit
+def bilinear_at(points, grid, x0, y0, resolution):
+    """(P,) the bilinear interpolant of ``grid`` (R, C), whose cell (i, j) value stands at
+    (x0 + (j + 0.5) res, y0 + (i + 0.5) res) [m], at points (P, 2) [m], clamped to the
+    grid's centres."""
+    rows, cols = grid.shape
+    out = np.empty(points.shape[0])
+    for p in range(points.shape[0]):
+        r = min(max((points[p, 1] - y0) / resolution - 0.5, 0.0), rows - 1.000001)
+        c = min(max((points[p, 0] - x0) / resolution - 0.5, 0.0), cols - 1.000001)
+        i, j = int(r), int(c)
+        fr, fc = r - i, c - j
+        out[p] = (1 - fr) * ((1 - fc) * grid[i, j] + fc * grid[i, j + 1]) \
+            + fr * ((1 - fc) * grid[i + 1, j] + fc * grid[i + 1, j + 1])
+    return out

@@ -5,6 +5,7 @@ from functools import cached_property
 import numpy as np
 from scipy.ndimage import distance_transform_edt
 
+from .kernels import bilinear_at
 from .scenario import cell_boxes
 
 PAD = 2.5
@@ -74,12 +75,10 @@ class MapField:
         """(..., 2) points -> (...,) distance to the nearest occupied cell [m]."""
         if not self.any:
             return np.full(np.shape(points)[:-1], np.inf)
-        row, col = self._cells(points)
-        r0, c0 = row.astype(int), col.astype(int)
-        fr, fc = row - r0, col - c0
-        f = self.field
-        return ((1 - fr) * ((1 - fc) * f[r0, c0] + fc * f[r0, c0 + 1])
-                + fr * ((1 - fc) * f[r0 + 1, c0] + fc * f[r0 + 1, c0 + 1]))
+        p = np.asarray(points, dtype=float)
+        flat = np.ascontiguousarray(p.reshape(-1, 2))
+        return bilinear_at(flat, self.field, float(self.origin[0]), float(self.origin[1]),
+                           self.resolution).reshape(p.shape[:-1])
 
     def gradient(self, points):
         """(..., 2) points -> (..., 2) gradient of :meth:`clearance` (of the bilinear

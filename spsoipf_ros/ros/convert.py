@@ -8,8 +8,8 @@ from typing import NamedTuple
 
 import numpy as np
 from builtin_interfaces.msg import Duration, Time
-from geometry_msgs.msg import Point, PoseStamped, Transform, Twist, TwistStamped
-from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from geometry_msgs.msg import Point, Transform, Twist, TwistStamped
+from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.serialization import serialize_message
 from sensor_msgs.msg import LaserScan
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
@@ -148,24 +148,6 @@ def twist_command(msg):
     return _finite('linear.x', msg.linear.x, 1e3), _finite('angular.z', msg.angular.z, 1e3)
 
 
-def path(poses, frame_id, stamp):
-    """(K, 3) poses, or (K, 2) points (each then facing the next), -> nav_msgs/Path."""
-    poses = np.asarray(poses, dtype=float)
-    if poses.shape[1] == 2:
-        step = np.diff(poses, axis=0, append=poses[-1:] + (poses[-1:] - poses[-2:-1]
-                                                          if len(poses) > 1 else 0))
-        poses = np.column_stack([poses, np.arctan2(step[:, 1], step[:, 0])])
-    msg = Path()
-    msg.header.frame_id, msg.header.stamp = frame_id, stamp
-    for x, y, yaw in poses:
-        ps = PoseStamped()
-        ps.header = msg.header
-        ps.pose.position.x, ps.pose.position.y = float(x), float(y)
-        yaw_to_quaternion(float(yaw), ps.pose.orientation)
-        msg.poses.append(ps)
-    return msg
-
-
 def odometry(x, y, yaw, v, w, frame_id, child_frame_id, stamp):
     msg = Odometry()
     msg.header.frame_id, msg.header.stamp, msg.child_frame_id = frame_id, stamp, child_frame_id
@@ -191,21 +173,6 @@ def circle_markers(ns, ids, centers, radii, frame_id, stamp, color=(0.8, 0.2, 0.
         m.color.r, m.color.g, m.color.b, m.color.a = color
         msg.markers.append(m)
     return msg
-
-
-def point_markers(ns, points, frame_id, stamp, color=(0.1, 0.4, 1.0, 0.9), size=0.05):
-    """(N, 2) points as one POINTS marker (the swarm's rollout end points)."""
-    m = Marker()
-    m.header.frame_id, m.header.stamp = frame_id, stamp
-    m.ns, m.id, m.type, m.action = ns, 0, Marker.POINTS, Marker.ADD
-    m.pose.orientation.w = 1.0
-    m.scale.x = m.scale.y = size
-    m.color.r, m.color.g, m.color.b, m.color.a = color
-    for x, y in points:
-        p = type(m.pose.position)()
-        p.x, p.y = float(x), float(y)
-        m.points.append(p)
-    return MarkerArray(markers=[m])
 
 
 OCCUPIED = 50

@@ -29,7 +29,7 @@ from spsoipf_ros.core.planner import warm_up
 from spsoipf_ros.core.pose_history import PoseHistory
 from spsoipf_ros.core.tracking import TrackTable
 from spsoipf_ros.core.types import RobotState, concat_tracks
-from spsoipf_ros.ros import convert
+from spsoipf_ros.ros import cdr_writer, convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
 from spsoipf_ros.ros.qos import LATCHED, STATUS
@@ -48,6 +48,8 @@ DIAGNOSTIC_NAME = '{}: control loop'
 planners of a fleet share the topic)."""
 VIEWS_PERIOD = 0.2
 """Least time [s] between two publications of ``~/plan`` and ``~/swarm`` (for RViz)."""
+SWARM_COLOR = (0.1, 0.4, 1.0, 0.9)
+"""RGBA of the swarm's rollout end points on ``~/swarm``."""
 SHUTDOWN_ACK = 2.0
 """Longest wait [s] on shutdown for the zero command to be acknowledged by its subscribers."""
 
@@ -423,20 +425,21 @@ class PlannerNode(Node):
 
     def publish_views(self, decision, now):
         """The plan and the swarm at most every VIEWS_PERIOD, the guidance path when it
-        changed (building messages point by point costs the tick more than planning)."""
+        changed, serialized straight to CDR (ros.cdr_writer)."""
         if not self.values['publish_swarm'] or (0 <= now - self.views_sent < VIEWS_PERIOD):
             return
         self.views_sent = now
         stamp = convert.sec_to_stamp(now)
+        stamp = stamp.sec, stamp.nanosec
         step = decision.step
         if step is not None:
-            self.plan_pub.publish(convert.path(step.path, self.odom_frame, stamp))
-            self.swarm_pub.publish(convert.point_markers('swarm', step.ends, self.odom_frame,
-                                                         stamp))
+            self.plan_pub.publish(cdr_writer.path(step.path, self.odom_frame, stamp))
+            self.swarm_pub.publish(cdr_writer.point_markers('swarm', step.ends, self.odom_frame,
+                                                            stamp, SWARM_COLOR, 0.05))
         path = self.nav.guidance.path
         if path is not None and path is not self.guidance_sent:
             self.guidance_sent = path
-            self.guide_pub.publish(convert.path(path, self.odom_frame, stamp))
+            self.guide_pub.publish(cdr_writer.path(path, self.odom_frame, stamp))
 
     def publish_diagnostics(self, now, tick_ms, decision=None, late_ms=0.0):
         """/diagnostics for a tick: its time, how late it started against the timer's
