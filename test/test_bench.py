@@ -181,3 +181,16 @@ def test_step_bench_times_the_pure_loop_on_scenario_files(scenario_dir, capsys):
     assert (name, status) == ('gnron', 'success')
     assert float(speed) == pytest.approx(float(simulated) / float(wall), rel=0.05)
     assert float(per_tick) > 0
+
+
+def test_step_bench_against_another_checkout_loads_its_own_core():
+    """--against imports the other checkout's core as a package of its own (here this
+    repository's, so both plan alike), not this version's modules again."""
+    import pathlib
+
+    from spsoipf_ros.bench.step_timing import THIS, load_core, time_step
+    other = load_core(pathlib.Path(__file__).resolve().parents[1])
+    assert other.planner.__name__ == 'spsoipf_against.core.planner'
+    assert other.planner is not THIS.planner
+    mine, theirs = (time_step(16, 20, 3, 20.0, core=c) for c in (THIS, other))
+    assert mine[2:4] == theirs[2:4] and len(mine[-1]) == len(theirs[-1]) == 3

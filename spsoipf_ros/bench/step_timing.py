@@ -9,42 +9,69 @@ over and over in a thread of the same process meanwhile: what the tick would suf
 the guidance ran in a thread rather than in its worker process. With ``--loop SCENARIO...``
 it times the pure closed loop instead (``core.closed_loop.run``, the planner of
 config/planner.yaml, the guidance inline): simulated over wall time per scenario, after
-one run to warm up.
+one run to warm up. With ``--against CHECKOUT`` (another version of this repository) it
+times that version's core and this one in turn, round by round in one process, so that a
+noisy machine slows both alike: a before-and-after of a change.
 """
 import argparse
 import contextlib
+import importlib
+import shutil
+import sys
+import tempfile
 import threading
 import time
+from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
+from spsoipf_ros.core import config, planner, types
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.planner import plan
-from spsoipf_ros.core.types import RobotState, Tracks
+
+THIS = SimpleNamespace(config=config, planner=planner, types=types)
+"""This version's core modules (what the steps are timed with by default)."""
+ROUNDS = 10
+"""Rounds of ``repeats / ROUNDS`` steps each version takes in turn with ``--against``."""
 
 
-def time_step(particles, obstacles, repeats, area, seed=0):
+def load_core(checkout):
+    """The core of another checkout of this repository, imported as the package
+    ``spsoipf_against`` (a copy in a temporary folder: its modules import each other
+    relatively) -> its config, planner and types modules."""
+    root = Path(tempfile.mkdtemp(prefix='spsoipf_against_'))
+    shutil.copytree(Path(checkout) / 'spsoipf_ros' / 'core', root / 'spsoipf_against' / 'core')
+    (root / 'spsoipf_against' / '__init__.py').touch()
+    sys.path.insert(0, str(root))
+    return SimpleNamespace(**{name: importlib.import_module(f'spsoipf_against.core.{name}')
+                              for name in ('config', 'planner', 'types')})
+
+
+def time_step(particles, obstacles, repeats, area, seed=0, core=THIS):
+    """(median [us], p99 [us], tracks considered, mean near) of ``repeats`` planning steps
+    of ``core``'s planner (after 5 to warm up), the robot among ``obstacles`` moving discs
+    spread over ``area`` x ``area`` m."""
     rng = np.random.default_rng(seed)
-    cfg = PlannerConfig(particles=particles)
+    cfg = core.config.PlannerConfig(particles=particles)
     centers = rng.uniform(-area / 2, area / 2, (obstacles, 2))
     centers = centers[np.linalg.norm(centers, axis=1) > 1.0][:obstacles]
     while len(centers) < obstacles:
         extra = rng.uniform(-area / 2, area / 2, (obstacles, 2))
         centers = np.vstack([centers, extra[np.linalg.norm(extra, axis=1) > 1.0]])[:obstacles]
-    tracks = Tracks(centers, rng.uniform(0.1, 0.4, obstacles),
-                    rng.uniform(-0.5, 0.5, (obstacles, 2)))
-    state = RobotState(0.0, 0.0, 0.0, 0.5, 0.0)
+    tracks = core.types.Tracks(centers, rng.uniform(0.1, 0.4, obstacles),
+                               rng.uniform(-0.5, 0.5, (obstacles, 2)))
+    state = core.types.RobotState(0.0, 0.0, 0.0, 0.5, 0.0)
     swarm, times, near = None, [], []
     for i in range(repeats + 5):
         t0 = time.perf_counter()
-        step = plan(state, [20.0, 5.0], tracks, cfg, rng, swarm)
+        step = core.planner.plan(state, [20.0, 5.0], tracks, cfg, rng, swarm)
         dt = time.perf_counter() - t0
         swarm = step.swarm
         if i >= 5:
             times.append(dt)
             near.append(step.info['tracks_near'])
     t = np.array(times) * 1e6
-    return np.median(t), np.percentile(t, 99), step.info['tracks_considered'], np.mean(near)
+    return np.median(t), np.percentile(t, 99), step.info['tracks_considered'], np.mean(near), t
 
 
 @contextlib.contextmanager
@@ -79,9 +106,13 @@ def main(argv=None):
                     help='time the steps while a guidance search loops in a thread')
     ap.add_argument('--loop', nargs='+', metavar='SCENARIO',
                     help='time the pure closed loop on these scenario files instead')
+    ap.add_argument('--against', metavar='CHECKOUT',
+                    help='time the step of this other checkout and of this one in turn')
     a = ap.parse_args(argv)
     if a.loop:
         return time_loop(a.loop)
+    if a.against:
+        return compare(a, load_core(a.against))
     with search_beside() if a.beside_search else contextlib.nullcontext():
         table(a)
 
@@ -111,9 +142,29 @@ def table(a):
     print('|---:|---:|---:|---:|---:|---:|')
     for p in a.particles:
         for m in a.obstacles:
-            med, p99, used, near = time_step(p, m, a.repeats, a.area)
+            med, p99, used, near, _ = time_step(p, m, a.repeats, a.area)
             print(f'| {p} | {m} | {used} | {near:.1f} | {med:.0f} | {p99:.0f} |', flush=True)
 
 
 if __name__ == '__main__':
     main()
+
+
+def compare(a, other):
+    """Print median and p99 [us] of the step of ``other`` (modules) and of this version,
+    each taking ROUNDS turns of ``repeats / ROUNDS`` steps, alternately."""
+    print('| particles | obstacles | against: median / p99 [us] | this: median / p99 [us] '
+          '| this / against (median) |')
+    print('|---:|---:|---:|---:|---:|')
+    per = max(1, a.repeats // ROUNDS)
+    for p in a.particles:
+        for m in a.obstacles:
+            runs = {'against': [], 'this': []}
+            for r in range(ROUNDS):
+                for name in ('against', 'this') if r % 2 == 0 else ('this', 'against'):
+                    core = other if name == 'against' else THIS
+                    runs[name].append(time_step(p, m, per, a.area, core=core)[-1])
+            (ma, pa), (mt, pt) = ((np.median(t), np.percentile(t, 99)) for t in
+                                  (np.concatenate(runs[k]) for k in ('against', 'this')))
+            print(f'| {p} | {m} | {ma:.0f} / {pa:.0f} | {mt:.0f} / {pt:.0f} | '
+                  f'{mt / ma:.2f} |', flush=True)

@@ -103,6 +103,8 @@ class Perception:
 
     def tracks(self, now, still_for=None):
         """Every track, tentative ones included (core.types.Tracks), predicted to now [s]."""
+        if not len(self.tracker):
+            return NO_TRACKS
         self.tracker.expire(now)
         return self.tracker.tracks(now, still_for) if len(self.tracker) else NO_TRACKS
 
