@@ -6,9 +6,13 @@ import guidance_doubles
 import numpy as np
 
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.guidance_worker import GuidanceWorker, Request
+from spsoipf_ros.core.guidance import search
+from spsoipf_ros.core.guidance_worker import GuidanceWorker, Request, Result
+from spsoipf_ros.core.map_field import MapField
 from spsoipf_ros.core.navigator import Navigator
+from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.core.types import RobotState, Tracks
+from spsoipf_ros.core.world import World
 
 CFG = PlannerConfig()
 
@@ -108,5 +112,59 @@ def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
         assert adopted is not None and adopted >= 0.6          # not before it was done
         assert unguided >= 6                # planned on meanwhile, straight at the goal
         assert nav.guidance.path[-1].tolist() == [6.0, 0.0]
+    finally:
+        worker.close()
+
+
+class LateWorker:
+    """A worker whose searches (the real one, run at once) come back only from navigator
+    time ``late`` [s] on: a worker process still starting when the goal came."""
+
+    failed, idle = False, True
+
+    def __init__(self, late):
+        self.late, self.done = late, None
+
+    def submit(self, request):
+        path, field, _ = search(request.cfg, request.position, request.goal, request.world)
+        self.done = Result(request, path, field, 0.0)
+
+    def take(self, now=None, wait=0.0):
+        done, ready = self.done, now is not None and now >= self.late
+        if ready:
+            self.done = None
+        return done if ready else None
+
+
+def test_a_first_route_that_comes_late_does_not_count_as_lost_progress(scenario_dir):
+    """Without guidance the robot creeps up the dead end towards the goal behind it (the
+    straight line shrinks); the route round, come 10 s later, is 13 m long: progress is
+    measured along it from there, not against the straight line, so the robot is not
+    declared blocked while it drives out and round (it was, at 26 s)."""
+    scn = load_scenario(scenario_dir / 'dead_end.yaml')
+    spec = scn.robots[0]
+    cfg = CFG.with_values(robot_radius=spec.radius, goal_tolerance=spec.goal_tolerance)
+    nav = Navigator(cfg, np.random.default_rng(0), LateWorker(late=10.0))
+    nav.set_goal(spec.goal)
+    world, walls = World(scn), MapField.from_grid_map(scn.map)
+    statuses = set()
+    while world.status == 'running':
+        b = world.bodies[0]
+        d = nav.tick(world.t, RobotState(b.x, b.y, b.yaw, b.v, b.w), Tracks(), Tracks(),
+                     walls, 0.1, 0.1)
+        statuses.add(d.status)
+        if d.status != 'navigating':
+            break
+        world.advance_all([d.command], 0.1)
+    assert 'blocked' not in statuses and world.status == 'success'
+
+
+def test_the_worker_says_when_it_is_up_and_warm_and_serves_after():
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    try:
+        assert worker.wait_ready(30.0)
+        worker.submit(request(0.0, [1.0, 2.0]))
+        done = wait_for(worker)
+        assert done is not None and done.path[-1].tolist() == [1.0, 2.0]
     finally:
         worker.close()

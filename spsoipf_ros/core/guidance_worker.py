@@ -18,6 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .guidance import search as guidance_search
+from .map_field import MapField
+from .static_world import CostToGo
 
 
 @dataclass
@@ -45,8 +47,22 @@ class Result:
     error: str = ''
 
 
+def _warm():
+    """Compile, or load from numba's cache, the kernels a search calls: their first call in
+    a fresh process costs about 0.4 s (numba's own start), the first search's otherwise."""
+    MapField(np.ones((2, 2), dtype=bool), 1.0, (0.0, 0.0)).clearance(np.zeros((1, 2)))
+    CostToGo(np.ones((3, 3)), np.zeros(2), 1.0, np.zeros(2))(np.zeros((1, 2)))
+
+
+READY = 'ready'
+"""What the worker process says once it is warm, before it serves requests."""
+
+
 def _serve(conn, search):
-    """The worker process: search each request received until None or the pipe closes."""
+    """The worker process: warm up, say READY, then search each request received until
+    None or the pipe closes."""
+    _warm()
+    conn.send(READY)
     while True:
         try:
             request = conn.recv()
@@ -74,7 +90,7 @@ class GuidanceWorker:
         self._cond = threading.Condition()
         self._busy = self._queued = self._done = self._proc = self._conn = None
         self.restarts = 0
-        self._closed = self._launching = False
+        self._closed = self._launching = self._ready = False
         self.failed = False             # the process could not start: search inline
         self._launch()
 
@@ -119,6 +135,11 @@ class GuidanceWorker:
                 result = conn.recv()
             except (EOFError, OSError):
                 return                     # closed, or the process died: see _alive
+            if result == READY:
+                with self._cond:
+                    self._ready = True
+                    self._cond.notify_all()
+                continue
             if result.error:
                 self._log(f'guidance search failed: {result.error}')
             with self._cond:
@@ -143,6 +164,13 @@ class GuidanceWorker:
         lost, self._busy = self._busy, None
         self._queued = self._queued or lost
         self._launch()
+
+    def wait_ready(self, timeout):
+        """Wait up to ``timeout`` [s] until the process is up and warm (its first search
+        then takes what a search takes); True if it is, False if not yet or it failed."""
+        with self._cond:
+            self._cond.wait_for(lambda: self._ready or self.failed, timeout)
+            return self._ready
 
     @property
     def idle(self):

@@ -2,8 +2,9 @@
 goal, swarm, command in force, global guidance, progress checking and recovery.
 
 Per tick: reached (``GOAL_CONFIRM`` ticks in a row)? -> guidance (replanned when due) ->
-progress check (no progress for a third of ``blocked_timeout``: replan; for two thirds:
-rotate in place towards the path; for all of it: blocked) -> one SPSO-IPF step
+progress check (along the guidance's cost-to-go, measured afresh from where the robot is
+when a new field comes; no progress for a third of ``blocked_timeout``: replan; for two
+thirds: rotate in place towards the path; for all of it: blocked) -> one SPSO-IPF step
 (core.planner.plan) down the guidance's cost-to-go.
 """
 import math
@@ -55,6 +56,7 @@ class Navigator:
         """Forget what depends on time (after a backward jump of the clock) and motion."""
         self.swarm, self.command = None, np.zeros(2)
         self.progress = None            # (best measure [m], time [s], replanned, rotating)
+        self.measured_with = None       # the cost-to-go the best measure was read on
         self.inside = 0                 # ticks in a row within the goal tolerance
         self.guidance.reset()
         self.asked = None
@@ -137,6 +139,9 @@ class Navigator:
         field = self.guidance.field if cfg.guidance and not external else None
         measure = float(field(state.position)) if field is not None else \
             left + float(np.hypot(*(target - state.position)))
+        if self.progress is not None and field is not self.measured_with:
+            self.progress[0] = measure      # another field measures another way: from here
+        self.measured_with = field
         if self.progress is None or measure < self.progress[0] - cfg.progress_distance:
             self.progress = [measure, now, False, False]
         stalled = now - self.progress[1]

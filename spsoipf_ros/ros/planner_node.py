@@ -50,6 +50,8 @@ VIEWS_PERIOD = 0.2
 """Least time [s] between two publications of ``~/plan`` and ``~/swarm`` (for RViz)."""
 SWARM_COLOR = (0.1, 0.4, 1.0, 0.9)
 """RGBA of the swarm's rollout end points on ``~/swarm``."""
+WORKER_START = 10.0
+"""Longest wait [s] at start for the guidance worker to be up and warm (about a second)."""
 SHUTDOWN_ACK = 2.0
 """Longest wait [s] on shutdown for the zero command to be acknowledged by its subscribers."""
 
@@ -111,6 +113,9 @@ class PlannerNode(Node):
             if self.values['guidance_in_background'] else None
         self.configure()
         warm_up(self.cfg)             # compile (or load) the core's kernels now, not in a tick
+        if self.worker is not None and not self.worker.wait_ready(WORKER_START):
+            self.get_logger().warn(f'guidance worker not up after {WORKER_START} s: the first '
+                                   'goals may be planned without guidance for a while')
         self.set_status('idle')
 
     # -- configuration ---------------------------------------------------------------
