@@ -175,12 +175,17 @@ def test_a_planner_variant_sets_parameters_and_names_a_bad_one():
 
 def test_step_bench_times_the_pure_loop_on_scenario_files(scenario_dir, capsys):
     from spsoipf_ros.bench.step_timing import main as step_bench
-    step_bench(['--loop', str(scenario_dir / 'gnron.yaml')])
-    row = [c.strip() for c in capsys.readouterr().out.splitlines()[-1].strip('|').split('|')]
-    name, status, simulated, wall, per_tick, speed = row
-    assert (name, status) == ('gnron', 'success')
-    assert float(speed) == pytest.approx(float(simulated) / float(wall), rel=0.05)
-    assert float(per_tick) > 0
+    step_bench(['--loop', str(scenario_dir / 'gnron.yaml'), '--start-delay', '0', '2'])
+    lines = capsys.readouterr().out.splitlines()
+    rows = [[c.strip() for c in line.strip('|').split('|')] for line in lines
+            if line.startswith('| gnron')]
+    assert [r[1] for r in rows] == ['0', '2']
+    for name, delay, status, end_speed, simulated, wall, per_tick, speed in rows:
+        assert status == 'success'
+        assert float(speed) == pytest.approx(float(simulated) / float(wall), rel=0.05)
+        assert float(per_tick) > 0
+    assert float(rows[1][4]) == pytest.approx(float(rows[0][4]) + 2.0, abs=0.15)  # stood 2 s
+    assert lines[-1] == '| 2 | success 1 |'
 
 
 def test_step_bench_against_another_checkout_loads_its_own_core():

@@ -9,9 +9,11 @@ over and over in a thread of the same process meanwhile: what the tick would suf
 the guidance ran in a thread rather than in its worker process. With ``--loop SCENARIO...``
 it times the pure closed loop instead (``core.closed_loop.run``, the planner of
 config/planner.yaml, the guidance inline): simulated over wall time per scenario, after
-one run to warm up. With ``--against CHECKOUT`` (another version of this repository) it
-times that version's core and this one in turn, round by round in one process, so that a
-noisy machine slows both alike: a before-and-after of a change.
+one run to warm up, with its outcome; ``--start-delay S...`` runs each with the robot
+standing S seconds first (the crowds' outcomes hang on when it sets off). With
+``--against CHECKOUT`` (another version of this repository) it times that version's core
+and this one in turn, round by round in one process, so that a noisy machine slows both
+alike: a before-and-after of a change.
 """
 import argparse
 import contextlib
@@ -106,35 +108,53 @@ def main(argv=None):
                     help='time the steps while a guidance search loops in a thread')
     ap.add_argument('--loop', nargs='+', metavar='SCENARIO',
                     help='time the pure closed loop on these scenario files instead')
+    ap.add_argument('--start-delay', type=float, nargs='+', default=[0.0], metavar='S',
+                    help='with --loop: run each scenario with the robot starting S s late')
     ap.add_argument('--against', metavar='CHECKOUT',
                     help='time the step of this other checkout and of this one in turn')
     a = ap.parse_args(argv)
     if a.loop:
-        return time_loop(a.loop)
+        return time_loop(a.loop, a.start_delay)
     if a.against:
         return compare(a, load_core(a.against))
     with search_beside() if a.beside_search else contextlib.nullcontext():
         table(a)
 
 
-def time_loop(paths):
-    """Print simulated over wall time of core.closed_loop.run on each scenario file."""
+def time_loop(paths, delays=(0.0,)):
+    """Print simulated over wall time of core.closed_loop.run on each scenario file, the
+    run's outcome and the command speed at its end (at a collision: the contact's), for
+    each start delay [s] (the robot standing while the walkers walk); then the outcomes
+    per delay."""
+    from spsoipf_ros.bench.metrics import MOVING_CONTACT
     from spsoipf_ros.core.closed_loop import run
     from spsoipf_ros.core.config import PARAMETERS
     from spsoipf_ros.core.scenario import load_scenario
     from spsoipf_ros.ros.parameters import node_file_parameters
     values = node_file_parameters('planner.yaml', 'spsoipf_planner')
     cfg = PlannerConfig(**{k: v for k, v in values.items() if k in PARAMETERS})
-    print('| scenario | status | simulated [s] | wall [s] | ms / tick | x real time |')
-    print('|---|---|---:|---:|---:|---:|')
+    print('| scenario | start delay [s] | status | speed at the end [m/s] | simulated [s] '
+          '| wall [s] | ms / tick | x real time |')
+    print('|---|---:|---|---:|---:|---:|---:|---:|')
+    outcomes = {d: {} for d in delays}
     for path in paths:
         scn = load_scenario(path)
         run(scn, cfg)
-        t0 = time.perf_counter()
-        world, decisions = run(scn, cfg)
-        wall = time.perf_counter() - t0
-        print(f'| {scn.name} | {world.status} | {world.t:.1f} | {wall:.2f} | '
-              f'{1e3 * wall / len(decisions):.2f} | {world.t / wall:.1f} |', flush=True)
+        for delay in delays:
+            t0 = time.perf_counter()
+            world, decisions = run(scn, cfg, start_delay=delay)
+            wall = time.perf_counter() - t0
+            speed = abs(world.bodies[0].v)
+            status = world.status + (' while driving' if world.status == 'collision'
+                                     and speed > MOVING_CONTACT else '')
+            outcomes[delay][status] = outcomes[delay].get(status, 0) + 1
+            print(f'| {scn.name} | {delay:g} | {world.status} | {speed:.2f} | {world.t:.1f} '
+                  f'| {wall:.2f} | {1e3 * wall / max(len(decisions), 1):.2f} | '
+                  f'{world.t / wall:.1f} |', flush=True)
+    print('\n| start delay [s] | outcomes |\n|---:|---|')
+    for delay, counts in outcomes.items():
+        print(f'| {delay:g} | ' + ', '.join(f'{k} {v}' for k, v in sorted(counts.items()))
+              + ' |')
 
 
 def table(a):

@@ -84,14 +84,15 @@ class _Driver:
 
 def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None,
               perception='tracks', laser=LaserSpec(), perceive=None, intents=True,
-              seeds=None):
+              seeds=None, start_delay=0.0):
     """Drive every robot of ``scenario`` to the end of the run with ``cfg``, robot i's
     planner seeded robot_seed(seed, i) (or seeds[i]); returns (World, [list of Decisions]
     per robot).
     perception: one of PERCEPTIONS; laser: the simulated laser (core.laser.LaserSpec), at
     each robot's centre; perceive: the core.perception.Perception to use (one robot; a
     default one each if None); faults (core.faults.Faults): one robot only; intents: the
-    robots share their plans."""
+    robots share their plans; start_delay: how long [s] the robots stand before their
+    first tick (a goal sent late, a node starting) while the walkers walk."""
     if perception not in PERCEPTIONS:
         raise ValueError(f'perception: expected one of {PERCEPTIONS}, got {perception!r}')
     if len(scenario.robots) > 1 and (faults is not None or perceive is not None):
@@ -104,8 +105,8 @@ def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None,
     walls = MapField.from_grid_map(scenario.map) if use_tracks else None
     while world.status == 'running':
         commands = [d.tick(world, i, faults, use_tracks, use_scan, laser, walls, rng)
-                    if world.bodies[i].status == 'running' else np.zeros(2)
-                    for i, d in enumerate(drivers)]
+                    if world.bodies[i].status == 'running' and world.t >= start_delay - 1e-9
+                    else np.zeros(2) for i, d in enumerate(drivers)]
         if intents and len(drivers) > 1:
             said = [d.intent(r.name, world.t, b)
                     for d, r, b in zip(drivers, scenario.robots, world.bodies)]
@@ -118,10 +119,10 @@ def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None,
 
 
 def run(scenario, cfg, seed=0, control_period=0.1, faults=None, perception='tracks',
-        laser=LaserSpec(), perceive=None):
+        laser=LaserSpec(), perceive=None, start_delay=0.0):
     """Drive a one-robot ``scenario`` to its end (run_fleet); returns (World, list of
     Decisions)."""
     require_single(scenario, 'closed_loop.run')
     world, decisions = run_fleet(scenario, cfg, seed, control_period, faults, perception,
-                                 laser, perceive, intents=False)
+                                 laser, perceive, intents=False, start_delay=start_delay)
     return world, decisions[0]
