@@ -55,6 +55,24 @@ def test_check_rejects_the_command_the_unchecked_optimiser_takes():
     assert passes(p, checked.command[None])[0][0]
 
 
+def test_a_clear_rollout_is_followed_where_braking_would_stop_in_a_walkers_way():
+    # a walker crossing just behind the robot's start at 1 m/s: driving on at 0.8 m/s
+    # keeps 9 cm; braking would leave the robot, still moving, in its way: the chosen
+    # command is kept for its rollout, though braking from it fails. A walker 5 cm
+    # further ahead leaves the rollout 5 cm: no longer clear, the check brakes.
+    state = RobotState(0.0, 0.0, 0.0, 0.8, 0.0)
+    blind = PlannerConfig(cost_terms=BLIND)
+    for x, braking in ((-0.05, 'clear'), (0.0, 'brake')):
+        walker = Tracks([[x, -0.8]], [0.25], [[0.0, 1.0]])
+        checked = plan(state, [5.0, 0.0], walker, blind, np.random.default_rng(0))
+        unchecked = plan(state, [5.0, 0.0], walker, blind.with_values(braking_check=False),
+                         np.random.default_rng(0))
+        assert checked.info['braking'] == braking
+        assert not passes(problem(blind, [0, 0, 0], [0.8, 0.0], walker),
+                          unchecked.command[None])[0][0]
+        assert (checked.command.tolist() == unchecked.command.tolist()) == (x < 0)
+
+
 def test_robot_within_the_margin_may_still_back_away():
     # already inside an uncertain track's grown disc: moving away passes, closing in fails
     cfg = PlannerConfig(min_linear_velocity=-0.3)
@@ -99,4 +117,4 @@ def test_checked_command_always_finite_and_within_bounds(v, w, n, seed, acc):
     if acc:
         prev = lim.clamp(np.array([v, w]))
         assert abs(step.command[0] - prev[0]) <= acc * cfg.rollout_dt + 1e-9
-    assert step.info['braking'] in ('kept', 'replaced', 'committed', 'brake')
+    assert step.info['braking'] in ('clear', 'kept', 'replaced', 'committed', 'brake')

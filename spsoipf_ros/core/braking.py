@@ -1,8 +1,12 @@
-"""Passive safety: publish only commands the robot can still brake from without touching
-anything it can foresee (Bouraine, Fraichard & Salhi 2012: if a collision happens, the
-robot is at rest).
+"""Passive safety: publish only commands from which the robot has a way to avoid what it
+can foresee (Bouraine, Fraichard & Salhi 2012: if a collision happens, the robot is at
+rest), braking or, for the chosen command, the rollout it was chosen for.
 
-A command passes when the braking manoeuvre from it (the command held for one period,
+The chosen command passes when following its own rollout keeps the safety margin from
+every obstacle's predicted disc (for one robot; in a fleet the peers may stop whatever
+they said): a way out as braking is, and in crossing traffic the one that works (braking
+there stops the robot in the walkers' way, to be walked into at rest). Otherwise a
+command passes when the braking manoeuvre from it (the command held for one period,
 then both components ramped to zero at the acceleration limits) keeps ``braking_margin``
 of clearance from every obstacle's predicted disc (grown by its uncertainty, as the
 barrier's) and from the map's walls, at every rollout step on which the robot still
@@ -56,19 +60,23 @@ def passes(problem, commands):
 
 
 def safe_command(problem, published, scores, chosen, period, plan_clearance):
-    """The command to publish: the chosen one if braking from it passes, else the
-    best-scoring of ``published`` (N, 2) (each candidate's first command as it would be
-    published) by ``scores`` (N,) that passes, else the hardest braking from the command
-    in force over ``period`` [s] -- unless braking would not avoid a contact it can
-    foresee (it touches while moving, or an obstacle strikes the robot where it comes to
-    rest, :func:`struck_at_rest`) while the chosen rollout keeps the safety margin
-    (``plan_clearance`` (N,) [m], each rollout's least clearance): then the chosen is kept
-    (committed), as braking would only choose who moves at contact.
+    """The command to publish: the chosen one if its rollout keeps the safety margin
+    (``plan_clearance`` (N,) [m], each rollout's least clearance; among the robots of a
+    fleet, which may stop whatever their intents said, braking must pass) or braking
+    from it passes, else the best-scoring of ``published`` (N, 2) (each candidate's
+    first command as it would be published) by ``scores`` (N,) that passes, else the
+    hardest braking from the command in force over ``period`` [s] -- unless braking
+    would not avoid a contact it can foresee (it touches while moving, or an obstacle
+    strikes the robot where it comes to rest, :func:`struck_at_rest`) while the chosen
+    rollout keeps the safety margin (a fleet's): then the chosen is kept (committed), as
+    braking would only choose who moves at contact.
     Returns (command (2,), index into published or -1 for the braking, the braking's
     rollout poses (K, 3) when it is -1 else None, info)."""
     cfg = problem.cfg
-    check = safety_problem(problem)                      # once for both checks below
-    if passes(check, published[chosen][None])[0][0]:     # the common case: one rollout
+    check = safety_problem(problem)                      # once for the checks below
+    if check is problem and plan_clearance[chosen] >= cfg.safety_margin:
+        return published[chosen], chosen, None, dict(braking='clear')
+    if passes(check, published[chosen][None])[0][0]:
         return published[chosen], chosen, None, dict(braking='kept')
     order = np.argsort(scores, kind='stable')
     order = order[order != chosen]
