@@ -51,7 +51,9 @@ def test_a_result_counts_no_sooner_than_its_search_took_on_the_callers_clock():
     worker = GuidanceWorker(guidance_doubles.slow_search)
     try:
         worker.submit(request(10.0, [5.0, 0.0]))
-        time.sleep(1.5)
+        t0 = time.monotonic()
+        while not worker.idle and time.monotonic() - t0 < 30.0:   # the search is done
+            time.sleep(0.05)
         assert worker.take(now=10.3) is None          # a run faster than real time
         done = worker.take(now=10.7)
         assert done is not None and done.request.stamp == 10.0
