@@ -7,7 +7,7 @@ import pytest
 
 from spsoipf_ros.core import kernels
 from spsoipf_ros.core.map_field import MapField
-from spsoipf_ros.core.static_world import CostToGo
+from spsoipf_ros.core.static_world import CostToGo, StaticWorld
 
 
 def scene(seed, n=12, k=8, m=5):
@@ -130,3 +130,21 @@ def test_the_map_clearance_is_the_bilinear_interpolant_of_its_field():
         + fr * ((1 - fc) * f[r0 + 1, c0] + fc * f[r0 + 1, c0 + 1])
     np.testing.assert_allclose(field.clearance(points), expect, atol=1e-12)
     assert field.clearance(points.reshape(10, 20, 2)).shape == (10, 20)
+
+
+@pytest.mark.parametrize('seed', range(3))
+def test_the_compiled_visibility_check_agrees_with_the_tree_based_one(seed, monkeypatch):
+    rng = np.random.default_rng(seed)
+    occupied = np.zeros((40, 40), dtype=bool)
+    occupied[rng.integers(0, 40, 30), rng.integers(0, 40, 30)] = True
+    walls = MapField(occupied, 0.25, (-5.0, -5.0))
+    world = StaticWorld(rng.uniform(-5, 5, (25, 2)), rng.uniform(0.1, 0.5, 25), walls.boxes,
+                        walls)
+    a, b = rng.uniform(-5, 5, (2, 200, 2))
+    near = a[:20] + rng.uniform(-0.8, 0.8, (20, 2))     # a small box: far discs left out
+    compiled = [world.visible(a, b, 0.3, 0.05), world.visible(a[:20], near, 0.3, 0.05)]
+    monkeypatch.setattr(StaticWorld, '_trace', lambda *args: None)
+    tree = [world.visible(a, b, 0.3, 0.05), world.visible(a[:20], near, 0.3, 0.05)]
+    assert 0 < compiled[0].sum() < len(compiled[0])         # both answers occur
+    for got, expect in zip(compiled, tree):
+        np.testing.assert_array_equal(got, expect)

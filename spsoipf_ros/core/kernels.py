@@ -176,17 +176,51 @@ def cost_to_go_at(points, distance, lo_x, lo_y, resolution):
 
 
 @jit
-def bilinear_at(points, grid, x0, y0, resolution):
-    """(P,) the bilinear interpolant of ``grid`` (R, C), whose cell (i, j) value stands at
-    (x0 + (j + 0.5) res, y0 + (i + 0.5) res) [m], at points (P, 2) [m], clamped to the
-    grid's centres."""
+def bilinear(grid, x0, y0, resolution, x, y):
+    """The bilinear interpolant of ``grid`` (R, C), whose cell (i, j) value stands at
+    (x0 + (j + 0.5) res, y0 + (i + 0.5) res) [m], at (x, y) [m], clamped to the grid's
+    centres."""
     rows, cols = grid.shape
+    r = min(max((y - y0) / resolution - 0.5, 0.0), rows - 1.000001)
+    c = min(max((x - x0) / resolution - 0.5, 0.0), cols - 1.000001)
+    i, j = int(r), int(c)
+    fr, fc = r - i, c - j
+    return (1 - fr) * ((1 - fc) * grid[i, j] + fc * grid[i, j + 1]) \
+        + fr * ((1 - fc) * grid[i + 1, j] + fc * grid[i + 1, j + 1])
+
+
+@jit
+def bilinear_at(points, grid, x0, y0, resolution):
+    """(P,) :func:`bilinear` at points (P, 2) [m]."""
     out = np.empty(points.shape[0])
     for p in range(points.shape[0]):
-        r = min(max((points[p, 1] - y0) / resolution - 0.5, 0.0), rows - 1.000001)
-        c = min(max((points[p, 0] - x0) / resolution - 0.5, 0.0), cols - 1.000001)
-        i, j = int(r), int(c)
-        fr, fc = r - i, c - j
-        out[p] = (1 - fr) * ((1 - fc) * grid[i, j] + fc * grid[i, j + 1]) \
-            + fr * ((1 - fc) * grid[i + 1, j] + fc * grid[i + 1, j + 1])
+        out[p] = bilinear(grid, x0, y0, resolution, points[p, 0], points[p, 1])
+    return out
+
+
+@jit
+def segments_clear(a, b, inflate, step, centers, radii, grid, x0, y0, resolution):
+    """(N,) True where the straight segment a -> b (N, 2 each) [m] keeps ``inflate`` [m] of
+    clearance from the discs (centers (M, 2), radii (M,) [m]) and from the walls whose
+    clearance field is ``grid`` (:func:`bilinear`; a 0 x 0 grid: none), checked at least
+    every ``step`` [m]: core.static_world.StaticWorld.visible's sphere tracing."""
+    out = np.ones(a.shape[0], dtype=np.bool_)
+    for i in range(a.shape[0]):
+        dx, dy = b[i, 0] - a[i, 0], b[i, 1] - a[i, 1]
+        length = math.hypot(dx, dy)
+        at = 0.0
+        while True:
+            f = min(at / max(length, 1e-12), 1.0)
+            px, py = a[i, 0] + f * dx, a[i, 1] + f * dy
+            c = np.inf
+            for j in range(radii.shape[0]):
+                c = min(c, math.hypot(px - centers[j, 0], py - centers[j, 1]) - radii[j])
+            if grid.shape[0] > 0:
+                c = min(c, bilinear(grid, x0, y0, resolution, px, py))
+            if c < inflate:
+                out[i] = False
+                break
+            if at >= length:
+                break
+            at = min(at + max(c - inflate, step), length)
     return out

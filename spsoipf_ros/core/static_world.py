@@ -15,7 +15,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
-from .kernels import cost_to_go_at
+from .kernels import cost_to_go_at, segments_clear
 from .world import box_clearance
 
 DETOUR = 0.5
@@ -34,6 +34,8 @@ clearance (a costmap's inflation: such cells are used where the detour round the
 longer, so the path and the cost-to-go agree on where the robot should pass)."""
 NEAREST = 8
 """Discs looked at first for a point's clearance: those of the nearest centres."""
+TRACE_DISCS = 256
+"""Most discs the compiled visibility check takes (beyond, the tree-based one serves)."""
 
 
 @dataclass(frozen=True)
@@ -125,6 +127,27 @@ class StaticWorld:
         gx, gy = np.meshgrid(xs, ys)
         return self.clearance(np.stack([gx, gy], axis=-1))
 
+    def _trace(self, a, b, inflate, step):
+        """:meth:`visible` compiled (core.kernels.segments_clear), or None where it does
+        not apply: walls given as squares only, several wall fields, or more than
+        TRACE_DISCS discs within ``inflate`` of the box round the segments (those farther
+        cannot block any of them, so they are left out)."""
+        if len(self.boxes) and not hasattr(self.walls, 'field'):
+            return None
+        lo, hi = np.minimum(a.min(axis=0), b.min(axis=0)), np.maximum(a.max(axis=0),
+                                                                    b.max(axis=0))
+        gap = np.hypot(*np.maximum(np.maximum(lo - self.centers, self.centers - hi), 0.0).T)
+        near = np.flatnonzero(gap - self.radii < inflate)
+        if len(near) > TRACE_DISCS:
+            return None
+        walls = self.walls if len(self.boxes) and self.walls.any else None
+        grid = np.zeros((0, 0)) if walls is None else walls.field
+        x0, y0 = (0.0, 0.0) if walls is None else (float(v) for v in walls.origin)
+        return segments_clear(np.ascontiguousarray(a), np.ascontiguousarray(b), inflate,
+                              step, np.ascontiguousarray(self.centers[near]),
+                              np.ascontiguousarray(self.radii[near]), grid, x0, y0,
+                              1.0 if walls is None else walls.resolution)
+
     def visible(self, a, b, inflate, step):
         """True where the straight segments a (N, 2) -> b (N, 2) keep ``inflate`` [m] of
         clearance, checked at least every ``step`` [m] along them. Sphere tracing: the
@@ -132,6 +155,9 @@ class StaticWorld:
         next c - inflate of the segment is clear, and the march jumps that far (open space
         takes a few steps, not length / step)."""
         a, b = np.atleast_2d(np.asarray(a, float)), np.atleast_2d(np.asarray(b, float))
+        traced = self._trace(a, b, float(inflate), float(step))
+        if traced is not None:
+            return traced
         length = np.hypot(*(b - a).T)
         at = np.zeros(len(a))                        # distance marched along each [m]
         ok = np.ones(len(a), dtype=bool)
