@@ -166,9 +166,6 @@ def table(a):
             print(f'| {p} | {m} | {used} | {near:.1f} | {med:.0f} | {p99:.0f} |', flush=True)
 
 
-if __name__ == '__main__':
-    main()
-
 
 def compare(a, other):
     """Print median and p99 [us] of the step of ``other`` (modules) and of this version,
@@ -188,3 +185,7 @@ def compare(a, other):
                                   (np.concatenate(runs[k]) for k in ('against', 'this')))
             print(f'| {p} | {m} | {ma:.0f} / {pa:.0f} | {mt:.0f} / {pt:.0f} | '
                   f'{mt / ma:.2f} |', flush=True)
+
+
+if __name__ == '__main__':
+    main()

@@ -134,16 +134,16 @@ class Problem:
         """(M,) the clearance [m] beyond which an obstacle costs nothing: the barrier's
         margin, the proximity distance, its largest d0 (eq. 8 at the top speed), for the
         terms that are on."""
-        p, cfg = self, self.cfg
-        reach = np.full(len(p.tracks), max(cfg.safety_margin, cfg.braking_margin))
+        cfg = self.cfg
+        reach = np.full(len(self.tracks), max(cfg.safety_margin, cfg.braking_margin))
         if 'proximity' in cfg.cost_terms:
             reach = np.maximum(reach, cfg.proximity_distance)
         if 'people' in cfg.cost_terms:
-            reach = np.maximum(reach, np.where(p.moving, cfg.people_distance, 0.0))
+            reach = np.maximum(reach, np.where(self.moving, cfg.people_distance, 0.0))
         if 'keep_right' in cfg.cost_terms:
-            reach = np.maximum(reach, np.where(p.moving, cfg.keep_right_distance, 0.0))
+            reach = np.maximum(reach, np.where(self.moving, cfg.keep_right_distance, 0.0))
         if 'repulsion' in cfg.cost_terms:
-            base, slope = p.influence
+            base, slope = self.influence
             top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
             reach = np.maximum(reach, base + slope * top)
         return reach

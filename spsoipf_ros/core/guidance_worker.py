@@ -17,9 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .config import PlannerConfig
 from .guidance import search as guidance_search
-from .map_field import MapField
-from .static_world import CostToGo
+from .planner import warm_up
 
 
 @dataclass
@@ -47,13 +47,6 @@ class Result:
     error: str = ''
 
 
-def _warm():
-    """Compile, or load from numba's cache, the kernels a search calls: their first call in
-    a fresh process costs about 0.4 s (numba's own start), the first search's otherwise."""
-    MapField(np.ones((2, 2), dtype=bool), 1.0, (0.0, 0.0)).clearance(np.zeros((1, 2)))
-    CostToGo(np.ones((3, 3)), np.zeros(2), 1.0, np.zeros(2))(np.zeros((1, 2)))
-
-
 READY = 'ready'
 """What the worker process says once it is warm, before it serves requests."""
 
@@ -61,8 +54,8 @@ READY = 'ready'
 def _serve(conn, search):
     """The worker process: warm up, say READY, then search each request received until
     None or the pipe closes."""
-    _warm()
-    conn.send(READY)
+    warm_up(PlannerConfig())    # the kernels a search calls (sight lines, the map's
+    conn.send(READY)            # clearance): their first call in a process costs ~0.4 s
     while True:
         try:
             request = conn.recv()

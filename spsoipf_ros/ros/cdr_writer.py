@@ -3,8 +3,9 @@
 
 rclpy builds a Python object per pose and per point, with a checked setter per field: a
 20-pose path and 140 points cost the tick about 2 ms that way, here a few dozen
-microseconds. The byte layout is the one ``rclpy.serialization.serialize_message`` writes
-(the tests compare them byte for byte).
+microseconds. The layout is the one ``rclpy.serialization.serialize_message`` writes, but
+for the padding bytes (zero here, whatever was in memory there): the tests read them back
+through rclpy and compare the messages.
 """
 import struct
 
