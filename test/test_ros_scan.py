@@ -115,16 +115,19 @@ def test_tracks_and_the_local_map_are_published(rig):
     t = probe.now()
     probe.send_odom(t)
     spin_until(executor, lambda: planner.odom_frame is not None, 2.0)
-    for k in range(5):
+    for k in range(8):
         stamp = t + 0.1 * k
         probe.send_odom(stamp)
         probe.scan.publish(probe.scan_of([[3.0, 0.5]], [0.25], stamp))
         spin_until(executor, lambda k=k: planner.scans == k + 1, 2.0)
-    assert spin_until(executor, lambda: probe.tracks and probe.maps, 2.0)
-    last = convert.tracks_from_markers(probe.tracks[-1])
-    assert len(last) == 1
-    (centre, radius, velocity), = last.values()
+    assert spin_until(executor, lambda: len(probe.tracks) == 8 and probe.maps, 2.0)
+    seen = [convert.tracks_from_markers(m) for m in probe.tracks]
+    assert [len(s) for s in seen] == [0, 0] + [1] * 6         # confirmed at the third hit
+    (_, _, first), = seen[2].values()
+    assert np.isnan(first).all()          # no arrow: its velocity is not yet known
+    (centre, radius, velocity), = seen[-1].values()
     assert np.hypot(*(centre - [3.0, 0.5])) < 0.02 and radius == pytest.approx(0.25, abs=0.03)
+    assert np.array_equal(velocity, [0.0, 0.0])              # then seen standing still
     grid = probe.maps[-1]
     assert grid.header.frame_id == 'odom' and grid.info.resolution == pytest.approx(0.05)
     assert max(grid.data) <= 100 and min(grid.data) >= -1
@@ -139,7 +142,8 @@ def test_closed_loop_through_the_laser_alone(scenario_dir, tmp_path):
         assert out['status'] == 'success', out
         assert out['tracking']['frames'] > 50
         if name == 'crossing_walker':
-            assert out['tracking']['vel_rmse'] < 0.2 and out['tracking']['id_switches'] == 0
+            assert out['tracking']['vel_rmse'] < 0.1 and out['tracking']['id_switches'] == 0
+            assert 0 < out['tracking']['vel_unknown'] < 0.2
     res = referee([scenario_dir / f'{n}.yaml' for n in ('static_circles', 'crossing_walker')],
                   tmp_path, tmp_path)
     if res is not None:

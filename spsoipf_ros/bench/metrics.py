@@ -94,15 +94,17 @@ def tracking_metrics(frames, scenario, traj, laser, max_diameter=1.2, min_beams=
     simulated core.laser.LaserSpec. At each frame the truth is what the laser could have
     tracked: obstacles no wider than ``max_diameter`` hit by ``min_beams`` beams or more
     of a noise-free scan from the robot's true pose. Tracks and obstacles are matched by
-    least centre distance within GATE. Returns a dict: pos_rmse [m] and vel_rmse [m/s] of
-    matched pairs, missed (trackable obstacles with no track) and false (tracks moving
+    least centre distance within GATE. Returns a dict: pos_rmse [m] of matched pairs,
+    vel_rmse [m/s] of those whose velocity the planner knew (a track's velocity is unknown,
+    NaN, until it has shown motion or standing: eq. 8's third case, not a speed of zero),
+    vel_unknown, the share of matched pairs whose velocity was not yet known, missed (trackable obstacles with no track) and false (tracks moving
     faster than 0.2 m/s near no obstacle at all) per frame, id_switches (an obstacle
     matched to another id than at its previous match) and frames.
     """
     obs = scenario.obstacles
     radii = np.array([o.radius for o in obs]).reshape(-1)
     world = World(scenario)
-    err_p, err_v, missed, false, switches, last = [], [], 0, 0, 0, {}
+    err_p, err_v, unknown, missed, false, switches, last = [], [], 0, 0, 0, 0, {}
     for stamp, tracks in frames:
         i = min(max(int(np.searchsorted(traj[:, 0], stamp)), 0), len(traj) - 1)
         world.t, (world.x, world.y, world.yaw) = stamp, traj[i, 1:4]
@@ -122,17 +124,21 @@ def tracking_metrics(frames, scenario, traj, laser, max_diameter=1.2, min_beams=
                 j = trackable[k]
                 matched[j] = ids[r]
                 err_p.append(d[r, k])
-                err_v.append(np.hypot(*(u[r] - speeds[j])))
+                if np.all(np.isfinite(u[r])):
+                    err_v.append(np.hypot(*(u[r] - speeds[j])))
+                else:
+                    unknown += 1
                 if j in last and last[j] != ids[r]:
                     switches += 1
                 last[j] = ids[r]
         missed += len(trackable) - len(matched)
         surface = np.hypot(*(c[:, None] - truth[None]).transpose(2, 0, 1)) - radii
         near_any = surface.min(axis=1, initial=np.inf) <= GATE
-        false += int(np.sum(~near_any & (np.hypot(*u.T) > 0.2)))
+        false += int(np.sum(~near_any & (np.nan_to_num(np.hypot(*u.T)) > 0.2)))
     n = max(len(frames), 1)
     rms = lambda e: float(np.sqrt(np.mean(np.square(e)))) if e else float('nan')  # noqa
-    return dict(pos_rmse=rms(err_p), vel_rmse=rms(err_v), missed=missed / n,
+    return dict(pos_rmse=rms(err_p), vel_rmse=rms(err_v),
+                vel_unknown=unknown / len(err_p) if err_p else float('nan'), missed=missed / n,
                 false=false / n, id_switches=switches, frames=len(frames))
 
 

@@ -16,7 +16,7 @@ from spsoipf_ros.core.config import PARAMETERS
 from spsoipf_ros.core.scenario import obstacle_positions
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
-TRACKING = ('pos_rmse', 'vel_rmse', 'missed', 'false', 'id_switches')
+TRACKING = ('pos_rmse', 'vel_rmse', 'vel_unknown', 'missed', 'false', 'id_switches')
 """Tracking quality of laser runs (bench.metrics.tracking_metrics), as columns track_*."""
 COLUMNS = ('scenario', 'family', 'planner', 'seed', 'robot', 'perception', 'status', 'success',
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
@@ -244,17 +244,19 @@ def timing_table(rows):
 
 def tracking_table(rows):
     """Markdown table per planner and family of the laser tracks' quality: position and
-    velocity RMSE of matched tracks (medians over runs), missed and false tracks per scan
-    and id switches (means)."""
+    velocity RMSE of matched tracks (medians over runs; the velocity's where it was known),
+    the share of matches whose velocity was not yet known, missed and false tracks per
+    scan and id switches (means)."""
     groups = grouped(rows, lambda r: math.isfinite(r['track_pos_rmse']))
     lines = ['| planner | family | runs | position RMSE [m] | velocity RMSE [m/s] | '
-             'missed / scan | false / scan | id switches / run |',
-             '|---|---|---:|---:|---:|---:|---:|---:|']
+             'velocity unknown | missed / scan | false / scan | id switches / run |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|']
     for p, fam, rs in groups:
         lines.append(
             f'| {p} | {fam} | {len(rs)} | '
             f'{fmt(np.nanmedian([r["track_pos_rmse"] for r in rs]), 3)} | '
             f'{fmt(np.nanmedian([r["track_vel_rmse"] for r in rs]), 3)} | '
+            f'{fmt(np.nanmean([r["track_vel_unknown"] for r in rs]), 3)} | '
             f'{fmt(np.mean([r["track_missed"] for r in rs]), 3)} | '
             f'{fmt(np.mean([r["track_false"] for r in rs]), 3)} | '
             f'{fmt(np.mean([r["track_id_switches"] for r in rs]), 1)} |')

@@ -308,14 +308,17 @@ TRACK_HEIGHT = 1.0    # [m], how tall the planner draws its tracks
 
 def track_markers(ids, centers, radii, velocities, frame_id, stamp):
     """Tracks as a MarkerArray for RViz: a DELETEALL (tracks that ended vanish), then per
-    track a CYLINDER (ns ``tracks``, id = track id, scale.x = diameter) and an ARROW (ns
-    ``velocity``, same id) from its centre to where it will be in one second."""
+    track a CYLINDER (ns ``tracks``, id = track id, scale.x = diameter) and, where its
+    velocity is known (a finite row of ``velocities`` (M, 2) [m/s]; NaN: not yet known), an
+    ARROW (ns ``velocity``, same id) from its centre to where it will be in one second."""
     msg = MarkerArray()
     wipe = Marker()
     wipe.header.frame_id, wipe.header.stamp, wipe.action = frame_id, stamp, Marker.DELETEALL
     msg.markers.append(wipe)
     for i, c, r, u in zip(ids, centers, radii, velocities):
         for ns, kind in (('tracks', Marker.CYLINDER), ('velocity', Marker.ARROW)):
+            if kind == Marker.ARROW and not np.all(np.isfinite(u)):
+                continue
             m = Marker()
             m.header.frame_id, m.header.stamp = frame_id, stamp
             m.ns, m.id, m.type, m.action = ns, int(i), kind, Marker.ADD
@@ -338,13 +341,14 @@ def track_markers(ids, centers, radii, velocities, frame_id, stamp):
 
 def tracks_from_markers(msg):
     """The planner's ``~/tracks`` MarkerArray -> {id: (centre (2,), radius, velocity
-    (2,))} [m, m, m/s] (for the benchmark's tracking metrics)."""
+    (2,))} [m, m, m/s] (for the benchmark's tracking metrics); a track without an arrow
+    has its velocity not yet known: NaN."""
     out = {}
     for m in msg.markers:
         if m.action != Marker.ADD:
             continue
         if m.ns == 'tracks':
-            c, _, u = out.get(m.id, (None, 0.0, np.zeros(2)))
+            c, _, u = out.get(m.id, (None, 0.0, np.full(2, np.nan)))
             out[m.id] = (np.array([m.pose.position.x, m.pose.position.y]), m.scale.x / 2, u)
         elif m.ns == 'velocity' and len(m.points) == 2:
             c, r, _ = out.get(m.id, (None, 0.0, None))

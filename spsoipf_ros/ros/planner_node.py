@@ -255,7 +255,8 @@ class PlannerNode(Node):
         tracks = self.perception.tracker.tracks(now, confirmed_only=True)
         self.tracks_pub.publish(convert.track_markers(
             self.perception.tracker.track_ids(confirmed_only=True), tracks.centers,
-            tracks.radii, tracks.velocities, self.odom_frame, msg.header.stamp))
+            tracks.radii, np.where(tracks.observed[:, None], tracks.velocities, np.nan),
+            self.odom_frame, msg.header.stamp))
         grid = self.perception.map
         if now - self.local_map_sent >= LOCAL_MAP_PERIOD and grid.origin is not None:
             self.local_map_sent = now
