@@ -133,6 +133,26 @@ def test_two_crossing_walkers_keep_their_ids():
     assert ids[0, 0] != ids[0, 1]
 
 
+def test_two_walkers_passing_in_line_with_the_laser_keep_ids_and_headings():
+    """One hides the other, then both are one group: neither track is dropped as a
+    duplicate nor pulled onto the other's path."""
+    p, rng = Perception(), np.random.default_rng(0)
+    truth = lambda t: np.array([[2.65, -0.5 + 0.6 * t], [2.76, 2.5 - 0.43 * t]])  # noqa
+    for k in range(60):
+        t = 0.1 * k
+        scan, _ = LaserSpec(noise=0.01).read((0.0, 0.0, 0.0), truth(t), np.full(2, 0.25),
+                                             NO_BOXES, rng, t)
+        p.process(scan, (0.0, 0.0, 0.0))
+        tracks, ids = p.tracks(t), p.tracker.ids
+        near = np.hypot(*(tracks.centers[:, None] - truth(t)[None]).transpose(2, 0, 1))
+        if k == 15:
+            first = ids[near.argmin(axis=0)]
+        if k >= 15:
+            got = near.argmin(axis=0)
+            assert np.all(near[got, [0, 1]] < 0.3) and np.all(ids[got] == first), t
+            assert tracks.velocities[got[0], 1] > 0.3 and tracks.velocities[got[1], 1] < -0.2
+
+
 def test_a_walker_coasts_through_an_occlusion():
     tr = KalmanTracker(TrackerConfig(timeout=1.0))
     ids = walk(tr, lambda t: np.array([[0.5 * t, 0.0]]), 40,

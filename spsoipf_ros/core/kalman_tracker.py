@@ -36,7 +36,12 @@ jumps does not. In between, the velocity counts as unknown (eq. 8's third case),
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
 command.
 Two tracks whose centres lie inside each other's discs are one object seen twice: the
-one with fewer hits is dropped.
+one with fewer hits is dropped, unless both move and their velocities differ by more than
+``passing_speed`` [m/s] (two walkers passing each other, seen as one group while they
+overlap). A measurement that falls in the gates of two or more moving tracks may be
+such a merged pair: its centre is trusted as a partly hidden one's is, so that the tracks
+coast through the pass on their velocities instead of one of them being pulled onto the
+other's path.
 """
 from dataclasses import dataclass
 
@@ -74,7 +79,8 @@ class TrackerConfig:
     [m]). initial_speed: standard deviation [m/s] of a new
     track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
     as it shrinks (partial views), radius_rise as it grows; standing_drift,
-    evidence_memory, moving_evidence, standing_evidence: see the module's docstring."""
+    evidence_memory, moving_evidence, standing_evidence, passing_speed: see the module's
+    docstring."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
@@ -93,6 +99,7 @@ class TrackerConfig:
     evidence_memory: float = 0.8
     moving_evidence: float = 3.0
     standing_evidence: float = 2.5
+    passing_speed: float = 0.3
 
 
 class KalmanTracker:
@@ -163,6 +170,13 @@ class KalmanTracker:
             d = centers[None] - x[:, None, :2]                       # (T, C, 2)
             m2 = np.einsum('tci,tcij,tcj->tc', d, Si, d)
             gated = (m2 <= CHI2_GATE) & (np.hypot(d[..., 0], d[..., 1]) <= cfg.gate_distance)
+            merged = gated[self.moving()].sum(axis=0) >= 2        # (C,) two walkers as one
+            if merged.any():
+                partial = partial | merged
+                noise = np.where(partial, cfg.partial_noise, cfg.measurement_noise) ** 2
+                S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)
+                Si = np.linalg.inv(S)
+                m2 = np.einsum('tci,tcij,tcj->tc', d, Si, d)
             cost = np.where(gated, m2, BIG)
             rows, cols = linear_sum_assignment(cost)
             ok = gated[rows, cols]
@@ -225,11 +239,15 @@ class KalmanTracker:
 
     def _duplicates(self):
         """(T,) bool: tracks whose centre lies inside another track's disc that has more
-        hits (ties: the younger id goes)."""
+        hits (ties: the younger id goes), but for two moving ones passing each other."""
         if len(self.ids) < 2:
             return np.zeros(len(self.ids), bool)
         d = np.hypot(*(self.x[:, None, :2] - self.x[None, :, :2]).transpose(2, 0, 1))
         inside = d < np.maximum(self.radius[:, None], self.radius[None])
+        moving = self.moving()
+        du = self.x[:, None, 2:] - self.x[None, :, 2:]
+        inside &= ~(moving[:, None] & moving[None] & (
+            np.hypot(du[..., 0], du[..., 1]) > self.cfg.passing_speed))
         better = (self.hits[None] > self.hits[:, None]) | (
             (self.hits[None] == self.hits[:, None]) & (self.ids[None] < self.ids[:, None]))
         return (inside & better).any(axis=1)
