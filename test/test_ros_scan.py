@@ -115,11 +115,13 @@ def test_tracks_and_the_local_map_are_published(rig):
     t = probe.now()
     probe.send_odom(t)
     spin_until(executor, lambda: planner.odom_frame is not None, 2.0)
+    assert spin_until(executor, lambda: planner.tracks_pub.get_subscription_count() > 0, 5.0)
     for k in range(8):
         stamp = t + 0.1 * k
+        spin_until(executor, lambda: probe.now() > stamp - 0.3, 1.0)   # scan_max_age
         probe.send_odom(stamp)
         probe.scan.publish(probe.scan_of([[3.0, 0.5]], [0.25], stamp))
-        spin_until(executor, lambda k=k: planner.scans == k + 1, 2.0)
+        assert spin_until(executor, lambda k=k: planner.scans == k + 1, 2.0)
     assert spin_until(executor, lambda: len(probe.tracks) == 8 and probe.maps, 2.0)
     seen = [convert.tracks_from_markers(m) for m in probe.tracks]
     assert [len(s) for s in seen] == [0, 0] + [1] * 6         # confirmed at the third hit

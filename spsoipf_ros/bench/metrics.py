@@ -97,9 +97,10 @@ def tracking_metrics(frames, scenario, traj, laser, max_diameter=1.2, min_beams=
     least centre distance within GATE. Returns a dict: pos_rmse [m] of matched pairs,
     vel_rmse [m/s] of those whose velocity the planner knew (a track's velocity is unknown,
     NaN, until it has shown motion or standing: eq. 8's third case, not a speed of zero),
-    vel_unknown, the share of matched pairs whose velocity was not yet known, missed (trackable obstacles with no track) and false (tracks moving
-    faster than 0.2 m/s near no obstacle at all) per frame, id_switches (an obstacle
-    matched to another id than at its previous match) and frames.
+    vel_unknown, the share of matched pairs whose velocity was not yet known, missed
+    (trackable obstacles with no track) and false (tracks moving faster than 0.2 m/s near
+    no obstacle at all) per frame, id_switches (an obstacle matched to another id than at
+    its previous match) and frames.
     """
     obs = scenario.obstacles
     radii = np.array([o.radius for o in obs]).reshape(-1)

@@ -34,7 +34,13 @@ static world as MarkerArray tracks do) until the ratio turns positive. A walker 
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
 jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
-command.
+command. An unknown velocity is no speed of zero either: for ``unknown_spread_time`` [s]
+after its first hit such a track is given, as its velocity spread, the filter's guessed
+speed plus one standard deviation, so that its disc grows with the time ahead to cover
+where it could get to (a walker that steps out from behind another, first seen close and
+coming on, is avoided and braked for at once rather than some scans later); a track that
+has shown neither motion nor standing for longer is not walking briskly, and stays a
+disc where it was seen.
 Two tracks whose centres lie inside each other's discs are one object seen twice: the
 one with fewer hits is dropped, unless both move and their velocities differ by more than
 ``passing_speed`` [m/s] (two walkers passing each other, seen as one group while they
@@ -62,6 +68,7 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype)
     'radius': ((), float),
     'stamp': ((), float),                   # time [s] the state is for
     'seen': ((), float),                    # last hit [s]
+    'born': ((), float),                    # first hit [s]
     'hits': ((), int),
     'misses': ((), int),                    # scans in a row without a hit
     'since': ((), float),                   # standing still since [s]; NaN: not standing
@@ -79,8 +86,8 @@ class TrackerConfig:
     [m]). initial_speed: standard deviation [m/s] of a new
     track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
     as it shrinks (partial views), radius_rise as it grows; standing_drift,
-    evidence_memory, moving_evidence, standing_evidence, passing_speed: see the module's
-    docstring."""
+    evidence_memory, moving_evidence, standing_evidence, passing_speed,
+    unknown_spread_time: see the module's docstring."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
@@ -100,6 +107,7 @@ class TrackerConfig:
     moving_evidence: float = 3.0
     standing_evidence: float = 2.5
     passing_speed: float = 0.3
+    unknown_spread_time: float = 1.0
 
 
 class KalmanTracker:
@@ -227,7 +235,7 @@ class KalmanTracker:
             P0[:, 2, 2] = P0[:, 3, 3] = cfg.initial_speed ** 2
             fields = dict(ids=ids, x=np.column_stack([centers[new], np.zeros((n, 2))]), P=P0,
                           radius=radii[new], stamp=np.full(n, float(t)),
-                          seen=np.full(n, float(t)),
+                          seen=np.full(n, float(t)), born=np.full(n, float(t)),
                           hits=np.ones(n, int), misses=np.zeros(n, int),
                           since=np.full(n, np.nan), evidence=np.zeros(n))
             fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new])
@@ -270,8 +278,9 @@ class KalmanTracker:
         filter, their standard deviations from its covariance there (grown by the time
         since each was last seen) for a confirmed track that has moved; zero with no
         spread for a track standing still; unobserved (eq. 8's unknown speed) for one
-        that has done neither yet. With
-        ``still_for`` [s], only those standing still at least that long."""
+        that has done neither yet, with velocity zero and the spread of the module's
+        docstring. With ``still_for`` [s], only those standing still at least that
+        long."""
         rows = np.ones(len(self.ids), bool)
         if still_for is not None:
             rows &= now - self.since >= still_for
@@ -329,6 +338,7 @@ class KalmanTracker:
                                  > self.cfg.max_position_std)
 
     def _tracks(self, now, rows):
+        cfg = self.cfg
         moving = self.moving()
         x, P = self._predicted(now)
         x = np.where(moving[:, None], x, self.x_seen)[rows]   # the others stay as seen
@@ -337,9 +347,12 @@ class KalmanTracker:
         vel_std = np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
         moving = moving[rows]
         observed = moving | ~np.isnan(self.since[rows])
+        guess = np.hypot(self.x_seen[rows, 2], self.x_seen[rows, 3]) + vel_std
         return Tracks.trusted(x[:, :2], self.radius[rows],
                               np.where(moving[:, None], x[:, 2:], 0.0), observed, pos_std,
-                              np.where(moving, vel_std, 0.0),
+                              np.where(moving, vel_std, np.where(
+                                  observed | (now - self.born[rows] > cfg.unknown_spread_time),
+                                  0.0, guess)),
                               np.nan_to_num(np.maximum(now - self.since[rows], 0.0)))
 
     def track_ids(self, confirmed_only=False):
