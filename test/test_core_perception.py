@@ -7,7 +7,7 @@ import pytest
 
 from spsoipf_ros.core.kalman_tracker import KalmanTracker, TrackerConfig
 from spsoipf_ros.core.laser import LaserPose, LaserSpec, Scan, cast
-from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig
+from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig, pass_beams
 from spsoipf_ros.core.perception import Perception
 from spsoipf_ros.core.pose_history import PoseHistory
 from spsoipf_ros.core.segmentation import SegmentationConfig, circles
@@ -218,6 +218,31 @@ def test_pose_at_a_stamp_is_interpolated_on_a_rotating_robot():
 def test_laser_mounting_pose():
     pose = LaserPose(0.1, 0.0, np.pi).in_world(1.0, 2.0, np.pi / 2)
     assert np.allclose(pose, (1.0, 2.1, 1.5 * np.pi))
+
+
+def test_the_free_space_pass_lowers_the_cells_each_one_s_nearest_beam_passed():
+    """core.local_map.pass_beams (compiled, with its own atan2) against the rule written
+    out with numpy in float64; cells within 1e-6 beams of a tie are left out."""
+    rng, n, res, n_beams = np.random.default_rng(3), 60, 0.1, 90
+    ranges = rng.uniform(0.5, 4.0, n_beams)
+    ranges[::9], ranges[5] = np.inf, 0.0                  # saw nothing; no reading
+    reach = ranges - res
+    reach2 = np.where(reach > 0, reach * reach, -1.0)
+    a_min, inc, x0, y0 = -2.0, 4.0 / n_beams, -3.02, -2.97
+    hit = rng.uniform(size=(n, n)) < 0.05
+    before = rng.uniform(-2.0, 3.5, (2, n, n)).astype(np.float32)
+    row, col = np.mgrid[0:n, 0:n]
+    x, y = x0 + col * res, y0 + row * res
+    b = ((np.arctan2(y, x) - a_min) % (2 * np.pi)) / inc
+    beam = np.floor(b + 0.5).astype(int)
+    tie = np.abs(b - np.floor(b) - 0.5) < 1e-6
+    passed = (beam < n_beams) & (x * x + y * y < reach2[np.minimum(beam, n_beams - 1)]) & ~hit
+    expect = np.where(passed, np.maximum(before - np.float32(0.4), -2.0), before)
+    assert 200 < passed.sum() < n * n - 200
+    for run in (pass_beams, getattr(pass_beams, 'py_func', pass_beams)):   # and uncompiled
+        layers = before.copy()
+        run(layers, hit, x0, y0, res, a_min, inc, reach2, np.float32(-0.4), np.float32(-2.0))
+        np.testing.assert_allclose(layers[:, ~tie], expect[:, ~tie], atol=1e-6)
 
 
 def test_the_local_map_marks_walls_clears_free_space_and_follows_the_robot():

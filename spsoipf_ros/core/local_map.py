@@ -18,15 +18,73 @@ distance for a beam that saw nothing), which costs the same whatever the beams' 
 The clearance field is at the grid's own resolution (within half a cell, as the returns
 themselves are).
 """
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from .compiled import jit
 from .map_field import MapField
 
 FIELD_PAD = 1.0
 """Free border [m] round the grid in its clearance field (beyond the grid nothing is
 known; the field only needs to grow correctly just outside it)."""
+
+
+ATAN = (0.9999993329, -0.3332985605, 0.1994653599, -0.1390853351, 0.0964200441,
+        -0.0559098861, 0.0218612288, -0.0040540580)
+"""Coefficients of atan z on [0, 1] as an odd polynomial, z times the series in z^2
+(Abramowitz & Stegun, Handbook of Mathematical Functions, 4.4.49: error within 2e-8)."""
+
+
+@jit
+def bearing(y, x):
+    """atan2(y, x) [rad] to within 1e-7 (ATAN; five times faster than libm's here)."""
+    ax, ay = abs(x), abs(y)
+    big = max(ax, ay)
+    if big == 0.0:
+        return 0.0
+    z = min(ax, ay) / big
+    z2 = z * z
+    a0, a1, a2, a3, a4, a5, a6, a7 = ATAN
+    p = z * (a0 + z2 * (a1 + z2 * (a2 + z2 * (a3 + z2 * (a4 + z2 * (a5 + z2 * (
+        a6 + z2 * a7)))))))
+    if ay > ax:
+        p = 0.5 * math.pi - p
+    if x < 0.0:
+        p = math.pi - p
+    return -p if y < 0.0 else p
+
+
+@jit
+def pass_beams(layers, hit, x0, y0, resolution, angle_min, angle_increment, reach2, miss,
+               low):
+    """Add ``miss`` (clamped at ``low``) to every layer of ``layers`` (L, R, C) float32
+    log-odds, in place, at the cells a scan's beams passed and ``hit`` (R, C) bool does not
+    hold: a cell is passed by the beam nearest its bearing (beam i at angle_min + i *
+    angle_increment [rad]) when its centre's squared distance from the laser is below that
+    beam's ``reach2`` (N,) [m^2] (negative: never). The centre of cell (0, 0) lies at
+    (x0, y0) [m] from the laser, cells ``resolution`` [m] apart (row = y)."""
+    n_beams = reach2.shape[0]
+    turn, per_beam, farthest = 2.0 * math.pi, 1.0 / angle_increment, reach2.max()
+    for r in range(hit.shape[0]):
+        y = y0 + r * resolution
+        for c in range(hit.shape[1]):
+            x = x0 + c * resolution
+            d2 = x * x + y * y
+            if hit[r, c] or not d2 < farthest:
+                continue
+            a = bearing(y, x) - angle_min
+            while a < 0.0:
+                a += turn
+            while a >= turn:
+                a -= turn
+            beam = int(a * per_beam + 0.5)
+            if beam >= n_beams or not d2 < reach2[beam]:
+                continue
+            for k in range(layers.shape[0]):
+                v = layers[k, r, c] + miss
+                layers[k, r, c] = v if v > low else low
 
 
 @dataclass(frozen=True)
@@ -49,9 +107,9 @@ class LocalMap:
         self.cfg = cfg
         self.cells = int(round(cfg.size / cfg.resolution))
         self.origin = None               # (2,) lower-left corner [m]
-        self.logodds = np.zeros((self.cells, self.cells), np.float32)   # row 0 = lowest y
-        self.objects = np.zeros_like(self.logodds)     # the same for circles not moving
-        self.now = np.zeros(self.logodds.shape, bool)   # moving circles' cells, this scan
+        self.layers = np.zeros((2, self.cells, self.cells), np.float32)
+        # log-odds of structure and of circles not moving, row 0 = lowest y
+        self.now = np.zeros(self.layers.shape[1:], bool)   # moving circles' cells, this scan
         self.version = 0                 # bumped whenever the occupied set may change
         self._field = None               # (version, MapField or None)
         c = ((np.arange(self.cells) + 0.5) * cfg.resolution).astype(np.float32)
@@ -59,10 +117,19 @@ class LocalMap:
         # x and y (cells * cells,) of the cell centres from the lower-left corner, row by
         # row [m], in float32 (a cell's place to well under a mm, at half the cost)
 
+    @property
+    def logodds(self):
+        """(R, C) float32 log-odds of structure."""
+        return self.layers[0]
+
+    @property
+    def objects(self):
+        """(R, C) float32 log-odds of circles that do not move."""
+        return self.layers[1]
+
     def clear(self):
         self.origin = None
-        self.logodds[:] = 0.0
-        self.objects[:] = 0.0
+        self.layers[:] = 0.0
         self.now[:] = False
         self.version += 1
 
@@ -82,9 +149,9 @@ class LocalMap:
         dst_r = slice(max(-dr, 0), n + min(-dr, 0))
         src_c = slice(max(dc, 0), n + min(dc, 0))
         dst_c = slice(max(-dc, 0), n + min(-dc, 0))
-        for name in ('logodds', 'objects', 'now'):
+        for name in ('layers', 'now'):
             grid = np.zeros_like(getattr(self, name))
-            grid[dst_r, dst_c] = getattr(self, name)[src_r, src_c]
+            grid[..., dst_r, dst_c] = getattr(self, name)[..., src_r, src_c]
             setattr(self, name, grid)
         self.origin = self.origin + shift * res
         self.version += 1
@@ -128,22 +195,11 @@ class LocalMap:
         cell."""
         cfg, n = self.cfg, self.cells
         self.follow(origin)
-        shift = (self.origin - np.asarray(origin)).astype(np.float32)
-        x, y = self._centres[0] + shift[0], self._centres[1] + shift[1]      # (n*n,)
-        bearing = np.arctan2(y, x)
-        bearing -= np.float32(angle_min)
-        bearing %= np.float32(2 * np.pi)
-        bearing *= np.float32(1.0 / angle_increment)
-        beam = np.rint(bearing).astype(np.int32)
-        np.minimum(beam, len(ranges), out=beam)
-        reach = np.maximum(np.append(ranges - cfg.resolution, -1.0), -1.0)
-        reach = np.where(reach > 0, reach * reach, -1.0).astype(np.float32)  # squared
-        x *= x
-        y *= y
-        x += y
-        passed = x < np.take(reach, beam)             # beam N (out of the scan): never
+        ranges = np.asarray(ranges, dtype=float)
+        reach = ranges - cfg.resolution
+        reach2 = np.where(reach > 0, reach * reach, -1.0)           # squared, inf stays
         before = self.occupancy()
-        hits = []
+        hits, hit = [], np.zeros((n, n), bool)
         none = np.zeros(len(ranges), bool)
         for which in (marks, none if objects is None else objects, none if now is None
                       else now):
@@ -152,16 +208,26 @@ class LocalMap:
             row, col, inside = self.cell_of(np.column_stack(
                 [origin[0] + ranges[ends] * np.cos(a), origin[1] + ranges[ends] * np.sin(a)]))
             hits.append(np.unique((row * n + col)[inside]))
-            passed[hits[-1]] = False
-        miss = passed * np.float32(cfg.miss)
+            hit.reshape(-1)[hits[-1]] = True
+        corner = self.origin + 0.5 * cfg.resolution - np.asarray(origin, dtype=float)
+        pass_beams(self.layers, hit, float(corner[0]), float(corner[1]), float(cfg.resolution),
+                   float(angle_min), float(angle_increment), reach2, np.float32(cfg.miss),
+                   np.float32(cfg.low))
         self.now = np.zeros_like(self.now)
         self.now.reshape(-1)[hits[2]] = True
-        for grid, hit in zip((self.logodds.reshape(-1), self.objects.reshape(-1)), hits):
-            grid += miss
-            grid[hit] += np.float32(cfg.hit)
-            np.clip(grid, cfg.low, cfg.high, out=grid)
+        for grid, cells in zip((self.logodds.reshape(-1), self.objects.reshape(-1)), hits):
+            grid[cells] = np.minimum(grid[cells] + np.float32(cfg.hit), np.float32(cfg.high))
         if not np.array_equal(before, self.occupancy()):
             self.version += 1
+
+    @classmethod
+    def warm_up(cls):
+        """Compile (or load from numba's cache) the free-space pass on a small grid, so
+        that the first real scan does not wait for it."""
+        cls(LocalMapConfig(size=1.0, resolution=0.25)).integrate(
+            np.zeros(2), -1.0, 0.5, np.array([0.4, np.inf, 0.0, 0.6, 0.3]),
+            np.array([True, False, False, False, False]), np.zeros(5, bool),
+            np.zeros(5, bool))
 
     def occupancy(self):
         """(R, C) occupied cells of any layer, row 0 at the bottom."""
