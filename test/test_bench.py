@@ -199,3 +199,21 @@ def test_step_bench_against_another_checkout_loads_its_own_core():
     assert other.planner is not THIS.planner
     mine, theirs = (time_step(16, 20, 3, 20.0, core=c) for c in (THIS, other))
     assert mine[2:4] == theirs[2:4] and len(mine[-1]) == len(theirs[-1]) == 3
+
+
+def test_scan_bench_against_another_checkout_times_its_own_perception(capsys):
+    """--against times the other checkout's perception modules (here this repository's
+    again, imported as a package of their own) beside this one's, on the same scans."""
+    import pathlib
+
+    from spsoipf_ros.bench.scan_bench import THIS, compare, time_simulated
+    from spsoipf_ros.bench.step_timing import load_core
+    other = load_core(pathlib.Path(__file__).resolve().parents[1], ('laser', 'perception'))
+    assert other.perception.__name__ == 'spsoipf_against.core.perception'
+    assert other.perception.Perception is not THIS.perception.Perception
+    mine, theirs = (time_simulated(10, True, 4, core=c) for c in (THIS, other))
+    assert mine[2] == theirs[2] > 5 and len(mine[-1]) == len(theirs[-1]) == 4
+    compare(20, other)
+    rows = [r for r in capsys.readouterr().out.splitlines() if r.startswith('| ') and
+            r.split('|')[1].strip().isdigit()]
+    assert len(rows) == 6

@@ -7,31 +7,40 @@ tracker) with and without the occupancy grid update: median and p99 per scan. ``
 recorded ROS 1 or ROS 2 bag holding sensor_msgs/LaserScan on ``--topic`` (the laser taken
 as standing still at the origin): time per real scan, how many track ids were used, how
 long confirmed tracks lived, how fast the moving ones moved, and a figure of the tracks over
-the occupancy grid in DIR/real_scans.png.
+the occupancy grid in DIR/real_scans.png. ``--against CHECKOUT`` (another version of this
+repository) times that version's perception and this one's on the simulated scans in
+turn, round by round in one process, so that a noisy machine slows both alike.
 """
 import argparse
 import pathlib
 import time
+from types import SimpleNamespace
 
 import numpy as np
 
-from spsoipf_ros.core.laser import LaserSpec, Scan
+from spsoipf_ros.bench.step_timing import ROUNDS, load_core
+from spsoipf_ros.core import laser, perception
+from spsoipf_ros.core.laser import Scan
 from spsoipf_ros.core.perception import Perception
+
+THIS = SimpleNamespace(laser=laser, perception=perception)
+"""This version's laser and perception modules (what is timed by default)."""
 
 ROOM = np.array([[-8.0, -8.0, 8.0, -7.8], [-8.0, 7.8, 8.0, 8.0], [-8.0, -8.0, -7.8, 8.0],
                  [7.8, -8.0, 8.0, 8.0]])
 
 
-def time_simulated(walkers, grid, repeats, seed=0):
-    """(median, p99) [ms] of Perception.process and mean circles per scan."""
+def time_simulated(walkers, grid, repeats, seed=0, core=THIS):
+    """(median, p99) [ms] of ``core``'s Perception.process, mean circles per scan and the
+    times (repeats,) [ms]."""
     rng = np.random.default_rng(seed)
-    spec = LaserSpec()
+    spec = core.laser.LaserSpec()
     bearing = rng.uniform(-2.2, 2.2, walkers)
     start = rng.uniform(1.0, 7.0, walkers)[:, None] * np.column_stack(
         [np.cos(bearing), np.sin(bearing)])
     heading = rng.uniform(-np.pi, np.pi, walkers)
     vel = 0.5 * np.column_stack([np.cos(heading), np.sin(heading)])
-    p = Perception(grid=grid)
+    p = core.perception.Perception(grid=grid)
     times, found = [], []
     for k in range(repeats + 10):
         t = 0.1 * k
@@ -43,7 +52,28 @@ def time_simulated(walkers, grid, repeats, seed=0):
             times.append(time.perf_counter() - t0)
             found.append(len(r.radii))
     ms = np.array(times) * 1e3
-    return float(np.median(ms)), float(np.percentile(ms, 99)), float(np.mean(found))
+    return float(np.median(ms)), float(np.percentile(ms, 99)), float(np.mean(found)), ms
+
+
+def compare(repeats, other):
+    """Print median and p99 [ms] per scan of ``other``'s perception (modules) and of this
+    version's, each taking ROUNDS turns of ``repeats / ROUNDS`` scans, alternately."""
+    print('| walkers in view | grid | against: median / p99 [ms] | this: median / p99 [ms] '
+          '| this / against (median) |')
+    print('|---:|---|---:|---:|---:|')
+    per = max(1, repeats // ROUNDS)
+    for walkers in (0, 10, 50):
+        for grid in (True, False):
+            runs = {'against': [], 'this': []}
+            for r in range(ROUNDS):
+                for name in ('against', 'this') if r % 2 == 0 else ('this', 'against'):
+                    core = other if name == 'against' else THIS
+                    runs[name].append(time_simulated(walkers, grid, per, seed=r,
+                                                     core=core)[-1])
+            (ma, pa), (mt, pt) = ((np.median(t), np.percentile(t, 99)) for t in
+                                  (np.concatenate(runs[k]) for k in ('against', 'this')))
+            print(f'| {walkers} | {"yes" if grid else "no"} | {ma:.2f} / {pa:.2f} | '
+                  f'{mt:.2f} / {pt:.2f} | {mt / ma:.2f} |', flush=True)
 
 
 def read_scans(path, topic='/scan'):
@@ -126,12 +156,18 @@ def main(argv=None):
     ap.add_argument('--bag', help='a recorded bag with LaserScan messages')
     ap.add_argument('--topic', default='/scan')
     ap.add_argument('--out', default='.', help='folder for the real-scan figure')
+    ap.add_argument('--against', metavar='CHECKOUT',
+                    help="another checkout of this repository: time its perception beside "
+                         "this one's")
     a = ap.parse_args(argv)
+    if a.against:
+        compare(a.repeats, load_core(a.against, ('laser', 'perception')))
+        return
     print('| walkers in view | grid | circles / scan | median [ms] | p99 [ms] |')
     print('|---:|---|---:|---:|---:|')
     for walkers in (0, 10, 50):
         for grid in (True, False):
-            med, p99, found = time_simulated(walkers, grid, a.repeats)
+            med, p99, found, _ = time_simulated(walkers, grid, a.repeats)
             print(f'| {walkers} | {"yes" if grid else "no"} | {found:.1f} | {med:.2f} | '
                   f'{p99:.2f} |', flush=True)
     if a.bag:

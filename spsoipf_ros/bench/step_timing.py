@@ -37,16 +37,16 @@ ROUNDS = 10
 """Rounds of ``repeats / ROUNDS`` steps each version takes in turn with ``--against``."""
 
 
-def load_core(checkout):
+def load_core(checkout, modules=('config', 'planner', 'types')):
     """The core of another checkout of this repository, imported as the package
     ``spsoipf_against`` (a copy in a temporary folder: its modules import each other
-    relatively) -> its config, planner and types modules."""
+    relatively) -> its ``modules`` (names in core)."""
     root = Path(tempfile.mkdtemp(prefix='spsoipf_against_'))
     shutil.copytree(Path(checkout) / 'spsoipf_ros' / 'core', root / 'spsoipf_against' / 'core')
     (root / 'spsoipf_against' / '__init__.py').touch()
     sys.path.insert(0, str(root))
     return SimpleNamespace(**{name: importlib.import_module(f'spsoipf_against.core.{name}')
-                              for name in ('config', 'planner', 'types')})
+                              for name in modules})
 
 
 def time_step(particles, obstacles, repeats, area, seed=0, core=THIS):
