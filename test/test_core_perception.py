@@ -183,19 +183,6 @@ def test_new_tracks_have_no_velocity_until_they_move():
     assert not t.observed[0] and np.all(t.velocities == 0)
 
 
-def test_a_new_track_s_unknown_velocity_spreads_its_disc_for_a_while():
-    """Until it has shown motion or standing, a new track may be moving as fast as the
-    filter's guess and its spread: its disc grows with the time ahead, for
-    unknown_spread_time after its first hit."""
-    tr = KalmanTracker()
-    walk(tr, lambda t: np.array([[2.0 - 0.5 * t, 0.0]]), 3)     # coming at us, 3 hits
-    t = tr.tracks(0.2)
-    assert not t.observed[0] and t.velocity_std[0] > 0.5
-    assert t.inflated_radii(np.array([1.0]), 1.0)[0, 0] > t.radii[0] + 0.5
-    late = tr.tracks(tr.cfg.unknown_spread_time + 0.05)     # first seen at 0 s
-    assert not late.observed[0] and late.velocity_std[0] == 0
-
-
 def test_pose_at_a_stamp_is_interpolated_on_a_rotating_robot():
     h = PoseHistory()
     w = 0.5

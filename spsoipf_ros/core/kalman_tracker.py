@@ -34,13 +34,7 @@ static world as MarkerArray tracks do) until the ratio turns positive. A walker 
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
 jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
-command. An unknown velocity is no speed of zero either: for ``unknown_spread_time`` [s]
-after its first hit such a track is given, as its velocity spread, the filter's guessed
-speed plus one standard deviation, so that its disc grows with the time ahead to cover
-where it could get to (a walker that steps out from behind another, first seen close and
-coming on, is avoided and braked for at once rather than some scans later); a track that
-has shown neither motion nor standing for longer is not walking briskly, and stays a
-disc where it was seen.
+command.
 Two tracks whose centres lie inside each other's discs are one object seen twice: the
 one with fewer hits is dropped, unless both move and their velocities differ by more than
 ``passing_speed`` [m/s] (two walkers passing each other, seen as one group while they
@@ -68,7 +62,6 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype)
     'radius': ((), float),
     'stamp': ((), float),                   # time [s] the state is for
     'seen': ((), float),                    # last hit [s]
-    'born': ((), float),                    # first hit [s]
     'hits': ((), int),
     'misses': ((), int),                    # scans in a row without a hit
     'since': ((), float),                   # standing still since [s]; NaN: not standing
@@ -86,8 +79,8 @@ class TrackerConfig:
     [m]). initial_speed: standard deviation [m/s] of a new
     track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
     as it shrinks (partial views), radius_rise as it grows; standing_drift,
-    evidence_memory, moving_evidence, standing_evidence, passing_speed,
-    unknown_spread_time: see the module's docstring."""
+    evidence_memory, moving_evidence, standing_evidence, passing_speed: see the module's
+    docstring."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
@@ -107,7 +100,15 @@ class TrackerConfig:
     moving_evidence: float = 3.0
     standing_evidence: float = 2.5
     passing_speed: float = 0.3
-    unknown_spread_time: float = 1.0
+
+
+def innovations(P, noise, d):
+    """Covariances S (T, C, 2, 2) of the innovations ``d`` (T, C, 2) [m] of C measurements
+    with variance ``noise`` (C,) [m^2] per axis against T tracks of covariance ``P`` (T, 4,
+    4), their inverses and the squared Mahalanobis distances (T, C)."""
+    S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)
+    Si = np.linalg.inv(S)
+    return S, Si, np.einsum('tci,tcij,tcj->tc', d, Si, d)
 
 
 class KalmanTracker:
@@ -173,18 +174,14 @@ class KalmanTracker:
         noise = np.where(partial, cfg.partial_noise, cfg.measurement_noise) ** 2     # (C,)
         assigned = np.full(len(centers), -1)
         if len(x) and len(centers):
-            S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)   # (T, C, 2, 2)
-            Si = np.linalg.inv(S)
             d = centers[None] - x[:, None, :2]                       # (T, C, 2)
-            m2 = np.einsum('tci,tcij,tcj->tc', d, Si, d)
+            S, Si, m2 = innovations(P, noise, d)
             gated = (m2 <= CHI2_GATE) & (np.hypot(d[..., 0], d[..., 1]) <= cfg.gate_distance)
             merged = gated[self.moving()].sum(axis=0) >= 2        # (C,) two walkers as one
             if merged.any():
                 partial = partial | merged
                 noise = np.where(partial, cfg.partial_noise, cfg.measurement_noise) ** 2
-                S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)
-                Si = np.linalg.inv(S)
-                m2 = np.einsum('tci,tcij,tcj->tc', d, Si, d)
+                S, Si, m2 = innovations(P, noise, d)
             cost = np.where(gated, m2, BIG)
             rows, cols = linear_sum_assignment(cost)
             ok = gated[rows, cols]
@@ -192,9 +189,7 @@ class KalmanTracker:
             turned = self._manoeuvres(rows, cols, d)
             if len(turned[0]):                  # a fresh velocity for the turned ones
                 P[turned[0], 2:, 2:] += cfg.initial_speed ** 2 * np.eye(2)
-                S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)
-                Si = np.linalg.inv(S)
-                m2 = np.einsum('tci,tcij,tcj->tc', d, Si, d)
+                S, Si, m2 = innovations(P, noise, d)
                 rows, cols = np.append(rows, turned[0]), np.append(cols, turned[1])
             assigned[cols] = rows
             self._weigh(rows, cols, centers, noise, d, m2, S, t)
@@ -235,7 +230,7 @@ class KalmanTracker:
             P0[:, 2, 2] = P0[:, 3, 3] = cfg.initial_speed ** 2
             fields = dict(ids=ids, x=np.column_stack([centers[new], np.zeros((n, 2))]), P=P0,
                           radius=radii[new], stamp=np.full(n, float(t)),
-                          seen=np.full(n, float(t)), born=np.full(n, float(t)),
+                          seen=np.full(n, float(t)),
                           hits=np.ones(n, int), misses=np.zeros(n, int),
                           since=np.full(n, np.nan), evidence=np.zeros(n))
             fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new])
@@ -278,9 +273,8 @@ class KalmanTracker:
         filter, their standard deviations from its covariance there (grown by the time
         since each was last seen) for a confirmed track that has moved; zero with no
         spread for a track standing still; unobserved (eq. 8's unknown speed) for one
-        that has done neither yet, with velocity zero and the spread of the module's
-        docstring. With ``still_for`` [s], only those standing still at least that
-        long."""
+        that has done neither yet. With
+        ``still_for`` [s], only those standing still at least that long."""
         rows = np.ones(len(self.ids), bool)
         if still_for is not None:
             rows &= now - self.since >= still_for
@@ -338,7 +332,6 @@ class KalmanTracker:
                                  > self.cfg.max_position_std)
 
     def _tracks(self, now, rows):
-        cfg = self.cfg
         moving = self.moving()
         x, P = self._predicted(now)
         x = np.where(moving[:, None], x, self.x_seen)[rows]   # the others stay as seen
@@ -347,12 +340,9 @@ class KalmanTracker:
         vel_std = np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
         moving = moving[rows]
         observed = moving | ~np.isnan(self.since[rows])
-        guess = np.hypot(self.x_seen[rows, 2], self.x_seen[rows, 3]) + vel_std
         return Tracks.trusted(x[:, :2], self.radius[rows],
                               np.where(moving[:, None], x[:, 2:], 0.0), observed, pos_std,
-                              np.where(moving, vel_std, np.where(
-                                  observed | (now - self.born[rows] > cfg.unknown_spread_time),
-                                  0.0, guess)),
+                              np.where(moving, vel_std, 0.0),
                               np.nan_to_num(np.maximum(now - self.since[rows], 0.0)))
 
     def track_ids(self, confirmed_only=False):
