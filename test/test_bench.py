@@ -179,13 +179,22 @@ def test_step_bench_times_the_pure_loop_on_scenario_files(scenario_dir, capsys):
     lines = capsys.readouterr().out.splitlines()
     rows = [[c.strip() for c in line.strip('|').split('|')] for line in lines
             if line.startswith('| gnron')]
-    assert [r[1] for r in rows] == ['0', '2']
-    for name, delay, status, end_speed, simulated, wall, per_tick, speed in rows:
+    assert [r[1:3] for r in rows] == [['0', '0'], ['0', '2']]
+    for name, seed, delay, status, end_speed, simulated, wall, per_tick, speed in rows:
         assert status == 'success'
         assert float(speed) == pytest.approx(float(simulated) / float(wall), rel=0.05)
         assert float(per_tick) > 0
-    assert float(rows[1][4]) == pytest.approx(float(rows[0][4]) + 2.0, abs=0.15)  # stood 2 s
+    assert float(rows[1][5]) == pytest.approx(float(rows[0][5]) + 2.0, abs=0.15)  # stood 2 s
     assert lines[-1] == '| 2 | success 1 |'
+
+
+def test_step_bench_loop_takes_seeds_and_the_laser(scenario_dir, capsys):
+    from spsoipf_ros.bench.step_timing import main as step_bench
+    step_bench(['--loop', str(scenario_dir / 'gnron.yaml'), '--seeds', '2',
+                '--perception', 'scan'])
+    rows = [[c.strip() for c in line.strip('|').split('|')] for line in
+            capsys.readouterr().out.splitlines() if line.startswith('| gnron')]
+    assert [(r[1], r[3]) for r in rows] == [('0', 'success'), ('1', 'success')]
 
 
 def test_step_bench_against_another_checkout_loads_its_own_core():

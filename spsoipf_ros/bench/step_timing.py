@@ -10,7 +10,8 @@ the guidance ran in a thread rather than in its worker process. With ``--loop SC
 it times the pure closed loop instead (``core.closed_loop.run``, the planner of
 config/planner.yaml, the guidance inline): simulated over wall time per scenario, after
 one run to warm up, with its outcome; ``--start-delay S...`` runs each with the robot
-standing S seconds first (the crowds' outcomes hang on when it sets off). With
+standing S seconds first (the crowds' outcomes hang on when it sets off), ``--seeds N``
+with seeds 0..N-1, ``--perception scan`` through the simulated laser alone. With
 ``--against CHECKOUT`` (another version of this repository) it times that version's core
 and this one in turn, round by round in one process, so that a noisy machine slows both
 alike: a before-and-after of a change.
@@ -18,6 +19,7 @@ alike: a before-and-after of a change.
 import argparse
 import contextlib
 import importlib
+import itertools
 import shutil
 import sys
 import tempfile
@@ -110,22 +112,25 @@ def main(argv=None):
                     help='time the pure closed loop on these scenario files instead')
     ap.add_argument('--start-delay', type=float, nargs='+', default=[0.0], metavar='S',
                     help='with --loop: run each scenario with the robot starting S s late')
+    ap.add_argument('--perception', choices=('tracks', 'scan', 'both'), default='tracks',
+                    help='with --loop: what the planner perceives (core.closed_loop)')
+    ap.add_argument('--seeds', type=int, default=1, help='with --loop: seeds 0..N-1 each')
     ap.add_argument('--against', metavar='CHECKOUT',
                     help='time the step of this other checkout and of this one in turn')
     a = ap.parse_args(argv)
     if a.loop:
-        return time_loop(a.loop, a.start_delay)
+        return time_loop(a.loop, a.start_delay, a.perception, a.seeds)
     if a.against:
         return compare(a, load_core(a.against))
     with search_beside() if a.beside_search else contextlib.nullcontext():
         table(a)
 
 
-def time_loop(paths, delays=(0.0,)):
+def time_loop(paths, delays=(0.0,), perception='tracks', seeds=1):
     """Print simulated over wall time of core.closed_loop.run on each scenario file, the
     run's outcome and the command speed at its end (at a collision: the contact's), for
-    each start delay [s] (the robot standing while the walkers walk); then the outcomes
-    per delay."""
+    each start delay [s] (the robot standing while the walkers walk) and each seed below
+    ``seeds``, the planner perceiving by ``perception``; then the outcomes per delay."""
     from spsoipf_ros.bench.metrics import MOVING_CONTACT
     from spsoipf_ros.core.closed_loop import run
     from spsoipf_ros.core.config import PARAMETERS
@@ -133,23 +138,24 @@ def time_loop(paths, delays=(0.0,)):
     from spsoipf_ros.ros.parameters import node_file_parameters
     values = node_file_parameters('planner.yaml', 'spsoipf_planner')
     cfg = PlannerConfig(**{k: v for k, v in values.items() if k in PARAMETERS})
-    print('| scenario | start delay [s] | status | speed at the end [m/s] | simulated [s] '
-          '| wall [s] | ms / tick | x real time |')
-    print('|---|---:|---|---:|---:|---:|---:|---:|')
+    print('| scenario | seed | start delay [s] | status | speed at the end [m/s] | '
+          'simulated [s] | wall [s] | ms / tick | x real time |')
+    print('|---|---:|---:|---|---:|---:|---:|---:|---:|')
     outcomes = {d: {} for d in delays}
     for path in paths:
         scn = load_scenario(path)
-        run(scn, cfg)
-        for delay in delays:
+        run(scn, cfg, perception=perception)
+        for delay, seed in itertools.product(delays, range(seeds)):
             t0 = time.perf_counter()
-            world, decisions = run(scn, cfg, start_delay=delay)
+            world, decisions = run(scn, cfg, seed=seed, perception=perception,
+                                   start_delay=delay)
             wall = time.perf_counter() - t0
             speed = abs(world.bodies[0].v)
             status = world.status + (' while driving' if world.status == 'collision'
                                      and speed > MOVING_CONTACT else '')
             outcomes[delay][status] = outcomes[delay].get(status, 0) + 1
-            print(f'| {scn.name} | {delay:g} | {world.status} | {speed:.2f} | {world.t:.1f} '
-                  f'| {wall:.2f} | {1e3 * wall / max(len(decisions), 1):.2f} | '
+            print(f'| {scn.name} | {seed} | {delay:g} | {world.status} | {speed:.2f} | '
+                  f'{world.t:.1f} | {wall:.2f} | {1e3 * wall / max(len(decisions), 1):.2f} | '
                   f'{world.t / wall:.1f} |', flush=True)
     print('\n| start delay [s] | outcomes |\n|---:|---|')
     for delay, counts in outcomes.items():
