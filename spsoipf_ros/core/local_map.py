@@ -112,10 +112,6 @@ class LocalMap:
         self.now = np.zeros(self.layers.shape[1:], bool)   # moving circles' cells, this scan
         self.version = 0                 # bumped whenever the occupied set may change
         self._field = None               # (version, MapField or None)
-        c = ((np.arange(self.cells) + 0.5) * cfg.resolution).astype(np.float32)
-        self._centres = (np.tile(c, self.cells), np.repeat(c, self.cells))
-        # x and y (cells * cells,) of the cell centres from the lower-left corner, row by
-        # row [m], in float32 (a cell's place to well under a mm, at half the cost)
 
     @property
     def logodds(self):
