@@ -18,7 +18,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from spsoipf_ros.bench.step_timing import ROUNDS, load_core
+from spsoipf_ros.bench.step_timing import ROUNDS, load_core, side_by_side
 from spsoipf_ros.core import laser, perception
 from spsoipf_ros.core.laser import Scan
 from spsoipf_ros.core.perception import Perception
@@ -64,14 +64,9 @@ def compare(repeats, other):
     per = max(1, repeats // ROUNDS)
     for walkers in (0, 10, 50):
         for grid in (True, False):
-            runs = {'against': [], 'this': []}
-            for r in range(ROUNDS):
-                for name in ('against', 'this') if r % 2 == 0 else ('this', 'against'):
-                    core = other if name == 'against' else THIS
-                    runs[name].append(time_simulated(walkers, grid, per, seed=r,
-                                                     core=core)[-1])
-            (ma, pa), (mt, pt) = ((np.median(t), np.percentile(t, 99)) for t in
-                                  (np.concatenate(runs[k]) for k in ('against', 'this')))
+            (ma, pa), (mt, pt) = side_by_side(
+                lambda core, r: time_simulated(walkers, grid, per, seed=r, core=core)[-1],
+                other, THIS)
             print(f'| {walkers} | {"yes" if grid else "no"} | {ma:.2f} / {pa:.2f} | '
                   f'{mt:.2f} / {pt:.2f} | {mt / ma:.2f} |', flush=True)
 

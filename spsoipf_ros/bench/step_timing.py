@@ -173,6 +173,18 @@ def table(a):
 
 
 
+def side_by_side(times, other, this=THIS):
+    """Median and p99 of ``times(core, round)`` (an array of times) for ``other`` and for
+    ``this`` (modules), each taking ROUNDS turns, alternately (a noisy machine slows both
+    alike): ((median, p99) of other, (median, p99) of this)."""
+    runs = {'against': [], 'this': []}
+    for r in range(ROUNDS):
+        for name in ('against', 'this') if r % 2 == 0 else ('this', 'against'):
+            runs[name].append(times(other if name == 'against' else this, r))
+    return tuple((np.median(t), np.percentile(t, 99)) for t in
+                 (np.concatenate(runs[k]) for k in ('against', 'this')))
+
+
 def compare(a, other):
     """Print median and p99 [us] of the step of ``other`` (modules) and of this version,
     each taking ROUNDS turns of ``repeats / ROUNDS`` steps, alternately."""
@@ -182,13 +194,8 @@ def compare(a, other):
     per = max(1, a.repeats // ROUNDS)
     for p in a.particles:
         for m in a.obstacles:
-            runs = {'against': [], 'this': []}
-            for r in range(ROUNDS):
-                for name in ('against', 'this') if r % 2 == 0 else ('this', 'against'):
-                    core = other if name == 'against' else THIS
-                    runs[name].append(time_step(p, m, per, a.area, core=core)[-1])
-            (ma, pa), (mt, pt) = ((np.median(t), np.percentile(t, 99)) for t in
-                                  (np.concatenate(runs[k]) for k in ('against', 'this')))
+            (ma, pa), (mt, pt) = side_by_side(
+                lambda core, r: time_step(p, m, per, a.area, core=core)[-1], other)
             print(f'| {p} | {m} | {ma:.0f} / {pa:.0f} | {mt:.0f} / {pt:.0f} | '
                   f'{mt / ma:.2f} |', flush=True)
 
