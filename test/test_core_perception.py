@@ -1,5 +1,6 @@
 """Laser perception in the core: ray casting, scans, segments and circles, the Kalman
 tracker, the pose at a scan's stamp, the rolling occupancy grid."""
+import itertools
 import math
 
 import numpy as np
@@ -93,10 +94,23 @@ def test_a_person_s_two_legs_are_one_circle():
     assert np.allclose(c.centers[0], [2.05, 0.0], atol=0.06)
 
 
+def test_a_small_square_is_measured_no_wider_than_it_is():
+    spec, radii = LaserSpec(noise=0.01), []
+    for d, a, seed in itertools.product((0.6, 1.0, 2.0), np.radians([5, 15, 25, 35]),
+                                        range(3)):
+        c = d * np.array([np.cos(a), np.sin(a)])          # a face and a corner in view
+        box = np.array([[c[0] - 0.075, c[1] - 0.075, c[0] + 0.075, c[1] + 0.075]])
+        radii.append(measure(take(spec, [], [], box, seed=seed)).radii.max())
+    assert max(radii) <= 0.075 * math.sqrt(2) + 0.01   # fitted freely: up to 0.27 m
+
+
 def test_a_disc_partly_hidden_is_flagged_occluded():
     c = measure(take(LASER, [[2.0, 0.0], [4.0, 0.3]], [0.2, 0.4]))
     far = np.argmax(c.centers[:, 0])
     assert c.occluded[far] and not c.occluded[1 - far]
+    edge = 2.0 * np.array([math.cos(LASER.fov / 2), math.sin(LASER.fov / 2)])
+    c = measure(take(LASER, [edge], [0.3]))            # half outside the field of view
+    assert c.occluded.tolist() == [True]
 
 
 def walk(tracker, truth, steps, noise=0.01, dt=0.1, seed=0, hidden=None):
@@ -254,16 +268,28 @@ def test_the_local_map_marks_walls_clears_free_space_and_follows_the_robot():
     assert m.field().clearance(np.array([-1.5, 0.0])) == pytest.approx(0.45, abs=0.06)
 
 
+def test_the_local_map_places_a_wall_within_half_a_cell_on_either_side():
+    spec, errors = LaserSpec(noise=0.0, fov=np.pi / 2, beams=91), []
+    for face in 2.0 + 0.01 * np.arange(10):            # across one cell of 0.1 m
+        m = LocalMap(LocalMapConfig(size=8.0, resolution=0.1))
+        s = take(spec, [], [], np.array([[face, -1.0, face + 0.3, 1.0]]))
+        m.integrate(np.zeros(2), s.angle_min, s.angle_increment,
+                    np.where(s.clear, np.inf, s.ranges), np.ones(len(s.ranges), bool))
+        errors.append(m.field().clearance(np.array([1.0, 0.0])) - (face - 1.0))
+    assert np.max(np.abs(errors)) <= 0.05 + 1e-9       # half a cell
+    assert abs(np.mean(errors)) < 0.01                 # the end point's own cell: -0.045
+
+
 def test_perception_keeps_walkers_out_of_the_grid_and_walls_in_it():
     p = Perception()
-    wall = np.array([[6.0, -3.0, 6.2, 3.0]])
+    wall = np.array([[5.0, -3.0, 5.2, 3.0]])                  # inside the 12 m grid
     spec = LaserSpec(noise=0.01)
     for k in range(30):
         t = k * 0.1
         walker = np.array([[3.0, -1.5 + 0.6 * t]])
         p.process(take(spec, walker, [0.25], wall, stamp=t, seed=k), (0.0, 0.0, 0.0))
     field = p.walls()
-    assert field is not None and field.clearance(np.array([5.9, 0.0])) < 0.1
+    assert field is not None and abs(field.clearance(np.array([4.9, 0.0])) - 0.1) < 0.04
     assert field.clearance(np.array([3.0, -1.0])) > 0.8         # the walker left no wall
     assert field.clearance(np.array([2.75, 0.24])) < 0.1        # where it is now: seen
     tracks = p.tracks(2.9)

@@ -186,9 +186,12 @@ class LocalMap:
         ``angle_min + i * angle_increment`` [rad] reaching ``ranges`` (N,) [m] (inf: saw
         nothing; 0: no reading), their end points marked occupied where ``marks`` (N,)
         bool (structure) or ``objects`` (N,) bool (circles that do not move: the second
-        layer), or ``now`` (N,) bool (moving circles: held for this scan only). A cell is
-        passed when its centre lies in front of its nearest beam's return by more than a
-        cell."""
+        layer), or ``now`` (N,) bool (moving circles: held for this scan only). The cell
+        marked is the one half a cell beyond the end point along its beam: the end point's
+        own cell would put every surface a mean half cell (up to a whole one) nearer than
+        it is, and narrow every gap by as much; half a cell on, it is as likely to be
+        behind as in front, by half a cell at most. A cell is passed when its centre lies
+        in front of its nearest beam's return by more than a cell."""
         cfg, n = self.cfg, self.cells
         self.follow(origin)
         ranges = np.asarray(ranges, dtype=float)
@@ -201,8 +204,9 @@ class LocalMap:
                       else now):
             ends = np.flatnonzero(which & np.isfinite(ranges))
             a = angle_min + angle_increment * ends
+            beyond = ranges[ends] + 0.5 * cfg.resolution
             row, col, inside = self.cell_of(np.column_stack(
-                [origin[0] + ranges[ends] * np.cos(a), origin[1] + ranges[ends] * np.sin(a)]))
+                [origin[0] + beyond * np.cos(a), origin[1] + beyond * np.sin(a)]))
             hits.append(np.unique((row * n + col)[inside]))
             hit.reshape(-1)[hits[-1]] = True
         corner = self.origin + 0.5 * cfg.resolution - np.asarray(origin, dtype=float)

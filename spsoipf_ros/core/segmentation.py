@@ -15,7 +15,11 @@ every group of a scan is fitted at once), refined by a few Gauss-Newton steps of
 geometric fit (Kasa's alone puts the centre of a noisy short arc several cm towards the
 laser and its radius short: more than the 5 cm safety margin at 3 cm of range noise). The
 fit is accepted where it is plausible for a solid seen from the laser: radius within
-[0.45 chord, max_radius], the centre beyond the points, five returns at least. Otherwise
+[0.45 chord, max_radius], the centre beyond the points, five returns at least, and,
+unless something hides part of it, no wider in the view than the group: a disc of radius
+r at distance D shows a chord of 2 r sqrt(1 - (r / D)^2) between its tangents, of which
+the group's end returns miss at most a beam's spacing each (a square's corner and a face,
+fitted as a circle, would otherwise come out half as wide again as the square). Otherwise
 (short or flat arcs, where any fit is unstable, and a person's two legs) the circle is
 the one spanning the group: radius half its chord (at least ``min_radius``), centre half
 a radius behind the points' mean, away from the laser.
@@ -104,24 +108,30 @@ def circles(points, beams, scan, origin, cfg, static=None):
     center, radius = _geometric(p - mean[group], group, count, center, radius)
     center += mean
     away = mean - origin
-    away /= np.maximum(np.hypot(*away.T), 1e-9)[:, None]
+    near = np.hypot(*away.T)
+    away /= np.maximum(near, 1e-9)[:, None]
     behind = np.einsum('ij,ij->i', center - mean, away) > 0
+    occluded = _occluded(scan, beams[starts], beams[ends], ranges, starts, count)
+    with np.errstate(invalid='ignore'):
+        seen = 2 * radius * np.sqrt(np.maximum(
+            1 - (radius / np.hypot(*(center - origin).T)) ** 2, 0.0))
+    whole = seen <= chord + 2 * near * scan.angle_increment + 2 * cfg.range_noise
     fits = np.isfinite(radius) & (radius >= 0.45 * chord) & (radius <= cfg.max_radius) \
-        & behind & (count >= 5)
+        & behind & (count >= 5) & (whole | occluded)
     span = np.clip(chord / 2, cfg.min_radius, cfg.max_radius)
     radius = np.where(fits, radius, span)
     center = np.where(fits[:, None], center, mean + 0.5 * span[:, None] * away)
-    return Circles(center, np.maximum(radius, cfg.min_radius), member, wide,
-                   _occluded(scan, beams[starts], beams[ends], ranges, starts, count))
+    return Circles(center, np.maximum(radius, cfg.min_radius), member, wide, occluded)
 
 
 def _occluded(scan, first, last, ranges, starts, count):
     """(G,) bool: groups (first and last beam, their returns' ``ranges`` from
     ``starts``/``count``) whose neighbouring beam on either side reads nearer than the
-    group (something in front hides part of it, so its circle is a part's)."""
+    group (something in front hides part of it, so its circle is a part's), or that
+    reach the scan's first or last beam (the field of view may cut them)."""
     n = len(scan.ranges)
     near = np.minimum.reduceat(ranges, starts) - 0.1 if len(starts) else np.zeros(0)
-    out = np.zeros(len(starts), bool)
+    out = (first == 0) | (last == n - 1)
     for side in (np.maximum(first - 1, 0), np.minimum(last + 1, n - 1)):
         r = scan.ranges[side]
         with np.errstate(invalid='ignore'):
