@@ -296,3 +296,21 @@ def test_perception_keeps_walkers_out_of_the_grid_and_walls_in_it():
     moving = tracks.observed & (np.hypot(*tracks.velocities.T) > 0.3)
     assert moving.sum() == 1
     assert np.hypot(*(tracks.centers[moving][0] - [3.0, 0.24])) < 0.1
+
+
+@pytest.mark.parametrize('grid', [True, False])
+def test_a_standing_pillar_leaves_the_obstacles_to_the_grid_that_holds_it(grid):
+    p = Perception(grid=grid)
+    spec = LaserSpec(noise=0.01)
+    for k in range(30):
+        t = k * 0.1
+        walker = np.array([[3.0, -1.5 + 0.6 * t]])
+        p.process(take(spec, np.vstack([walker, [[2.0, 1.5]]]), [0.25, 0.2], stamp=t,
+                       seed=k), (0.0, 0.0, 0.0))
+    assert len(p.tracks(2.9, 0.3)) == 1                 # the pillar stands still
+    obstacles = p.obstacles(2.9, 0.3)
+    assert len(obstacles) == (1 if grid else 2)
+    assert np.hypot(*(obstacles.centers[0] - [3.0, 0.24])) < 0.1
+    if grid:                                            # the pillar's near side, as seen
+        near = np.array([2.0, 1.5]) * (1 - 0.2 / np.hypot(2.0, 1.5))
+        assert p.walls().clearance(near) < 0.05

@@ -58,7 +58,8 @@ class _Driver:
         self.table.expire(now)
         if self.nav.goal is None or self.state is None:
             return self.command
-        moving = [self.table.tracks(now)] + ([self.percept.tracks(now)] if use_scan else [])
+        moving = [self.table.tracks(now)] + (
+            [self.percept.obstacles(now, cfg.static_time)] if use_scan else [])
         still = [self.table.tracks(now, cfg.static_time)] + (
             [self.percept.tracks(now, cfg.static_time)] if use_scan else [])
         tracks = concat_tracks(moving)

@@ -11,7 +11,8 @@ beam's free space, and the returns of wide groups (structure), into the grid
 (core.local_map). Circles whose track does not move, and the small groups too few to fit,
 mark the grid's second layer (which never makes a wall of what later walks off), circles
 that move never do; a track that stands still also joins the static world as a disc, as
-MarkerArray tracks do.
+MarkerArray tracks do, and, held by the grid, is no longer one of the planner's obstacle
+tracks (:meth:`Perception.obstacles`).
 """
 import numpy as np
 
@@ -107,6 +108,17 @@ class Perception:
             return NO_TRACKS
         self.tracker.expire(now)
         return self.tracker.tracks(now, still_for) if len(self.tracker) else NO_TRACKS
+
+    def obstacles(self, now, still_for):
+        """The tracks the planner is to avoid as obstacles, predicted to now [s]: all of
+        them but, with the grid, those standing still for ``still_for`` [s] or more,
+        whose returns the grid's second layer holds at the shape seen (as circles too they
+        would count twice, and a circle fitted to the seen part of a block is rounder and
+        wider than the block)."""
+        tracks = self.tracks(now)
+        if not self.grid or not len(tracks):
+            return tracks
+        return tracks.subset(tracks.still_for < still_for)
 
     def walls(self):
         """The occupancy grid's occupied cells as a core.map_field.MapField, or None."""

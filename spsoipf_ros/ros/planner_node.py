@@ -354,7 +354,8 @@ class PlannerNode(Node):
         nominal = 1.0 / self.values['control_frequency']
         period = nominal if self.command_sent is None else \
             min(max(now - self.command_sent, 0.0), 2.0 * nominal)
-        state, tracks = self.current_state(now), concat_tracks(s.tracks(now) for s in seen)
+        state, tracks = self.current_state(now), concat_tracks(
+            [self.tracks.tracks(now), self.perception.obstacles(now, still_for)])
         if self.intents_pub is not None:
             tracks, matched = self.board.apply(tracks, now, self.nav.goal, self.cfg.robot_radius)
             self.intents_used = len(matched)
