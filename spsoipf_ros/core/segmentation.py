@@ -18,8 +18,9 @@ fit is accepted where it is plausible for a solid seen from the laser: radius wi
 [0.45 chord, max_radius], the centre beyond the points, five returns at least, and,
 unless something hides part of it, no wider in the view than the group: a disc of radius
 r at distance D shows a chord of 2 r sqrt(1 - (r / D)^2) between its tangents, of which
-the group's end returns miss at most a beam's spacing each (a square's corner and a face,
-fitted as a circle, would otherwise come out half as wide again as the square). Otherwise
+the group's end returns miss at most a beam's spacing each, plus twice the range noise (a
+small square's face and corner, fitted as a circle, came out with up to 2.5 times its
+half-diagonal as radius). Otherwise
 (short or flat arcs, where any fit is unstable, and a person's two legs) the circle is
 the one spanning the group: radius half its chord (at least ``min_radius``), centre half
 a radius behind the points' mean, away from the laser.
@@ -68,8 +69,9 @@ class Circles:
     return of the scan the circle it belongs to, -1 for none: member (K,) int, which
     returns are structure (groups wider than a circle, or on known walls): wide (K,) bool,
     and which circles are partly hidden by something nearer (or by a beam with no
-    reading) next to them: occluded (C,) bool. Returns of neither kind are small things
-    too small or scattered to fit (a walker's edge, a far pillar)."""
+    reading) next to them, or cut by the edge of the field of view: occluded (C,) bool.
+    Returns of neither kind are small things too small or scattered to fit (a walker's
+    edge, a far pillar)."""
 
     centers: np.ndarray
     radii: np.ndarray
