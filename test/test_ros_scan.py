@@ -144,7 +144,7 @@ def test_closed_loop_through_the_laser_alone(scenario_dir, tmp_path):
         assert out['status'] == 'success', out
         assert out['tracking']['frames'] > 50
         if name == 'crossing_walker':
-            assert out['tracking']['vel_rmse'] < 0.1 and out['tracking']['id_switches'] == 0
+            assert out['tracking']['vel_rmse'] < 0.05 and out['tracking']['id_switches'] == 0
             assert 0 < out['tracking']['vel_unknown'] < 0.2
     res = referee([scenario_dir / f'{n}.yaml' for n in ('static_circles', 'crossing_walker')],
                   tmp_path, tmp_path)
