@@ -1,8 +1,9 @@
 """Clearance to static map cells from the distance transform, and its gradient."""
 import numpy as np
 import pytest
+from scipy.ndimage import distance_transform_edt
 
-from spsoipf_ros.core.map_field import FINE, MapField
+from spsoipf_ros.core.map_field import FINE, MapField, squared_distances
 from spsoipf_ros.core.static_world import StaticWorld
 
 
@@ -39,3 +40,14 @@ def test_empty_map_is_infinitely_far_and_bad_maps_are_refused():
         MapField(np.ones((2, 2), dtype=bool), 0.0, (0, 0))
     with pytest.raises(ValueError, match='origin'):
         MapField(np.ones((2, 2), dtype=bool), 0.1, (np.nan, 0))
+
+
+@pytest.mark.parametrize('seed', range(3))
+def test_the_compiled_distance_transform_is_exact(seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(40):
+        occ = rng.uniform(size=rng.integers(1, 60, 2)) < rng.uniform(0.002, 0.5)
+        if occ.any():                                   # scipy's, exact too, to the bit
+            assert np.array_equal(np.sqrt(squared_distances(occ)),
+                                  distance_transform_edt(~occ))
+    assert np.all(squared_distances(np.zeros((3, 4), bool)) == np.inf)
