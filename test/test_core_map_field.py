@@ -51,3 +51,6 @@ def test_the_compiled_distance_transform_is_exact(seed):
             assert np.array_equal(np.sqrt(squared_distances(occ)),
                                   distance_transform_edt(~occ))
     assert np.all(squared_distances(np.zeros((3, 4), bool)) == np.inf)
+    occ = rng.uniform(size=(9, 13)) < 0.2                 # without numba: the same
+    plain = getattr(squared_distances, 'py_func', squared_distances)
+    assert np.array_equal(plain(occ), squared_distances(occ))
