@@ -246,20 +246,25 @@ def test_the_free_space_pass_lowers_the_cells_each_one_s_nearest_beam_passed():
         np.testing.assert_allclose(layers[:, ~tie], expect[:, ~tie], atol=1e-6)
 
 
+def see(grid, scan, walls):
+    """Integrate ``scan``, taken at the origin, into the LocalMap ``grid``, its returns
+    structure if ``walls``, else passing beams only."""
+    grid.integrate(np.zeros(2), scan.angle_min, scan.angle_increment,
+                   np.where(scan.clear, np.inf, scan.ranges), np.full(len(scan.ranges), walls))
+
+
 def test_the_local_map_marks_walls_clears_free_space_and_follows_the_robot():
     m = LocalMap(LocalMapConfig(size=8.0, resolution=0.1))
     wall = np.array([[2.0, -1.0, 2.1, 1.0]])
     spec = LaserSpec(noise=0.0, fov=np.pi / 2, beams=91)
     for k in range(3):
         s = take(spec, [], [], wall)
-        m.integrate(np.zeros(2), s.angle_min, s.angle_increment,
-                    np.where(s.clear, np.inf, s.ranges), np.ones(len(s.ranges), bool))
+        see(m, s, True)
     assert m.lookup(m.certain(), np.array([[2.02, 0.0]]))[0]
     assert not m.lookup(m.certain(), np.array([[1.0, 0.0]]))[0]
     for k in range(5):                                 # the wall is gone: beams pass through
         s = take(spec, [], [])
-        m.integrate(np.zeros(2), s.angle_min, s.angle_increment,
-                    np.where(s.clear, np.inf, s.ranges), np.zeros(len(s.ranges), bool))
+        see(m, s, False)
     assert not m.occupancy().any()
     m.integrate(np.zeros(2), np.pi, 0.01, np.array([1.0]), np.array([True]))   # behind
     m.follow(np.array([2.5, 0.0]))                     # near the edge: the grid re-centres
@@ -273,21 +278,27 @@ def test_the_local_map_places_a_wall_within_half_a_cell_on_either_side():
     for face in 2.0 + 0.01 * np.arange(10):            # across one cell of 0.1 m
         m = LocalMap(LocalMapConfig(size=8.0, resolution=0.1))
         s = take(spec, [], [], np.array([[face, -1.0, face + 0.3, 1.0]]))
-        m.integrate(np.zeros(2), s.angle_min, s.angle_increment,
-                    np.where(s.clear, np.inf, s.ranges), np.ones(len(s.ranges), bool))
+        see(m, s, True)
         errors.append(m.field().clearance(np.array([1.0, 0.0])) - (face - 1.0))
     assert np.max(np.abs(errors)) <= 0.05 + 1e-9       # half a cell
     assert abs(np.mean(errors)) < 0.01                 # the end point's own cell: -0.045
 
 
-def test_perception_keeps_walkers_out_of_the_grid_and_walls_in_it():
-    p = Perception()
-    wall = np.array([[5.0, -3.0, 5.2, 3.0]])                  # inside the 12 m grid
+def watch_walker(p, still=np.zeros((0, 2)), radii=(), boxes=NO_BOXES):
+    """Feed the Perception ``p`` 3 s of noisy scans from the origin of a 0.25 m walker
+    crossing at 0.6 m/s from (3, -1.5), beside discs ``still`` (S, 2) of ``radii`` (S,)
+    and ``boxes``; it is at (3, 0.24) at the last scan (t = 2.9 s)."""
     spec = LaserSpec(noise=0.01)
     for k in range(30):
         t = k * 0.1
-        walker = np.array([[3.0, -1.5 + 0.6 * t]])
-        p.process(take(spec, walker, [0.25], wall, stamp=t, seed=k), (0.0, 0.0, 0.0))
+        centers = np.vstack([[[3.0, -1.5 + 0.6 * t]], still])
+        p.process(take(spec, centers, np.concatenate([[0.25], radii]), boxes, stamp=t,
+                       seed=k), (0.0, 0.0, 0.0))
+
+
+def test_perception_keeps_walkers_out_of_the_grid_and_walls_in_it():
+    p = Perception()
+    watch_walker(p, boxes=np.array([[5.0, -3.0, 5.2, 3.0]]))   # a wall inside the grid
     field = p.walls()
     assert field is not None and abs(field.clearance(np.array([4.9, 0.0])) - 0.1) < 0.04
     assert field.clearance(np.array([3.0, -1.0])) > 0.8         # the walker left no wall
@@ -301,12 +312,7 @@ def test_perception_keeps_walkers_out_of_the_grid_and_walls_in_it():
 @pytest.mark.parametrize('grid', [True, False])
 def test_a_standing_pillar_leaves_the_obstacles_to_the_grid_that_holds_it(grid):
     p = Perception(grid=grid)
-    spec = LaserSpec(noise=0.01)
-    for k in range(30):
-        t = k * 0.1
-        walker = np.array([[3.0, -1.5 + 0.6 * t]])
-        p.process(take(spec, np.vstack([walker, [[2.0, 1.5]]]), [0.25, 0.2], stamp=t,
-                       seed=k), (0.0, 0.0, 0.0))
+    watch_walker(p, np.array([[2.0, 1.5]]), [0.2])
     assert len(p.tracks(2.9, 0.3)) == 1                 # the pillar stands still
     obstacles = p.obstacles(2.9, 0.3)
     assert len(obstacles) == (1 if grid else 2)
