@@ -105,7 +105,7 @@ class MapField:
         self.origin = origin - pad * self.resolution          # lower-left of the padded grid
         self.occupied = occupied
         self.any = bool(occupied.any())
-        dist = np.sqrt(squared_distances(grid)) if self.any else np.full(grid.shape, np.inf)
+        dist = np.sqrt(squared_distances(grid))              # inf everywhere with no cell
         self.field = dist * self.resolution - 0.5 * self.resolution     # (R', C') [m]
 
     @classmethod
