@@ -59,10 +59,11 @@ def test_a_clear_rollout_is_followed_where_braking_would_stop_in_a_walkers_way()
     # a walker crossing just behind the robot's start at 1 m/s: driving on at 0.8 m/s
     # keeps 9 cm; braking would leave the robot, still moving, in its way: the chosen
     # command is kept for its rollout, though braking from it fails. A walker 5 cm
-    # further ahead leaves the rollout 5 cm: no longer clear, the check brakes.
+    # further ahead leaves the rollout 5 cm: no longer clear, and braking still leaves the
+    # robot moving in its way: the candidate whose rollout keeps the most clearance goes.
     state = RobotState(0.0, 0.0, 0.0, 0.8, 0.0)
     blind = PlannerConfig(cost_terms=BLIND)
-    for x, braking in ((-0.05, 'clear'), (0.0, 'brake')):
+    for x, braking in ((-0.05, 'clear'), (0.0, 'evaded')):
         walker = Tracks([[x, -0.8]], [0.25], [[0.0, 1.0]])
         checked = plan(state, [5.0, 0.0], walker, blind, np.random.default_rng(0))
         unchecked = plan(state, [5.0, 0.0], walker, blind.with_values(braking_check=False),
@@ -98,6 +99,29 @@ def test_evasion_prefers_driving_out_of_the_way_of_a_walker_heading_at_a_standin
     assert stand8 == 0.0                   # beyond horizon + evasion_horizon
 
 
+def test_a_robot_that_braking_leaves_in_a_walkers_way_drives_clear_instead():
+    # a walker coming down at 0.8 m/s onto the path just ahead of a robot at full speed:
+    # no command passes the check and braking stops the robot in the walker's way; the
+    # candidate whose rollout keeps the most clearance is taken if that rollout touches
+    # no grown disc (0.9 m to the side), braking if every rollout would (0.8 m)
+    cfg = PlannerConfig()
+    state = RobotState(0.0, 0.0, 0.0, 0.8, 0.0)
+    stop = np.array([[0.7, 0.0]])                          # braking's first command
+    for side, braking in ((0.9, 'evaded'), (0.8, 'brake')):
+        walker = Tracks([[0.3, side]], [0.25], [[0.0, -0.8]])
+        step = plan(state, [6.0, 0.0], walker, cfg, np.random.default_rng(0))
+        ok, brakes = passes(problem(cfg, [0, 0, 0], [0.8, 0.0], walker), stop)
+        assert not ok[0]
+        assert step.info['braking'] == braking
+        centres = walker.predicted(step.times)[:, 0]       # (K, 2)
+        clearance = np.hypot(*(step.path[:, :2] - centres).T) - 0.25 - cfg.robot_radius
+        if braking == 'evaded':
+            assert step.command[0] > stop[0, 0]
+            assert clearance.min() > max(0.0, brakes.min_clearance[0].min())
+        else:
+            assert np.allclose(step.command, stop[0])
+
+
 @settings(max_examples=40, deadline=None)
 @given(v=st.floats(-2, 2), w=st.floats(-2, 2), n=st.integers(1, 8),
        seed=st.integers(0, 2 ** 16), acc=st.sampled_from([0.0, 1.0]))
@@ -117,4 +141,5 @@ def test_checked_command_always_finite_and_within_bounds(v, w, n, seed, acc):
     if acc:
         prev = lim.clamp(np.array([v, w]))
         assert abs(step.command[0] - prev[0]) <= acc * cfg.rollout_dt + 1e-9
-    assert step.info['braking'] in ('clear', 'kept', 'replaced', 'committed', 'brake')
+    assert step.info['braking'] in ('clear', 'kept', 'replaced', 'committed', 'evaded',
+                                     'brake')

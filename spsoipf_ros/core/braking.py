@@ -17,7 +17,8 @@ Peers of a fleet are checked where their intents put them, whatever the priority
 the objective assume of them (core.intents), and standing where they are. The check sits
 after the optimiser, as Nav2's collision monitor sits after its controller: when the
 chosen command fails, the best-scoring one that passes is taken, else the hardest
-braking.
+braking, or, where braking cannot avoid what it foresees, the command whose rollout
+keeps the most clearance.
 """
 from dataclasses import replace
 
@@ -67,9 +68,13 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     first command as it would be published) by ``scores`` (N,) that passes, else the
     hardest braking from the command in force over ``period`` [s] -- unless braking
     would not avoid a contact it can foresee (it touches while moving, or an obstacle
-    strikes the robot where it comes to rest, :func:`struck_at_rest`) while the chosen
-    rollout keeps the safety margin (a fleet's): then the chosen is kept (committed), as
-    braking would only choose who moves at contact.
+    strikes the robot where it comes to rest, :func:`struck_at_rest`): then the chosen
+    is kept if its rollout keeps the safety margin (a fleet's; committed), as braking
+    would only choose who moves at contact, else the candidate whose rollout keeps the
+    most clearance if that rollout touches no grown disc and keeps more clearance than
+    braking does (evaded: a walker coming down on the robot's path is crossed ahead of
+    or turned from, not waited for in its way; a rollout that would touch is not taken
+    at speed).
     Returns (command (2,), index into published or -1 for the braking, the braking's
     rollout poses (K, 3) when it is -1 else None, info)."""
     cfg = problem.cfg
@@ -94,5 +99,9 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
                                           problem.times[-1:])[0] > 0
     if futile and plan_clearance[chosen] >= cfg.safety_margin:
         return published[chosen], chosen, None, dict(braking='committed',
+                                                     braking_rejected=len(picked))
+    widest = int(np.argmax(plan_clearance))
+    if futile and plan_clearance[widest] > max(0.0, batch.min_clearance[-1].min()):
+        return published[widest], widest, None, dict(braking='evaded',
                                                      braking_rejected=len(picked))
     return stop, -1, batch.poses[-1], dict(braking='brake', braking_rejected=len(picked))
