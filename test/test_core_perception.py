@@ -190,29 +190,6 @@ def test_a_standing_disc_stands_still_and_a_hidden_track_outlives_the_timeout():
     assert len(tr) == 0
 
 
-def test_a_partly_hidden_thing_that_never_moves_stands_after_enough_hits():
-    # a corner seen past something nearer: its centre trusted little (partial), so
-    # neither model wins by much; after standing_hits scans within standing_spread of
-    # where it was first seen it stands (zero velocity, no spread) instead of keeping an
-    # unknown velocity for ever; a slow walker seen so is not stood
-    cfg = TrackerConfig()
-    tr, rng = KalmanTracker(cfg), np.random.default_rng(0)
-    for k in range(50):
-        tr.update(0.1 * k, np.array([[2.0, 1.0]]) + rng.normal(0.0, 0.02, (1, 2)), [0.05],
-                  partial=[True])
-        if k == cfg.standing_hits - 3:
-            assert not tr.tracks(0.1 * k).observed[0]
-    assert -cfg.standing_evidence < tr.evidence[0] < 0       # the evidence alone: unknown
-    t = tr.tracks(4.9)
-    assert t.observed[0] and np.all(t.velocities == 0) and t.still_for[0] > 2.5
-    walker = KalmanTracker(cfg)                             # one that moves is not stood
-    for k in range(50):
-        walker.update(0.1 * k, np.array([[2.0 + 0.3 * k * 0.1, 1.0]])
-                      + rng.normal(0.0, 0.02, (1, 2)), [0.25], partial=[True])
-        assert np.isnan(walker.since[0])
-    assert walker.moving()[0]
-
-
 def test_new_tracks_have_no_velocity_until_they_move():
     tr = KalmanTracker()
     walk(tr, lambda t: np.array([[2.0, 0.0]]), 4, noise=0.03)

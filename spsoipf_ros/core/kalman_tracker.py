@@ -30,11 +30,7 @@ constant-velocity filter and under a standing model (a position drifting by
 fitted centre is no proof of motion, only a run of them), above ``moving_evidence``
 makes a confirmed track moving (its velocity is given), below minus
 ``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
-static world as MarkerArray tracks do) until the ratio turns positive. A track hit
-``standing_hits`` times whose measured centres never strayed more than
-``standing_spread`` [m] from the first stands too, whatever the ratio: something seen
-only past a nearer object (its centre trusted little) is explained about as well by
-either model, and would otherwise keep an unknown velocity for ever. A walker passes it
+static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
 jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
@@ -70,8 +66,6 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype)
     'misses': ((), int),                    # scans in a row without a hit
     'since': ((), float),                   # standing still since [s]; NaN: not standing
     'evidence': ((), float),                # log-likelihood ratio, moving : standing
-    'origin': ((2,), float),                # first centre measured [m]
-    'wander': ((), float),                  # farthest centre measured from it [m]
     'xs': ((2,), float),                    # standing model: position [m] and its
     'Ps': ((), float),                      # variance per axis [m^2] at ``seen``
     'x_seen': ((4,), float),                # state and covariance after the last hit
@@ -85,8 +79,8 @@ class TrackerConfig:
     [m]). initial_speed: standard deviation [m/s] of a new
     track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
     as it shrinks (partial views), radius_rise as it grows; standing_drift,
-    evidence_memory, moving_evidence, standing_evidence, standing_hits, standing_spread,
-    passing_speed: see the module's docstring."""
+    evidence_memory, moving_evidence, standing_evidence, passing_speed: see the module's
+    docstring."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
@@ -105,8 +99,6 @@ class TrackerConfig:
     evidence_memory: float = 0.8
     moving_evidence: float = 3.0
     standing_evidence: float = 2.5
-    standing_hits: int = 20
-    standing_spread: float = 0.15
     passing_speed: float = 0.3
 
 
@@ -210,14 +202,11 @@ class KalmanTracker:
             self.radius[rows] = a * radii[cols] + (1 - a) * self.radius[rows]
             self.hits[rows] += 1
             self.seen[rows] = t
-            self.wander[rows] = np.maximum(self.wander[rows], np.hypot(
-                *(centers[cols] - self.origin[rows]).T))
             self.x_seen[rows], self.P_seen[rows] = x[rows], self.P[rows]
         hit = np.zeros(len(x), bool)
         hit[assigned[assigned >= 0]] = True
         self.misses = np.where(hit, 0, self.misses + 1)
-        standing = hit & self.confirmed & ((self.evidence < -cfg.standing_evidence) | (
-            (self.hits >= cfg.standing_hits) & (self.wander <= cfg.standing_spread)))
+        standing = hit & self.confirmed & (self.evidence < -cfg.standing_evidence)
         self.since = np.where(hit & (self.evidence > 0), np.nan, np.where(
             standing & np.isnan(self.since), t, self.since))
         keep = np.where(self.confirmed, t - self.seen <= np.where(
@@ -243,8 +232,7 @@ class KalmanTracker:
                           radius=radii[new], stamp=np.full(n, float(t)),
                           seen=np.full(n, float(t)),
                           hits=np.ones(n, int), misses=np.zeros(n, int),
-                          since=np.full(n, np.nan), evidence=np.zeros(n),
-                          origin=centers[new], wander=np.zeros(n))
+                          since=np.full(n, np.nan), evidence=np.zeros(n))
             fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new])
             for name, value in fields.items():
                 setattr(self, name, np.concatenate([getattr(self, name), value]))
