@@ -69,11 +69,13 @@ def disc_clearances(x, y, ox, oy, radii):
     (ox, oy) (K, M) [m] and radii (K, M) [m] (the robot's radius included) at each step."""
     n, steps = x.shape
     out = np.empty((ox.shape[1], n, steps))
+    cx, cy, r = np.ascontiguousarray(ox.T), np.ascontiguousarray(oy.T), \
+        np.ascontiguousarray(radii.T)                    # (M, K): steps innermost
     for j in range(ox.shape[1]):
         for i in range(n):
             for k in range(steps):
-                dx, dy = x[i, k] - ox[k, j], y[i, k] - oy[k, j]
-                out[j, i, k] = math.sqrt(dx * dx + dy * dy) - radii[k, j]
+                dx, dy = x[i, k] - cx[j, k], y[i, k] - cy[j, k]
+                out[j, i, k] = math.sqrt(dx * dx + dy * dy) - r[j, k]
     return out
 
 
@@ -89,8 +91,9 @@ def repulsion_squares(clearances, speed, base, slope, cap, floor):
         for i in range(n):
             for k in range(steps):
                 d0 = min(base[j] + slope[j] * speed[i, k], cap[j])
-                gap = 1.0 / max(clearances[j, i, k], floor) - 1.0 / d0
-                if gap > 0.0:
+                c = max(clearances[j, i, k], floor)
+                if c < d0:                     # within d0: the only ones with a gap
+                    gap = 1.0 / c - 1.0 / d0
                     out[i, k] += gap * gap
     return out
 
@@ -103,24 +106,25 @@ def barrier_cost(clearances, shift, walls, end, margin):
     over ``max(margin, 0.01)``; clearances (M, N, K) [m] to the obstacles, each raised by
     shift (M, K) [m]; walls (N, K) [m]; only the steps up to end (N,) count."""
     m, n, steps = clearances.shape
+    short = np.zeros((n, steps))
+    least = np.full((n, steps), np.inf)
+    for j in range(m):                       # obstacle by obstacle: steps innermost
+        for i in range(n):
+            for k in range(steps):
+                c = clearances[j, i, k] + shift[j, k]
+                if c < margin:
+                    short[i, k] += margin - c
+                least[i, k] = min(least[i, k], c)
     out = np.zeros(n)
     for i in range(n):
         first = steps
         total = 0.0
         for k in range(end[i] + 1):
-            short = 0.0
-            least = np.inf
-            for j in range(m):
-                c = clearances[j, i, k] + shift[j, k]
-                if c < margin:
-                    short += margin - c
-                least = min(least, c)
             if walls[i, k] < margin:
-                short += margin - walls[i, k]
-            least = min(least, walls[i, k])
-            if least < margin and first == steps:
+                short[i, k] += margin - walls[i, k]
+            if min(least[i, k], walls[i, k]) < margin and first == steps:
                 first = k
-            total += short
+            total += short[i, k]
         if first < steps:
             out[i] = 1.0 + (steps - first) / steps
         out[i] += total / steps / max(margin, 0.01)
@@ -224,3 +228,16 @@ def segments_clear(a, b, inflate, step, centers, radii, grid, x0, y0, resolution
                 break
             at = min(at + max(c - inflate, step), length)
     return out
+
+
+@jit
+def mean_distances(x, y):
+    """(N,) each of N points' (x, y) (N,) mean distance to the N - 1 others (N >= 2)."""
+    n = len(x)
+    out = np.zeros(n)
+    for i in range(n):
+        for j in range(i + 1, n):
+            d = math.hypot(x[i] - x[j], y[i] - y[j])
+            out[i] += d
+            out[j] += d
+    return out / (n - 1)

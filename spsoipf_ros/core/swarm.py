@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .kernels import mean_distances
 from .kinematics import clip
 
 
@@ -59,8 +60,8 @@ def evolutionary_factor(positions, best_index):
     n = positions.shape[0]
     if n < 2:
         return 0.0
-    x, y = positions[:, 0], positions[:, 1]
-    mean = np.hypot(x[:, None] - x, y[:, None] - y).sum(axis=1) / (n - 1)
+    mean = mean_distances(np.ascontiguousarray(positions[:, 0]),
+                          np.ascontiguousarray(positions[:, 1]))
     span = mean.max() - mean.min()
     return float((mean[best_index] - mean.min()) / span) if span > 1e-12 else 0.0
 
