@@ -97,11 +97,12 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
                                            braking_rejected=int(hits[0]))
     futile = not ok[-1] or struck_at_rest(problem, batch.poses[-1:, -1, :2],
                                           problem.times[-1:])[0] > 0
-    if futile and plan_clearance[chosen] >= cfg.safety_margin:
-        return published[chosen], chosen, None, dict(braking='committed',
-                                                     braking_rejected=len(picked))
-    widest = int(np.argmax(plan_clearance))
-    if futile and plan_clearance[widest] > max(0.0, batch.min_clearance[-1].min()):
-        return published[widest], widest, None, dict(braking='evaded',
-                                                     braking_rejected=len(picked))
+    if futile:
+        if plan_clearance[chosen] >= cfg.safety_margin:
+            return published[chosen], chosen, None, dict(braking='committed',
+                                                         braking_rejected=len(picked))
+        widest = int(np.argmax(plan_clearance))
+        if plan_clearance[widest] > max(0.0, batch.min_clearance[-1].min()):
+            return published[widest], widest, None, dict(braking='evaded',
+                                                         braking_rejected=len(picked))
     return stop, -1, batch.poses[-1], dict(braking='brake', braking_rejected=len(picked))
