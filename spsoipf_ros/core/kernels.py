@@ -112,8 +112,7 @@ def barrier_cost(clearances, shift, walls, end, margin):
         for i in range(n):
             for k in range(steps):
                 c = clearances[j, i, k] + shift[j, k]
-                if c < margin:
-                    short[i, k] += margin - c
+                short[i, k] += max(margin - c, 0.0)          # no branch: vectorised
                 least[i, k] = min(least[i, k], c)
     out = np.zeros(n)
     for i in range(n):
