@@ -5,7 +5,6 @@ terms listed in ``PlannerConfig.cost_terms``, as Nav2 MPPI's critics. A term tha
 listed is not computed at all.
 """
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 
@@ -14,12 +13,15 @@ from .kernels import (
     barrier_cost,
     disc_clearances,
     first_within,
+    heading_error_cost,
     mean_to_end,
     near_obstacles,
     repulsion_squares,
+    sight_rate_excess,
     soonest_contact,
 )
-from .kinematics import ramp, rollout, wrap_angle
+from .kinematics import ramp, rollout
+from .lazy import lazy
 from .potentials import attractive_from_distance, goal_factor, influence_gap
 
 
@@ -59,14 +61,14 @@ class Problem:
     safety: bool = False
     elapsed: float = None
 
-    @cached_property
+    @lazy
     def durations(self):
         """(K,) how long each rollout step's command is in force [s]."""
         out = self.times.copy()
         out[1:] -= self.times[:-1]
         return out
 
-    @cached_property
+    @lazy
     def ramp_times(self):
         """(K,) how long [s] each step's command has had to change from the command in
         force: the time since it was sent, then ``rollout_dt`` more each step."""
@@ -82,18 +84,18 @@ class Problem:
                                 cfg.influence_margin, cfg.max_linear_velocity,
                                 cfg.max_obstacle_speed or None)
 
-    @cached_property
+    @lazy
     def influence(self):
         """Eq. 8 per obstacle as (base (M,), slope (M,)): d0 = base + slope * |v|."""
         return self._influence(self.tracks.velocities, self.tracks.observed)
 
-    @cached_property
+    @lazy
     def wall_influence(self):
         """Eq. 8 for a map wall, an obstacle observed standing still: (base, slope)."""
         base, slope = self._influence(np.zeros((1, 2)), np.ones(1, dtype=bool))
         return float(base[0]), float(slope[0])
 
-    @cached_property
+    @lazy
     def influence_cap(self):
         """(M,) the largest d0 per obstacle [m]: ``static_reach`` for those that have stood
         still for ``static_time`` (the static world's own rule), else inf: a walker
@@ -101,7 +103,7 @@ class Problem:
         return np.where(self.tracks.still_for >= self.cfg.static_time, self.static_reach,
                         np.inf)
 
-    @cached_property
+    @lazy
     def start_clearance(self):
         """Clearance of the robot where it stands now to the nearest obstacle (grown by its
         uncertainty now) or wall [m]; inf with none."""
@@ -112,24 +114,24 @@ class Problem:
             if self.map_field is not None else np.inf
         return float(min(c.min(initial=np.inf), walls))
 
-    @cached_property
+    @lazy
     def moving(self):
         """(M,) True for the obstacles that have not stood still for ``static_time``."""
         return self.tracks.still_for < self.cfg.static_time
 
-    @cached_property
+    @lazy
     def radii(self):
         """(K, M) the obstacles' radii at the rollout times, grown by
         ``track_uncertainty_gain`` standard deviations of their predicted centres [m]."""
         return self.tracks.inflated_radii(self.times, self.cfg.track_uncertainty_gain)
 
-    @cached_property
+    @lazy
     def obstacle_positions(self):
         """(K, M, 2) predicted centres at the rollout times [m] (Tracks.predicted: what
         the objective assumes, unless ``safety``)."""
         return self.tracks.predicted(self.times, assumed=not self.safety)
 
-    @cached_property
+    @lazy
     def reach(self):
         """(M,) the clearance [m] beyond which an obstacle costs nothing: the barrier's
         margin, the proximity distance, its largest d0 (eq. 8 at the top speed), for the
@@ -172,19 +174,19 @@ class Batch:
         self.x = np.ascontiguousarray(self.poses[..., 0])
         self.y = np.ascontiguousarray(self.poses[..., 1])
 
-    @cached_property
+    @lazy
     def goal_distance(self):
         """(N, K) distance from each rollout pose to the goal [m]."""
         goal = self.problem.goal
         return np.hypot(self.x - goal[0], self.y - goal[1])
 
-    @cached_property
+    @lazy
     def end_index(self):
         """(N,) the step at which the rollout ends: the first within the goal tolerance
         (the run is over there), else the last."""
         return first_within(self.goal_distance, self.problem.cfg.goal_tolerance)
 
-    @cached_property
+    @lazy
     def active(self):
         """(N, K) True for the steps up to and including the end step."""
         return np.arange(self.poses.shape[1]) <= self.end_index[:, None]
@@ -193,17 +195,17 @@ class Batch:
         """(N,) the mean of (N, K) per-step values over each rollout's steps up to its end."""
         return mean_to_end(values, self.end_index)
 
-    @cached_property
+    @lazy
     def end(self):
         """(N, 3) pose at the end step."""
         return self.poses[np.arange(len(self.poses)), self.end_index]
 
-    @cached_property
+    @lazy
     def end_speed(self):
         """(N,) linear command at the end step [m/s]."""
         return self.commands[np.arange(len(self.poses)), self.end_index, 0]
 
-    @cached_property
+    @lazy
     def near(self):
         """Indices of the obstacles within :attr:`reach` of some rollout pose (narrow phase).
 
@@ -216,7 +218,7 @@ class Batch:
         return np.flatnonzero(near_obstacles(self.x, self.y, ox, oy, p.radii,
                                              p.reach + p.cfg.robot_radius))
 
-    @cached_property
+    @lazy
     def clearances(self):
         """(M', N, K) signed clearance to each near predicted obstacle [m]
         (the obstacles :attr:`near` lists, in that order)."""
@@ -226,7 +228,7 @@ class Batch:
             obs[..., 0], obs[..., 1], p.radii[:, self.near] + p.cfg.robot_radius))
         return disc_clearances(self.x, self.y, ox, oy, radii)
 
-    @cached_property
+    @lazy
     def wall_clearance(self):
         """(N, K) clearance to the map's occupied cells [m]; None without a map."""
         field = self.problem.map_field
@@ -234,7 +236,7 @@ class Batch:
             return None
         return field.clearance(self.poses[..., :2]) - self.problem.cfg.robot_radius
 
-    @cached_property
+    @lazy
     def min_clearance(self):
         """(N, K) clearance to the nearest near obstacle or map wall; inf with none within
         reach or after the end step [m]."""
@@ -299,12 +301,9 @@ def kinematic(p, b):
     thetadot = ((qdot_g - qdot) . J (q_g - q)) / (rho_g^2 + eps0), qdot_g = 0;
     cost = (max(0, |thetadot| - w_max) / w_max)^2.
     """
-    yaw = b.end[:, 2]
-    dx, dy = p.goal[0] - b.end[:, 0], p.goal[1] - b.end[:, 1]                # q_g - q
-    rate = b.end_speed * (np.cos(yaw) * dy - np.sin(yaw) * dx) \
-        / (dx * dx + dy * dy + p.cfg.line_of_sight_epsilon)                 # -qdot . J d
-    w_max = p.cfg.max_angular_velocity
-    return (np.maximum(0.0, np.abs(rate) - w_max) / w_max) ** 2
+    cfg = p.cfg
+    return sight_rate_excess(b.end, b.end_speed, p.goal[0], p.goal[1],
+                             cfg.line_of_sight_epsilon, cfg.max_angular_velocity)
 
 
 def speed(p, b):
@@ -328,10 +327,7 @@ def smoothness(p, b):
 def heading(p, b):
     """(1 - cos e) / 2 of the heading error e at the rollout end, towards the target; fades
     out within the goal tolerance, where facing no longer matters."""
-    d = p.target - b.end[:, :2]
-    dist = np.linalg.norm(d, axis=-1)
-    err = wrap_angle(np.arctan2(d[:, 1], d[:, 0]) - b.end[:, 2])
-    return 0.5 * (1.0 - np.cos(err)) * dist / (dist + p.cfg.goal_tolerance)
+    return heading_error_cost(b.end, p.target[0], p.target[1], p.cfg.goal_tolerance)
 
 
 def barrier(p, b):
@@ -454,5 +450,5 @@ def evaluate(problem, targets, sequences=None):
     batch = Batch(problem, np.asarray(targets, dtype=float), sequences)
     parts = {name: problem.cfg.weight(name) * TERMS[name](problem, batch)
              for name in problem.cfg.cost_terms}
-    total = np.sum(list(parts.values()), axis=0) if parts else np.zeros(len(targets))
+    total = sum(parts.values()) if parts else np.zeros(len(targets))    # row by row, as np.sum
     return total, parts, batch

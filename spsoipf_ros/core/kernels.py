@@ -131,6 +131,35 @@ def barrier_cost(clearances, shift, walls, end, margin):
 
 
 @jit
+def sight_rate_excess(end, speed, gx, gy, epsilon, w_max):
+    """(N,) ``(max(0, |rate| - w_max) / w_max)^2`` of the goal's line-of-sight rate
+    ``speed * (cos(yaw) dy - sin(yaw) dx) / (dx^2 + dy^2 + epsilon)`` [rad/s] (eq. 9-10)
+    from the poses end (N, 3) [m, m, rad] driving at speed (N,) [m/s], (dx, dy) their
+    offset to the goal (gx, gy) [m]; w_max [rad/s]."""
+    out = np.empty(end.shape[0])
+    for i in range(end.shape[0]):
+        dx, dy = gx - end[i, 0], gy - end[i, 1]
+        rate = speed[i] * (math.cos(end[i, 2]) * dy - math.sin(end[i, 2]) * dx) \
+            / (dx * dx + dy * dy + epsilon)
+        excess = max(0.0, abs(rate) - w_max) / w_max
+        out[i] = excess * excess
+    return out
+
+
+@jit
+def heading_error_cost(end, tx, ty, tolerance):
+    """(N,) ``(1 - cos e) / 2 * d / (d + tolerance)`` for the poses end (N, 3) [m, m, rad],
+    e the angle from the heading to the target (tx, ty) [m], d the distance to it [m]."""
+    out = np.empty(end.shape[0])
+    for i in range(end.shape[0]):
+        dx, dy = tx - end[i, 0], ty - end[i, 1]
+        dist = math.sqrt(dx * dx + dy * dy)
+        err = (math.atan2(dy, dx) - end[i, 2] + math.pi) % (2 * math.pi) - math.pi
+        out[i] = 0.5 * (1.0 - math.cos(err)) * dist / (dist + tolerance)
+    return out
+
+
+@jit
 def mean_to_end(values, end):
     """(N,) the mean of values (N, K) over each row's steps up to and including end (N,)."""
     out = np.zeros(values.shape[0])
