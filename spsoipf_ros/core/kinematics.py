@@ -5,6 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .compiled import jit
+from .lazy import lazy
 
 
 def clip(a, low, high):
@@ -41,21 +42,32 @@ class Limits:
         if self.acc_v <= 0 or self.acc_w <= 0:
             raise ValueError('limits.acc_v/acc_w: must be > 0 (inf for unbounded)')
 
-    @property
+    @lazy
     def low(self):
-        """(2,) lower command bounds (v, w)."""
-        return np.array([self.v_min, -self.w_max])
+        """(2,) lower command bounds (v, w), read-only."""
+        return _frozen([self.v_min, -self.w_max])
 
-    @property
+    @lazy
     def high(self):
-        """(2,) upper command bounds (v, w)."""
-        return np.array([self.v_max, self.w_max])
+        """(2,) upper command bounds (v, w), read-only."""
+        return _frozen([self.v_max, self.w_max])
+
+    @lazy
+    def stop(self):
+        """(2,) the command nearest (0, 0) within the bounds, read-only."""
+        return _frozen(clip(0.0, self.low, self.high))
 
     def clamp(self, command):
         """Clip (..., 2) commands into the bounds; non-finite entries become the stop command."""
-        stop = clip(0.0, self.low, self.high)
-        command = np.where(np.isfinite(command), command, stop)
+        command = np.where(np.isfinite(command), command, self.stop)
         return clip(command, self.low, self.high)
+
+
+def _frozen(values):
+    """values as a read-only float64 array (shared by every caller)."""
+    out = np.array(values, dtype=float)
+    out.setflags(write=False)
+    return out
 
 
 def ramp(current, target, limits, t):

@@ -83,7 +83,8 @@ def select_tracks(tracks, position, cfg):
 
 def bearing_to(state, point):
     """Angle [rad] in [-pi, pi) from the robot's heading to the direction of ``point`` (2,)."""
-    return float(wrap_angle(math.atan2(point[1] - state.y, point[0] - state.x) - state.yaw))
+    a = math.atan2(point[1] - state.y, point[0] - state.x) - state.yaw
+    return (a + math.pi) % (2 * math.pi) - math.pi            # wrap_angle, for a float
 
 
 def preferred_speed(state, target, cfg, target_offset=0.0):
@@ -91,13 +92,13 @@ def preferred_speed(state, target, cfg, target_offset=0.0):
     1 m/s^2 if unbounded) before the goal, ``target_offset`` [m] of path beyond the target,
     and turn into a target off its heading (turning radius v / w_max no larger than the
     circle through robot and target tangent to the heading)."""
-    dist = float(np.hypot(*(target - state.position)))
+    dist = math.hypot(target[0] - state.x, target[1] - state.y)
     bearing = abs(bearing_to(state, target))
     brake = cfg.limits.acc_v if math.isfinite(cfg.limits.acc_v) else 1.0
     sin_b = math.sin(bearing) if bearing < math.pi / 2 else 1.0
     turn = cfg.max_angular_velocity * dist / (2.0 * sin_b) if sin_b > 1e-9 else math.inf
-    return float(np.clip(min(math.sqrt(2.0 * brake * (dist + target_offset)), turn), 0.0,
-                         cfg.max_linear_velocity))
+    return min(max(min(math.sqrt(2.0 * brake * (dist + target_offset)), turn), 0.0),
+               cfg.max_linear_velocity)
 
 
 def candidates(state, target, previous, cfg, v_des):
