@@ -36,12 +36,14 @@ def test_repulsion_and_clearance_equal_the_unpruned_reference(seed):
     u = repulsive_potential(b.poses[..., :2], obs[None], p.tracks.radii, cfg.robot_radius,
                             p.goal, cfg.repulsion_gain, d0, cfg.repulsion_goal_power,
                             cfg.repulsion_goal_cap, cfg.min_clearance).sum(axis=-1)
-    expect = (u * b.active).sum(axis=1) / b.active.sum(axis=1)
+    active = np.arange(b.poses.shape[1]) <= b.end_index[:, None]        # up to the end
+    expect = (u * active).sum(axis=1) / active.sum(axis=1)
     np.testing.assert_allclose(parts['repulsion'], cfg.repulsion_weight * expect,
                                rtol=1e-12, atol=1e-15)
     full = clearance(b.poses[..., :2], obs[None], p.tracks.radii, cfg.robot_radius).min(-1)
     within = full <= cfg.safety_margin
-    np.testing.assert_allclose(b.min_clearance[within & b.active], full[within & b.active])
+    np.testing.assert_allclose(b.min_clearance[within & active], full[within & active])
+    assert np.all(np.isinf(b.min_clearance[~active]))
 
 
 def test_proximity_is_one_at_contact_and_zero_beyond_its_distance():

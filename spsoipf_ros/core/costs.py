@@ -14,6 +14,7 @@ from .kernels import (
     disc_clearances,
     first_within,
     heading_error_cost,
+    least_clearances,
     mean_to_end,
     near_obstacles,
     repulsion_squares,
@@ -186,11 +187,6 @@ class Batch:
         (the run is over there), else the last."""
         return first_within(self.goal_distance, self.problem.cfg.goal_tolerance)
 
-    @lazy
-    def active(self):
-        """(N, K) True for the steps up to and including the end step."""
-        return np.arange(self.poses.shape[1]) <= self.end_index[:, None]
-
     def mean_to_end(self, values):
         """(N,) the mean of (N, K) per-step values over each rollout's steps up to its end."""
         return mean_to_end(values, self.end_index)
@@ -240,11 +236,9 @@ class Batch:
     def min_clearance(self):
         """(N, K) clearance to the nearest near obstacle or map wall; inf with none within
         reach or after the end step [m]."""
-        c = self.clearances
-        c = c.min(axis=0) if len(c) else np.full(self.x.shape, np.inf)
-        if self.wall_clearance is not None:
-            c = np.minimum(c, self.wall_clearance)
-        return np.where(self.active, c, np.inf)
+        walls = self.wall_clearance
+        return least_clearances(self.clearances, np.arange(len(self.near)),
+                                np.zeros((0, 0)) if walls is None else walls, self.end_index)
 
 
 def to_goal(p, b):
@@ -374,7 +368,8 @@ def people(p, b):
     moving = p.moving[b.near]
     if not moving.any():
         return np.zeros(len(b.targets))
-    c = np.where(b.active, b.clearances[moving].min(axis=0), np.inf).min(axis=1)
+    c = least_clearances(b.clearances, np.flatnonzero(moving), np.zeros((0, 0)),
+                         b.end_index).min(axis=1)
     return (1.0 - np.clip(c, 0.0, d) / d) ** 2
 
 

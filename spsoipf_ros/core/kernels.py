@@ -160,6 +160,24 @@ def heading_error_cost(end, tx, ty, tolerance):
 
 
 @jit
+def least_clearances(clearances, rows, walls, end):
+    """(N, K) per rollout step the least of the clearances (M, N, K) [m] of the obstacles
+    ``rows`` (R,) and of the walls (N, K) [m] (a 0 x 0 array: none); inf where there is
+    none and after each rollout's end step end (N,)."""
+    n, steps = clearances.shape[1], clearances.shape[2]
+    out = np.full((n, steps), np.inf)
+    for j in rows:
+        for i in range(n):
+            for k in range(end[i] + 1):
+                out[i, k] = min(out[i, k], clearances[j, i, k])
+    if walls.shape[0] > 0:
+        for i in range(n):
+            for k in range(end[i] + 1):
+                out[i, k] = min(out[i, k], walls[i, k])
+    return out
+
+
+@jit
 def mean_to_end(values, end):
     """(N,) the mean of values (N, K) over each row's steps up to and including end (N,)."""
     out = np.zeros(values.shape[0])
