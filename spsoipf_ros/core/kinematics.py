@@ -151,7 +151,8 @@ def pursuit(pose, current, target, v, limits, durations, aligned, gain, lookahea
     only slow down: compiled (core.compiled.jit).
     """
     points = np.asarray(target, dtype=float).reshape(-1, 2)
-    rest = np.concatenate([np.cumsum(np.hypot(*np.diff(points[::-1], axis=0).T))[::-1], [0.0]])
+    rest = np.zeros(1) if len(points) == 1 else np.concatenate(    # path left after each
+        [np.cumsum(np.hypot(*np.diff(points[::-1], axis=0).T))[::-1], [0.0]])
     brake = limits.acc_v if math.isfinite(limits.acc_v) else 1.0
     durations = np.asarray(durations, dtype=float).reshape(-1)
     change = _change(limits, durations if ramp_dt is None

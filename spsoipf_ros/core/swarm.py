@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .compiled import jit
 from .kernels import mean_distances
 from .kinematics import clip
 
@@ -75,13 +76,26 @@ def move(swarm, global_best, inertia, c1, c2, speed_fraction, rng):
     """One velocity and position update (eq. 11-12) in place, velocities and positions
     clamped. global_best: (2,) unit-square point."""
     n = len(swarm)
-    r1 = rng.uniform(0.0, 1.0, (n, 1))
-    r2 = rng.uniform(0.0, 1.0, (n, 1))
-    vel = (inertia * swarm.velocities
-           + c1 * r1 * (swarm.best_positions - swarm.positions)
-           + c2 * r2 * (global_best - swarm.positions))
-    swarm.velocities = clip(vel, -speed_fraction, speed_fraction)
-    swarm.positions = clip(swarm.positions + swarm.velocities, 0.0, 1.0)
+    r1 = rng.uniform(0.0, 1.0, n)
+    r2 = rng.uniform(0.0, 1.0, n)
+    swarm.velocities, swarm.positions = _move(
+        swarm.velocities, swarm.positions, swarm.best_positions,
+        np.asarray(global_best, dtype=float), r1, r2, float(inertia), float(c1), float(c2),
+        float(speed_fraction))
+
+
+@jit
+def _move(vel, pos, best, global_best, r1, r2, inertia, c1, c2, speed_fraction):
+    """:func:`move`'s update of (P, 2) velocities and positions with (P,) draws r1, r2."""
+    new_vel, new_pos = np.empty_like(vel), np.empty_like(pos)
+    for i in range(vel.shape[0]):
+        for d in range(2):
+            v = (inertia * vel[i, d] + c1 * r1[i] * (best[i, d] - pos[i, d])
+                 + c2 * r2[i] * (global_best[d] - pos[i, d]))
+            v = min(max(v, -speed_fraction), speed_fraction)
+            new_vel[i, d] = v
+            new_pos[i, d] = min(max(pos[i, d] + v, 0.0), 1.0)
+    return new_vel, new_pos
 
 
 def remember(swarm, costs):
