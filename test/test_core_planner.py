@@ -1,6 +1,7 @@
 """The planning step: bounds, determinism, bad input, overlap, kinematics, swarm."""
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -29,6 +30,35 @@ def test_core_does_not_import_rclpy():
             '("rclpy", "geometry_msgs", "nav_msgs", "visualization_msgs")]; '
             'print(bad); sys.exit(1 if bad else 0)')
     assert subprocess.run([sys.executable, '-c', code]).returncode == 0
+
+
+def test_warm_up_compiles_every_kernel_a_run_calls():
+    """After warm_up, a closed loop with walkers, a map and guidance compiles nothing more
+    (a kernel first compiled inside a tick takes a second, or milliseconds from the cache;
+    the swarm's move and the node's dead reckoning once did). In a fresh process, so that
+    no other test has compiled them already."""
+    code = """if True:
+        from pathlib import Path
+        from spsoipf_ros.core import kernels, kinematics, swarm
+        from spsoipf_ros.core.closed_loop import run
+        from spsoipf_ros.core.config import PlannerConfig
+        from spsoipf_ros.core.planner import warm_up
+        from spsoipf_ros.core.scenario import load_scenario
+        def signatures():
+            return {(m.__name__, n): len(getattr(m, n).signatures)
+                    for m in (kernels, kinematics, swarm) for n in dir(m)
+                    if hasattr(getattr(m, n), 'signatures')}
+        warm_up(PlannerConfig())
+        before = signatures()
+        for name in ('mixed', 'map_door'):
+            run(load_scenario(Path('scenarios') / (name + '.yaml')), PlannerConfig())
+        grown = [k for k, v in signatures().items() if v != before[k]]
+        print(grown)
+        raise SystemExit(1 if grown else 0)
+    """
+    done = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                          cwd=Path(__file__).resolve().parents[1])
+    assert done.returncode == 0, done.stdout + done.stderr
 
 
 def test_seeded_determinism():

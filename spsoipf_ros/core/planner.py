@@ -9,7 +9,7 @@ import numpy as np
 
 from .braking import safe_command
 from .costs import Problem, evaluate
-from .kinematics import pursuit, ramp, wrap_angle
+from .kinematics import dead_reckon, pursuit, ramp, wrap_angle
 from .map_field import MapField
 from .potentials import attractive_force, repulsive_force, repulsive_force_from_clearance
 from .static_world import CostToGo, StaticWorld
@@ -309,10 +309,11 @@ OPTIMISERS = {'swarm': _swarm, 'grid': _grid, 'gradient': _gradient}
 
 
 def warm_up(cfg):
-    """One tick of ``cfg`` on a made-up scene (a walker coming at the robot, a disc
-    standing, a wall, a path to follow, a cost-to-go, a line of sight), so that the core's
-    compiled kernels (core.compiled) are compiled, or loaded from numba's cache, before a
-    real tick would wait for them (a second each, the first time). Returns its
+    """Two ticks of ``cfg`` on a made-up scene (a walker coming at the robot, a disc
+    standing, a wall, a path to follow, a cost-to-go, a line of sight; the second moves the
+    swarm of the first) and a pose carried by dead reckoning, so that the core's compiled
+    kernels (core.compiled) are compiled, or loaded from numba's cache, before a real
+    tick would wait for them (a second each, the first time). Returns the second tick's
     StepResult."""
     tracks = Tracks(np.array([[0.9, 0.2], [1.5, -0.8]]), np.array([0.3, 0.2]),
                     np.array([[-0.8, 0.0], [0.0, 0.0]]))
@@ -321,7 +322,13 @@ def warm_up(cfg):
     walls = MapField(wall, 0.1, (-0.5, -1.5))
     StaticWorld(tracks.centers, tracks.radii, walls.boxes, walls).visible(
         np.zeros((1, 2)), np.ones((1, 2)), 0.3, 0.05)           # the guidance's sight line
-    return plan(RobotState(0.0, 0.0, 0.0, 0.5, 0.0), np.array([3.0, 0.0]), tracks, cfg,
-                np.random.default_rng(0), map_field=walls,
-                cost_to_go=CostToGo(np.ones((4, 4)), np.zeros(2), 1.0, np.array([3.0, 0.0])),
-                follow=np.array([[0.0, 0.0], [1.0, 0.5], [3.0, 0.0]]))
+    dead_reckon((0.0, 0.0, 0.0), 0.0, 0.1, [(0.0, 0.5, 0.1)])  # the node's pose carried
+    step = None
+    for _ in range(2):
+        step = plan(RobotState(0.0, 0.0, 0.0, 0.5, 0.0), np.array([3.0, 0.0]), tracks, cfg,
+                    np.random.default_rng(0), None if step is None else step.swarm,
+                    map_field=walls,
+                    cost_to_go=CostToGo(np.ones((4, 4)), np.zeros(2), 1.0,
+                                        np.array([3.0, 0.0])),
+                    follow=np.array([[0.0, 0.0], [1.0, 0.5], [3.0, 0.0]]))
+    return step
