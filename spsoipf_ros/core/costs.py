@@ -12,6 +12,7 @@ from .influence import influence_affine
 from .kernels import (
     barrier_cost,
     disc_clearances,
+    distances_to,
     first_within,
     heading_error_cost,
     least_clearances,
@@ -179,7 +180,7 @@ class Batch:
     def goal_distance(self):
         """(N, K) distance from each rollout pose to the goal [m]."""
         goal = self.problem.goal
-        return np.hypot(self.x - goal[0], self.y - goal[1])
+        return distances_to(self.x, self.y, goal[0], goal[1])
 
     @lazy
     def end_index(self):

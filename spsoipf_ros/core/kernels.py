@@ -26,8 +26,9 @@ def soonest_contact(px, py, t, cx, cy, ux, uy, radii, position_std, velocity_std
                 continue
             dx = cx[j] + t[i] * ux[j] - px[i]
             dy = cy[j] + t[i] * uy[j] - py[i]
-            reach = radii[j] + gain * math.hypot(position_std[j], t[i] * velocity_std[j]) \
-                + extra
+            grow = t[i] * velocity_std[j]
+            reach = radii[j] + gain * math.sqrt(position_std[j] * position_std[j]
+                                                + grow * grow) + extra
             c = dx * dx + dy * dy - reach * reach
             if c <= 0.0:
                 out[i] = 0.0
@@ -189,6 +190,17 @@ def mean_to_end(values, end):
 
 
 @jit
+def distances_to(x, y, px, py):
+    """(N, K) the distance [m] from each of the points (x, y) (N, K) [m] to (px, py) [m]."""
+    out = np.empty(x.shape)
+    for i in range(x.shape[0]):
+        for k in range(x.shape[1]):
+            dx, dy = x[i, k] - px, y[i, k] - py
+            out[i, k] = math.sqrt(dx * dx + dy * dy)
+    return out
+
+
+@jit
 def first_within(distances, tolerance):
     """(N,) per row of distances (N, K) the first step within ``tolerance``, else K - 1."""
     n, steps = distances.shape
@@ -283,7 +295,8 @@ def mean_distances(x, y):
     out = np.zeros(n)
     for i in range(n):
         for j in range(i + 1, n):
-            d = math.hypot(x[i] - x[j], y[i] - y[j])
+            dx, dy = x[i] - x[j], y[i] - y[j]
+            d = math.sqrt(dx * dx + dy * dy)
             out[i] += d
             out[j] += d
     return out / (n - 1)
