@@ -314,7 +314,8 @@ def test_a_standing_pillar_leaves_the_obstacles_to_the_grid_that_holds_it(grid):
     p = Perception(grid=grid)
     watch_walker(p, np.array([[2.0, 1.5]]), [0.2])
     assert len(p.tracks(2.9, 0.3)) == 1                 # the pillar stands still
-    obstacles = p.obstacles(2.9, 0.3)
+    obstacles, still = p.seen(2.9, 0.3)
+    assert len(still) == 1
     assert len(obstacles) == (1 if grid else 2)
     assert np.hypot(*(obstacles.centers[0] - [3.0, 0.24])) < 0.1
     if grid:                                            # the pillar's near side, as seen

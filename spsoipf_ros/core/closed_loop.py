@@ -13,10 +13,10 @@ from .intents import Intent, IntentBoard
 from .laser import LaserPose, LaserSpec
 from .map_field import MapField, combine
 from .navigator import Navigator
-from .perception import Perception
+from .perception import Perception, perceived
 from .scenario import require_single
 from .tracking import TrackTable
-from .types import RobotState, concat_tracks
+from .types import RobotState
 from .world import World
 
 PERCEPTIONS = ('tracks', 'scan', 'both')
@@ -58,14 +58,11 @@ class _Driver:
         self.table.expire(now)
         if self.nav.goal is None or self.state is None:
             return self.command
-        moving = [self.table.tracks(now)] + (
-            [self.percept.obstacles(now, cfg.static_time)] if use_scan else [])
-        still = [self.table.tracks(now, cfg.static_time)] + (
-            [self.percept.tracks(now, cfg.static_time)] if use_scan else [])
-        tracks = concat_tracks(moving)
+        tracks, still = perceived(now, self.table, self.percept if use_scan else None,
+                                  cfg.static_time)
         if self.board is not None:
             tracks = self.board.apply(tracks, now, self.nav.goal, cfg.robot_radius)[0]
-        d = self.nav.tick(now, self.state, tracks, concat_tracks(still),
+        d = self.nav.tick(now, self.state, tracks, still,
                           combine(walls, self.percept.walls() if use_scan else None))
         self.decisions.append(d)
         if faults is None or not faults.command_lost():

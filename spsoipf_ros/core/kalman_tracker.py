@@ -268,6 +268,11 @@ class KalmanTracker:
         self.drop(stale)
         return int(stale.sum())
 
+    def standing(self, now, still_for):
+        """(T,) True for the tracks standing still at ``now`` [s] for ``still_for`` [s] or
+        more, in the order of :meth:`tracks`."""
+        return now - self.since >= still_for
+
     def tracks(self, now, still_for=None, confirmed_only=False):
         """Tracks predicted to now [s] (core.types.Tracks): centres and velocities of the
         filter, their standard deviations from its covariance there (grown by the time
@@ -275,9 +280,8 @@ class KalmanTracker:
         spread for a track standing still; unobserved (eq. 8's unknown speed) for one
         that has done neither yet. With
         ``still_for`` [s], only those standing still at least that long."""
-        rows = np.ones(len(self.ids), bool)
-        if still_for is not None:
-            rows &= now - self.since >= still_for
+        rows = np.ones(len(self.ids), bool) if still_for is None \
+            else self.standing(now, still_for)
         if confirmed_only:
             rows &= self.confirmed
         return self._tracks(now, rows)

@@ -20,7 +20,7 @@ from .kalman_tracker import KalmanTracker, TrackerConfig
 from .laser import LaserPose
 from .local_map import LocalMap, LocalMapConfig
 from .segmentation import SegmentationConfig, circles
-from .types import Tracks
+from .types import Tracks, concat_tracks
 
 NO_TRACKS = Tracks()
 """What a tracker without tracks gives (immutable, built once)."""
@@ -109,17 +109,32 @@ class Perception:
         self.tracker.expire(now)
         return self.tracker.tracks(now, still_for) if len(self.tracker) else NO_TRACKS
 
-    def obstacles(self, now, still_for):
-        """The tracks the planner is to avoid as obstacles, predicted to now [s]: all of
-        them but, with the grid, those standing still for ``still_for`` [s] or more,
-        whose returns the grid's second layer holds at the shape seen (as circles too they
-        would count twice, and a circle fitted to the seen part of a block is rounder and
-        wider than the block)."""
+    def seen(self, now, still_for):
+        """(obstacles, still) predicted to now [s] (core.types.Tracks): the tracks the
+        planner is to avoid as obstacles, all of them but, with the grid, those standing
+        still for ``still_for`` [s] or more, whose returns the grid's second layer holds at
+        the shape seen (as circles too they would count twice, and a circle fitted to the
+        seen part of a block is rounder and wider than the block); and those standing
+        still that long, for the static world."""
         tracks = self.tracks(now)
-        if not self.grid or not len(tracks):
-            return tracks
-        return tracks.subset(tracks.still_for < still_for)
+        if not len(tracks):
+            return tracks, tracks
+        still = tracks.subset(self.tracker.standing(now, still_for))
+        return (tracks.subset(tracks.still_for < still_for) if self.grid else tracks), still
 
     def walls(self):
         """The occupancy grid's occupied cells as a core.map_field.MapField, or None."""
         return self.map.field()
+
+
+def perceived(now, table, perception, still_for):
+    """What a tick perceives at now [s]: (the tracks to avoid, those standing still for
+    ``still_for`` [s] or more), both core.types.Tracks, from the track table
+    (core.tracking.TrackTable, expired already) and, unless None, the laser's Perception
+    (:meth:`Perception.seen`); each predicted once."""
+    listed = table.tracks(now)
+    moving, still = [listed], [listed.subset(table.standing(now, still_for))]
+    if perception is not None:
+        for into, part in zip((moving, still), perception.seen(now, still_for)):
+            into.append(part)
+    return concat_tracks(moving), concat_tracks(still)

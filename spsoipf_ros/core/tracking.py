@@ -200,13 +200,18 @@ class TrackTable:
             self._keep(~stale)
         return int(stale.sum())
 
+    def standing(self, now, still_for):
+        """(M,) True for the tracks standing still at ``now`` [s] for ``still_for`` [s] or
+        more, in the order of :meth:`tracks`."""
+        return now - self._since >= still_for
+
     def tracks(self, now, still_for=None):
         """Tracks predicted to time ``now`` [s] at their estimated velocity; with
         ``still_for`` [s], only those standing still for at least that long. The spread of
         a track not seen since its last stamp grows with that age a: its position std
         becomes hypot(position_std, a velocity_std, a^2 UNSEEN_ACCEL / 2) (a walker missing
         from a few messages is not as certain as one seen now)."""
-        rows = slice(None) if still_for is None else now - self._since >= still_for
+        rows = slice(None) if still_for is None else self.standing(now, still_for)
         ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)
         std = np.sqrt(self._pos_std[rows] ** 2 + (ahead * self._vel_std[rows]) ** 2
                       + (0.5 * UNSEEN_ACCEL * ahead ** 2) ** 2)

@@ -25,11 +25,11 @@ from spsoipf_ros.core.kinematics import dead_reckon
 from spsoipf_ros.core.local_map import LocalMap
 from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
-from spsoipf_ros.core.perception import Perception
+from spsoipf_ros.core.perception import Perception, perceived
 from spsoipf_ros.core.planner import warm_up
 from spsoipf_ros.core.pose_history import PoseHistory
 from spsoipf_ros.core.tracking import TrackTable
-from spsoipf_ros.core.types import RobotState, concat_tracks
+from spsoipf_ros.core.types import RobotState
 from spsoipf_ros.ros import cdr_writer, convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
@@ -349,18 +349,16 @@ class PlannerNode(Node):
             self.nav.goal = None
             return self.halt('idle')
         self.tracks.expire(now)
-        still_for = self.cfg.static_time
-        seen = (self.tracks, self.perception)
         nominal = 1.0 / self.values['control_frequency']
         period = nominal if self.command_sent is None else \
             min(max(now - self.command_sent, 0.0), 2.0 * nominal)
-        state, tracks = self.current_state(now), concat_tracks(
-            [self.tracks.tracks(now), self.perception.obstacles(now, still_for)])
+        state = self.current_state(now)
+        tracks, still = perceived(now, self.tracks, self.perception, self.cfg.static_time)
         if self.intents_pub is not None:
             tracks, matched = self.board.apply(tracks, now, self.nav.goal, self.cfg.robot_radius)
             self.intents_used = len(matched)
         decision = self.nav.tick(
-            now, state, tracks, concat_tracks(s.tracks(now, still_for) for s in seen),
+            now, state, tracks, still,
             combine(self.walls(), self.perception.walls()), period, nominal)
         if decision.status != 'navigating':
             if decision.reason:
