@@ -6,7 +6,7 @@ import pytest
 
 from spsoipf_ros.core.closed_loop import run
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.guidance import MIN_REPLAN, Guidance, world_from
+from spsoipf_ros.core.guidance import BRUTE_FORCE, MIN_REPLAN, Guidance, drift, world_from
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.scenario import load_scenario, parse_scenario
 from spsoipf_ros.core.tracking import TrackTable
@@ -122,6 +122,20 @@ def test_replans_on_new_obstacles_at_once_on_drift_beyond_its_bound_and_periodic
     assert not g.update(5.0, np.zeros(2), goal, world_from(more))
     assert g.update(5.7, np.zeros(2), goal, world_from(more))       # the period
     assert g.update(5.71, np.zeros(2), goal + 1.0, world_from(more))  # a new goal: at once
+
+
+@pytest.mark.parametrize('count', [5, BRUTE_FORCE + 1])
+def test_drift_is_the_farthest_a_disc_moved_or_grew_with_or_without_a_tree(count):
+    rng = np.random.default_rng(count)
+    before = Tracks(rng.uniform(-5, 5, (count, 2)), rng.uniform(0.1, 0.4, count))
+    shift = np.zeros((count, 2))
+    shift[3] = [0.03, -0.04]                                       # one moved 5 cm
+    grown = before.radii.copy()
+    grown[1] += 0.02                                               # one grew 2 cm
+    after = Tracks(before.centers[::-1] + shift[::-1], grown[::-1])  # in another order
+    assert drift(world_from(before), world_from(after)) == pytest.approx(0.05)
+    assert drift(world_from(before), world_from(before.subset(np.arange(count - 1)))) \
+        == math.inf                                                # one fewer
 
 
 def test_a_costly_search_waits_for_its_budget():

@@ -19,8 +19,18 @@ DRIFT = 0.1
 """How far [m] a still obstacle may have moved (or grown) since the last replan before it
 replans: the barrier sees every track where it is, the path need not follow each step of
 a slow drift."""
+BRUTE_FORCE = 64
+"""Up to this many discs :func:`drift` compares every pair instead of building a tree."""
 SIGHT = 8.0
 """How far along the path [m] the target may be chosen in sight of the robot."""
+
+
+def same_goal(a, b):
+    """True when the goals a and b (2,) [m] are one: within a millimetre (and 1e-5 of b's
+    coordinates), as ``numpy.allclose(a, b, atol=1e-3)`` decides, in a hundredth of its
+    time."""
+    return abs(a[0] - b[0]) <= 1e-3 + 1e-5 * abs(b[0]) \
+        and abs(a[1] - b[1]) <= 1e-3 + 1e-5 * abs(b[1])
 
 
 def world_from(still, walls=None):
@@ -45,7 +55,13 @@ def drift(before, after, path=None, tight=0.0):
             return math.inf
     if not len(after.centers):
         return 0.0
-    d, i = cKDTree(before.centers).query(after.centers)
+    if len(after.centers) <= BRUTE_FORCE:              # a tree costs more to build
+        gap = after.centers[:, None, :] - before.centers[None]
+        d2 = np.einsum('ijk,ijk->ij', gap, gap)
+        i = np.argmin(d2, axis=1)
+        d = np.sqrt(d2[np.arange(len(i)), i])
+    else:
+        d, i = cKDTree(before.centers).query(after.centers)
     return float(np.max(d + np.abs(after.radii - before.radii[i])))
 
 
@@ -82,14 +98,14 @@ class Guidance:
 
     def reset(self):
         self.path, self.arc, self.goal, self.planned_at = None, None, None, -math.inf
-        self.world = self.field = self._room = None
+        self.world = self.field = self._room = self._projected = None
         self.cost = 0.0                 # seconds the last search took (or was counted)
 
     def due(self, now, position, goal, world, force=False):
         """True when a replan is due at now [s] for the robot at position (2,) heading to
         goal (2,) in the static ``world`` (see the class); force: asked for."""
         cfg = self.cfg
-        if force or self.goal is None or not np.allclose(goal, self.goal, atol=1e-3):
+        if force or self.goal is None or not same_goal(goal, self.goal):
             return True
         since = now - self.planned_at
         if since < self.cost * (1.0 - cfg.guidance_budget) / cfg.guidance_budget:
@@ -119,6 +135,7 @@ class Guidance:
         self.arc = None if path is None else np.concatenate(
             [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
         self._room = None               # clearance of the path points, when first asked
+        self._projected = None          # (position, _project's answer) for this path
 
     def room_ahead(self, position, distance):
         """Least clearance [m] of the robot disc along the next ``distance`` [m] of the path
@@ -146,7 +163,15 @@ class Guidance:
                                 np.interp(s, self.arc, self.path[:, 1])])
 
     def _project(self, position):
-        """(arc length of the nearest path point [m], distance to it [m])."""
+        """(arc length of the nearest path point [m], distance to it [m]); the last answer
+        again for the same position (a tick asks three or four times)."""
+        key = (float(position[0]), float(position[1]))
+        if self._projected is not None and self._projected[0] == key:
+            return self._projected[1]
+        self._projected = (key, self._projection(position))
+        return self._projected[1]
+
+    def _projection(self, position):
         a, b = self.path[:-1], self.path[1:]
         d = b - a
         length2 = np.maximum((d * d).sum(axis=1), 1e-12)

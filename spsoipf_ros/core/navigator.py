@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .guidance import Guidance, world_from
+from .guidance import Guidance, same_goal, world_from
 from .guidance_worker import Request
 from .kinematics import ramp
 from .planner import FOLLOW_LOOKAHEAD, StepResult, bearing_to, goal_reached, plan
@@ -92,14 +92,14 @@ class Navigator:
         g = self.guidance
         if self.worker is None or self.worker.failed:
             return g.update(now, position, goal, world, force)
-        new = self.asked is None or not np.allclose(goal, self.asked, atol=1e-3)
+        new = self.asked is None or not same_goal(goal, self.asked)
         if force or new or (self.worker.idle and g.due(now, position, goal, world)):
             self.worker.submit(Request(now, np.array(position), np.array(goal), world,
                                        self.cfg))
             self.asked = np.array(goal)
         first = g.goal is None and new
         done = self.worker.take(None if first else now, wait if first else 0.0)
-        if done is None or not np.allclose(done.request.goal, goal, atol=1e-3):
+        if done is None or not same_goal(done.request.goal, goal):
             return False
         g.adopt(done.request.stamp, done.path, done.request.world, done.request.goal,
                 done.field, done.seconds)
