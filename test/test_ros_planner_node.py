@@ -113,6 +113,19 @@ def test_diagnostics_report_at_the_control_rate_while_idle(rig):
     assert len(seen) >= 5 and set(seen) == {'idle'}
 
 
+def test_diagnostics_time_the_tick_to_the_command_and_the_views_after_it(rig):
+    planner, probe, executor = rig
+    times = []
+    probe.node.create_subscription(DiagnosticArray, '/diagnostics', lambda m: times.extend(
+        (float(v['tick_ms']), float(v['callback_ms'])) for v in (
+            {kv.key: kv.value for kv in st.values} for st in m.status) if 'cost' in v), 10)
+    probe.send_odom()
+    probe.send_goal(5.0, 0.0)
+    assert drive(executor, probe, lambda: len(times) > 6)
+    assert all(0 < tick <= callback for tick, callback in times)
+    assert any(tick < callback for tick, callback in times)    # the views come after
+
+
 @pytest.mark.parametrize('hz', [5.0, 20.0, 30.0])
 def test_commands_respect_the_acceleration_limit_over_the_real_period(hz):
     # a generous odom_timeout: on a loaded machine a stall of the probe's odometry would

@@ -80,6 +80,7 @@ class PlannerNode(Node):
         self.last_tick = None
         self.poses = PoseHistory()   # odometry by its stamps, to place scans
         self.command_sent = None     # node-clock time [s] the last command went out
+        self.commanded = 0.0         # perf_counter time [s] it was published
         self.sent = deque(maxlen=SENT_KEPT)   # (node-clock time [s], v, w) of each command
         self.odom_stamp = None       # stamp [s] of the newest odometry
         self.scans = 0               # scans taken
@@ -317,14 +318,19 @@ class PlannerNode(Node):
     # -- control loop ----------------------------------------------------------------
     def on_tick(self):
         """One control tick; /diagnostics reports it whatever the state (idle, stale input,
-        blocked), as ROS diagnostics do."""
-        t0 = time.perf_counter()
+        blocked), as ROS diagnostics do: its time to the command (``tick_ms``; the whole
+        tick when it sent none) and the whole callback's, the views and intents published
+        after the command included (``callback_ms``)."""
+        t0 = self.commanded = time.perf_counter()
         now = self.now()
         until = self.timer.time_until_next_call()      # rcl already moved the schedule on
         late = 0.0 if until is None else \
             max(0.0, 1.0 / self.values['control_frequency'] - until * 1e-9)
         decision = self._tick(now)
-        self.publish_diagnostics(now, (time.perf_counter() - t0) * 1e3, decision, late * 1e3)
+        done = time.perf_counter()
+        to_command = self.commanded if self.commanded > t0 else done
+        self.publish_diagnostics(now, (to_command - t0) * 1e3, decision, late * 1e3,
+                                 (done - t0) * 1e3)
 
     def _tick(self, now):
         """The tick's work; returns the Decision when it planned, else None."""
@@ -422,6 +428,7 @@ class PlannerNode(Node):
         self.cmd_pub.publish(convert.twist(command, self.values['stamped'],
                                            self.get_clock().now().to_msg(),
                                            'base_link'))
+        self.commanded = time.perf_counter()             # a tick's time runs to here
 
     def set_status(self, status, force=False):
         """Publish ``status`` on ~/status when it changes (or when ``force``d: the answer
@@ -448,12 +455,13 @@ class PlannerNode(Node):
             self.guidance_sent = path
             self.guide_pub.publish(cdr_writer.path(path, self.odom_frame, stamp))
 
-    def publish_diagnostics(self, now, tick_ms, decision=None, late_ms=0.0):
-        """/diagnostics for a tick: its time, how late it started against the timer's
-        schedule (node clock), status, inputs held and, when it planned, the command, its
-        cost and the planner's scalars."""
+    def publish_diagnostics(self, now, tick_ms, decision, late_ms, callback_ms):
+        """/diagnostics for a tick: its time to the command, how late it started against
+        the timer's schedule (node clock), the whole callback's time, status, inputs held
+        and, when it planned, the command, its cost and the planner's scalars."""
         stamp = convert.sec_to_stamp(now)
         info = {'tick_ms': f'{tick_ms:.3f}', 'tick_late_ms': f'{late_ms:.3f}',
+                'callback_ms': f'{callback_ms:.3f}',
                 'tracks': str(len(self.tracks)),
                 'laser_tracks': str(len(self.perception.tracker)), 'scans': str(self.scans),
                 'intents_used': str(self.intents_used)}
