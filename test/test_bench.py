@@ -33,6 +33,7 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
         assert r['success'], r
         assert 1.0 <= r['path_length_m'] / r['optimal_length_m'] < 1.2
         assert r['ticks'] > 10 and r['tick_ms_p50'] > 0
+        assert r['callback_ms_p99'] >= r['tick_ms_p50']       # the views after the command
     assert (out / 'gnron.png').stat().st_size > 10000
     assert (out / 'bags' / 'gnron__pso__s0' / 'metadata.yaml').exists()
     assert (out / 'gnron__spsoipf__s0.gif').stat().st_size > 10000

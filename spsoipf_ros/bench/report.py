@@ -22,7 +22,7 @@ COLUMNS = ('scenario', 'family', 'planner', 'seed', 'robot', 'perception', 'stat
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
            'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
            'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'acc_v', 'acc_w', 'ticks', 'tick_ms_p50',
-           'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99', 'straight_s', 'robot_contact',
+           'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99', 'callback_ms_p99', 'straight_s', 'robot_contact',
            'stuck', 'wall_s') + tuple(f'track_{k}' for k in TRACKING)
 
 
@@ -50,15 +50,20 @@ def straight_time(robot):
         / top
 
 
+TICK_SERIES = ('tick_ms', 'tick_late_ms', 'callback_ms')
+"""Per-tick series [ms] of a run's outcome: the tick's time to the command, how late it
+started, the whole callback's time (ros.planner_node.PlannerNode.on_tick)."""
+
+
 def robot_runs(scn, out):
-    """[(RobotSpec or None, its outcome, its tick times [ms], its late ticks [ms])] of a
-    run's outcome: the one robot's (None), or each of a fleet's."""
+    """[(RobotSpec or None, its outcome, {series: per-tick values [ms]})] of a run's
+    outcome: the one robot's (None), or each of a fleet's (their tick times alone)."""
     if not scn.fleet:
-        return [(None, out, out.get('tick_ms', []), out.get('tick_late_ms', []))]
+        return [(None, out, {k: out.get(k, []) for k in TICK_SERIES})]
     robots = out.get('robots') or {}
     ticks = out.get('ticks') or {}
     return [(r, robots.get(r.name, {'status': out.get('status', 'error')}),
-             ticks.get(r.name, []), []) for r in scn.robots]
+             {'tick_ms': ticks.get(r.name, [])}) for r in scn.robots]
 
 
 STUCK_WINDOW, STUCK_DISTANCE = 10.0, 0.3
@@ -83,7 +88,7 @@ def result_rows(results, trajectory_dir, perception='tracks'):
     rows = []
     for scn, planner, seed, whole in results:
         trajs = {}
-        for robot, out, ticks, late in robot_runs(scn, whole):
+        for robot, out, ticks in robot_runs(scn, whole):
             key = (scn.name, robot and robot.name)
             if key not in optimal:
                 optimal[key] = optimal_length(scn, robot)
@@ -91,7 +96,7 @@ def result_rows(results, trajectory_dir, perception='tracks'):
             path = pathlib.Path(trajectory_dir) / f'{name}.csv'
             traj = trajs[robot and robot.name] = read_trajectory(path) if path.exists() \
                 else None
-            rows.append(_row(scn, robot, planner, seed, perception, out, traj, ticks, late,
+            rows.append(_row(scn, robot, planner, seed, perception, out, traj, ticks,
                              optimal[key], whole.get('tracking', {})))
             rows[-1]['wall_s'] = float(whole.get('wall_s', math.nan))
         if scn.fleet:
@@ -99,9 +104,11 @@ def result_rows(results, trajectory_dir, perception='tracks'):
     return rows
 
 
-def _row(scn, robot, planner, seed, perception, out, traj, ticks, late, optimal, tracking):
-    """One row of results.csv: a robot's (None: the one robot's) run."""
+def _row(scn, robot, planner, seed, perception, out, traj, series, optimal, tracking):
+    """One row of results.csv: a robot's (None: the one robot's) run; series: its per-tick
+    values (:data:`TICK_SERIES`)."""
     status = out.get('status', 'error')
+    ticks = series.get('tick_ms', [])
     metrics = trajectory_metrics(traj, control_period(planner.split('+')[0])) \
         if traj is not None else {}
     if traj is not None:
@@ -125,7 +132,8 @@ def _row(scn, robot, planner, seed, perception, out, traj, ticks, late, optimal,
         intimate_s=metrics.get('intimate_s', math.nan),
         tick_ms_p50=percentile(ticks, 50), tick_ms_p99=percentile(ticks, 99),
         tick_ms_max=max(ticks, default=math.nan),
-        tick_late_ms_p99=percentile(late, 99),
+        tick_late_ms_p99=percentile(series.get('tick_late_ms', []), 99),
+        callback_ms_p99=percentile(series.get('callback_ms', []), 99),
         straight_s=straight_time(robot or scn.robots[0]), robot_contact=False,
         stuck=stuck(traj, status),
         **{f'track_{k}': float(tracking.get(k, math.nan)) for k in TRACKING})
@@ -222,13 +230,15 @@ def grouped(rows, keep):
 
 
 def timing_table(rows):
-    """Markdown table per planner and family of the control tick: its time (p50 and p99
-    per run: the median over runs, and the worst run's p99; the longest tick of all) and
-    how late ticks started against their period (p99 per run: median and worst)."""
+    """Markdown table per planner and family of the control tick: its time to the command
+    (p50 and p99 per run: the median over runs, and the worst run's p99; the longest tick
+    of all), how late ticks started against their period (p99 per run: median and worst)
+    and the whole callback's time, the views after the command included (p99 per run:
+    the median)."""
     groups = grouped(rows, lambda r: r['ticks'])
     lines = ['| planner | family | runs | tick p50 [ms] | tick p99 [ms] | worst run p99 [ms] '
-             '| longest [ms] | late p99 [ms] | worst run late p99 [ms] |',
-             '|---|---|---:|---:|---:|---:|---:|---:|---:|']
+             '| longest [ms] | late p99 [ms] | worst run late p99 [ms] | callback p99 [ms] |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|']
     for p, fam, rs in groups:
         def col(key):
             return [r[key] for r in rs]
@@ -238,7 +248,8 @@ def timing_table(rows):
             f'{fmt(np.nanmedian(col("tick_ms_p99")))} | {fmt(np.nanmax(col("tick_ms_p99")))} '
             f'| {fmt(np.nanmax(col("tick_ms_max")))} | '
             f'{fmt(np.nanmedian(col("tick_late_ms_p99")))} | '
-            f'{fmt(np.nanmax(col("tick_late_ms_p99")))} |')
+            f'{fmt(np.nanmax(col("tick_late_ms_p99")))} | '
+            f'{fmt(np.nanmedian(col("callback_ms_p99")))} |')
     return '\n'.join(lines) if groups else ''
 
 

@@ -72,8 +72,9 @@ def benchmark_world(context, scenario_path, trajectory_file, world_params=None,
 def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
         domain_id=None, world_params=None, realtime=False, bag=None, record=None):
     """Run one scenario to its end; returns the fake world's outcome dict plus the planner's
-    tick statistics (``ticks``; ``tick_ms``, ``tick_late_ms``: per tick, its time and how
-    late it started against its timer's schedule [ms]), ``speed`` (simulated time over
+    tick statistics (``ticks``; ``tick_ms``, ``tick_late_ms``, ``callback_ms``: per tick,
+    its time to the command, how late it started against its timer's schedule and the
+    whole callback's time [ms]), ``speed`` (simulated time over
     wall time from the goal to the outcome: how much faster than real time the lockstep
     loop runs) and, when the
     world simulates a laser, the tracking quality of the planner's laser tracks against the
@@ -102,7 +103,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         executor = SingleThreadedExecutor(context=context)
         for n in nodes:
             executor.add_node(n)
-        ticks = {'tick_ms': [], 'tick_late_ms': []}
+        ticks = {'tick_ms': [], 'tick_late_ms': [], 'callback_ms': []}
         client.create_subscription(
             DiagnosticArray, '/diagnostics', lambda m: [
                 ticks[kv.key].append(float(kv.value)) for st in m.status
