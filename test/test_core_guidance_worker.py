@@ -1,5 +1,6 @@
 """The guidance worker process: the caller never waits, requests coalesce, failures and
 deaths are survived, close joins; the navigator adopts its results when they come."""
+import os
 import time
 
 import guidance_doubles
@@ -7,7 +8,7 @@ import numpy as np
 
 from spsoipf_ros.core.config import PlannerConfig
 from spsoipf_ros.core.guidance import search
-from spsoipf_ros.core.guidance_worker import GuidanceWorker, Request, Result
+from spsoipf_ros.core.guidance_worker import NICENESS, GuidanceWorker, Request, Result
 from spsoipf_ros.core.map_field import MapField
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.scenario import load_scenario
@@ -161,10 +162,12 @@ def test_a_first_route_that_comes_late_does_not_count_as_lost_progress(scenario_
     assert 'blocked' not in statuses and world.status == 'success'
 
 
-def test_the_worker_says_when_it_is_up_and_warm_and_serves_after():
+def test_the_worker_says_when_it_is_up_and_warm_runs_below_the_tick_and_serves_after():
     worker = GuidanceWorker(guidance_doubles.slow_search)
     try:
         assert worker.wait_ready(30.0)
+        own = os.getpriority(os.PRIO_PROCESS, 0)              # the worker yields the CPU
+        assert os.getpriority(os.PRIO_PROCESS, worker._proc.pid) == min(own + NICENESS, 19)
         worker.submit(request(0.0, [1.0, 2.0]))
         done = wait_for(worker)
         assert done is not None and done.path[-1].tolist() == [1.0, 2.0]

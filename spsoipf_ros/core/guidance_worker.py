@@ -11,6 +11,7 @@ that raises is reported as no path, with the error logged; a process that dies i
 again on the next request and logged; :meth:`GuidanceWorker.close` stops and joins it.
 """
 import multiprocessing
+import os
 import threading
 import time
 from dataclasses import dataclass
@@ -49,11 +50,18 @@ class Result:
 
 READY = 'ready'
 """What the worker process says once it is warm, before it serves requests."""
+NICENESS = 10
+"""How far below the node's the worker process's scheduling priority is (``os.nice``):
+where busy processes outnumber the cores, the control tick runs before the search."""
 
 
 def _serve(conn, search):
-    """The worker process: warm up, say READY, then search each request received until
-    None or the pipe closes."""
+    """The worker process: lower its priority, warm up, say READY, then search each
+    request received until None or the pipe closes."""
+    try:
+        os.nice(NICENESS)
+    except (AttributeError, OSError):    # pragma: no cover - no nice here: as it is
+        pass
     warm_up(PlannerConfig())    # the kernels a search calls (sight lines, the map's
     conn.send(READY)            # clearance): their first call in a process costs ~0.4 s
     while True:
