@@ -21,7 +21,7 @@ def finite_array(name, value, shape=None):
         if arr.ndim != len(shape) or any(
                 s is not None and s != a for s, a in zip(shape, arr.shape)):
             raise ValueError(f'{name}: expected shape {shape}, got {arr.shape}')
-    if not np.all(np.isfinite(arr)):
+    if not np.isfinite(arr).all():
         raise ValueError(f'{name}: contains NaN or inf')
     return arr
 
