@@ -25,3 +25,9 @@ def dying_search(cfg, position, goal, world):
         marker.write_text('x')
         os._exit(3)
     return np.array([position, goal]), None, 0
+
+
+def walls_search(cfg, position, goal, world):
+    """A 'path' whose one point says what the process was given for the map: the sum of
+    its clearance field and its resolution."""
+    return np.array([[float(world.walls.field.sum()), world.walls.resolution]]), None, 0

@@ -1,6 +1,8 @@
 """The guidance worker process: the caller never waits, requests coalesce, failures and
 deaths are survived, close joins; the navigator adopts its results when they come."""
 import os
+import signal
+import threading
 import time
 
 import guidance_doubles
@@ -12,6 +14,7 @@ from spsoipf_ros.core.guidance_worker import NICENESS, GuidanceWorker, Request, 
 from spsoipf_ros.core.map_field import MapField
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.scenario import load_scenario
+from spsoipf_ros.core.static_world import StaticWorld
 from spsoipf_ros.core.types import RobotState, Tracks
 from spsoipf_ros.core.world import World
 
@@ -83,6 +86,47 @@ def test_failed_search_is_logged_and_a_dead_worker_is_restarted(tmp_path):
     finally:
         worker.close()
     assert not worker._proc.is_alive()
+
+
+def test_submit_never_waits_for_the_process_to_read_a_large_world():
+    """A static world with a map is half a megabyte to pickle and push through the pipe;
+    the process reads it only when the scheduler lets it. With the process stopped, a
+    submit of ten megabytes returns at once (it once wrote the pipe itself and waited),
+    and the search is done once the process runs again."""
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    try:
+        assert worker.wait_ready(30.0)
+        os.kill(worker._proc.pid, signal.SIGSTOP)
+        big = np.zeros(1_250_000)                                   # 10 MB
+        sent = threading.Thread(target=worker.submit, args=(request(0.0, [2.0, 1.0], big),))
+        sent.start()
+        sent.join(5.0)
+        returned = not sent.is_alive()
+        os.kill(worker._proc.pid, signal.SIGCONT)
+        assert returned
+        done = wait_for(worker)
+        assert done is not None and done.path[-1].tolist() == [2.0, 1.0]
+        assert done.request.world is big                 # the caller's own, not a copy
+    finally:
+        worker.close()
+
+
+def test_a_map_sent_once_serves_the_requests_after_it():
+    """The map's clearance field goes to the process with the first request that has it;
+    the next requests with the same map carry a marker instead, and the search still
+    gets the map; a new map goes whole."""
+    first, second = (MapField(np.eye(40, dtype=bool) if k else np.ones((20, 20), bool), 0.1,
+                              (0.0, 0.0)) for k in range(2))
+    worker = GuidanceWorker(guidance_doubles.walls_search)
+    try:
+        for walls in (first, first, second):
+            world = StaticWorld(np.zeros((0, 2)), np.zeros(0), walls.boxes, walls)
+            worker.submit(request(0.0, [1.0, 1.0], world))
+            done = wait_for(worker)
+            assert done.path[0].tolist() == [walls.field.sum(), walls.resolution]
+            assert done.request.world.walls is walls
+    finally:
+        worker.close()
 
 
 def test_close_joins_the_process_even_mid_search():

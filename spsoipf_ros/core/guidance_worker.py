@@ -12,9 +12,10 @@ again on the next request and logged; :meth:`GuidanceWorker.close` stops and joi
 """
 import multiprocessing
 import os
+import queue
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -38,8 +39,9 @@ class Request:
 
 @dataclass
 class Result:
-    """A finished search: its request, (path (P, 2) or None, field or None), the wall time
-    it took [s] and the error it raised ('' if none)."""
+    """A finished search: its request (None as the process sends it back: the caller
+    fills in its own), (path (P, 2) or None, field or None), the wall time it took [s]
+    and the error it raised ('' if none)."""
 
     request: Request
     path: object
@@ -49,6 +51,12 @@ class Result:
 
 
 READY = 'ready'
+SAME_WALLS = 'the walls of the request before'
+"""What a request's world carries to the process instead of a map (core.map_field.MapField)
+it was sent the last time (a map's clearance field is half a megabyte or more: pickled and
+pushed through the pipe on every replan, it slowed the ticks around it)."""
+_QUIT = object()
+"""What ends a writer thread without a word to its process (which died)."""
 """What the worker process says once it is warm, before it serves requests."""
 NICENESS = 10
 """How far below the node's the worker process's scheduling priority is (``os.nice``):
@@ -64,6 +72,7 @@ def _serve(conn, search):
         pass
     warm_up(PlannerConfig())    # the kernels a search calls (sight lines, the map's
     conn.send(READY)            # clearance): their first call in a process costs ~0.4 s
+    walls = None
     while True:
         try:
             request = conn.recv()
@@ -71,13 +80,17 @@ def _serve(conn, search):
             return
         if request is None:
             return
+        if getattr(request.world, 'walls', None) == SAME_WALLS:
+            request = replace(request, world=replace(request.world, walls=walls))
+        walls = getattr(request.world, 'walls', None)
         t0 = time.perf_counter()
         try:
             path, field, _ = search(request.cfg, request.position, request.goal, request.world)
             error = ''
         except Exception as exc:          # a bad search is a result, not the worker's end
             path, field, error = None, None, f'{type(exc).__name__}: {exc}'
-        conn.send(Result(request, path, field, time.perf_counter() - t0, error))
+        conn.send(Result(None, path, field, time.perf_counter() - t0, error))  # not the
+        # request back: the caller holds it (its world with a map is half a megabyte)
 
 
 class GuidanceWorker:
@@ -90,6 +103,8 @@ class GuidanceWorker:
         self._search, self._log = search, log
         self._cond = threading.Condition()
         self._busy = self._queued = self._done = self._proc = self._conn = None
+        self._outbox = None             # what the writer thread is to send the process
+        self._walls_sent = None         # the map the process has (from the last request)
         self.restarts = 0
         self._closed = self._launching = self._ready = False
         self.failed = False             # the process could not start: search inline
@@ -121,11 +136,14 @@ class GuidanceWorker:
                 self._cond.notify_all()
             return
         child.close()
+        outbox = queue.SimpleQueue()
         threading.Thread(target=self._read, args=(conn,), daemon=True).start()
+        threading.Thread(target=self._write, args=(conn, outbox), daemon=True).start()
         with self._cond:
-            self._proc, self._conn, self._launching = proc, conn, False
+            self._proc, self._conn, self._outbox, self._launching = proc, conn, outbox, False
+            self._walls_sent = None                          # a new process has none
             if self._closed:
-                conn.send(None)
+                outbox.put(None)
             elif self._queued is not None:
                 self._send(self._queued)
             self._cond.notify_all()
@@ -144,15 +162,37 @@ class GuidanceWorker:
             if result.error:
                 self._log(f'guidance search failed: {result.error}')
             with self._cond:
+                result.request = self._busy        # the one request the process had
                 self._done, self._busy = result, None
                 if self._queued is not None:
                     self._send(self._queued)
                 self._cond.notify_all()
 
+    def _write(self, conn, outbox):
+        """The writer thread of one process: sends it what :meth:`_send` and
+        :meth:`close` queue (pickling a static world with a map's clearance field and
+        pushing half a megabyte through the pipe while the process reads it took 1-3 ms:
+        never in the tick); ends with None sent, or _QUIT."""
+        while True:
+            item = outbox.get()
+            if item is _QUIT:
+                return
+            try:
+                conn.send(item)
+            except (OSError, ValueError):
+                return                     # the process died: see _alive
+            if item is None:
+                return
+
     def _send(self, request):
-        """With the lock held: hand ``request`` to the process."""
+        """With the lock held: hand ``request`` to the process (through the writer), its
+        world's map as SAME_WALLS if the process has it already."""
         self._busy, self._queued = request, None
-        self._conn.send(request)
+        walls = getattr(request.world, 'walls', None)
+        if walls is not None and walls is self._walls_sent:
+            request = replace(request, world=replace(request.world, walls=SAME_WALLS))
+        self._walls_sent = walls
+        self._outbox.put(request)
 
     def _alive(self):
         """With the lock held: restart a process that died, handing its work back to the
@@ -161,6 +201,7 @@ class GuidanceWorker:
             return
         self.restarts += 1
         self._log(f'guidance worker died (exit code {self._proc.exitcode}); restarted')
+        self._outbox.put(_QUIT)
         self._conn.close()
         lost, self._busy = self._busy, None
         self._queued = self._queued or lost
@@ -216,10 +257,8 @@ class GuidanceWorker:
             if self._launching:               # let the start finish, then stop it
                 self._cond.wait_for(lambda: not self._launching, timeout)
             proc = self._proc
-            try:
-                self._conn.send(None)
-            except (OSError, ValueError, AttributeError):
-                pass
+            if self._outbox is not None:
+                self._outbox.put(None)
         if proc is None:
             return
         proc.join(timeout)
