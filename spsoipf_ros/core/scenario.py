@@ -262,25 +262,43 @@ def load_scenario(path):
     return parse_scenario(data, str(path))
 
 
+class ObstacleMotion:
+    """The obstacles' motion, laid out once for the many lookups of a run: :meth:`at`
+    gives what :func:`obstacle_positions` does, without redoing each shuttle's legs."""
+
+    def __init__(self, obstacles):
+        self.center = np.zeros((len(obstacles), 2))
+        self.velocity = np.zeros((len(obstacles), 2))
+        self.shuttles = []              # (index, loop (L, 2), legs (L-1,), starts, total, speed)
+        for i, o in enumerate(obstacles):
+            if o.waypoints is None:
+                self.center[i], self.velocity[i] = o.center, o.velocity
+                continue
+            loop = np.vstack([o.waypoints, o.waypoints[-2:0:-1], o.waypoints[:1]])
+            seg = np.linalg.norm(np.diff(loop, axis=0), axis=1)
+            total = seg.sum()
+            if total == 0 or o.speed == 0:
+                self.center[i] = loop[0]
+                continue
+            self.shuttles.append((i, loop, seg, np.cumsum(seg),
+                                  np.array([seg[:k].sum() for k in range(len(seg))]), total,
+                                  o.speed))
+
+    def at(self, t):
+        """Centres at time t [s] -> (M, 2) [m]."""
+        out = self.center + t * self.velocity
+        for i, loop, seg, ends, starts, total, speed in self.shuttles:
+            s = (t * speed) % total
+            k = min(int(np.searchsorted(ends, s, side='right')), len(seg) - 1)
+            f = (s - starts[k]) / seg[k] if seg[k] > 0 else 0.0
+            out[i] = loop[k] + f * (loop[k + 1] - loop[k])
+        return out
+
+
 def obstacle_positions(obstacles, t):
     """Centres of the obstacles at time t [s] -> (M, 2) [m] (waypoints shuttle back and
     forth, starting at the first)."""
-    out = np.zeros((len(obstacles), 2))
-    for i, o in enumerate(obstacles):
-        if o.waypoints is None:
-            out[i] = o.center + t * o.velocity
-            continue
-        loop = np.vstack([o.waypoints, o.waypoints[-2:0:-1], o.waypoints[:1]])
-        seg = np.linalg.norm(np.diff(loop, axis=0), axis=1)
-        total = seg.sum()
-        if total == 0 or o.speed == 0:
-            out[i] = loop[0]
-            continue
-        s = (t * o.speed) % total
-        k = min(int(np.searchsorted(np.cumsum(seg), s, side='right')), len(seg) - 1)
-        f = (s - seg[:k].sum()) / seg[k] if seg[k] > 0 else 0.0
-        out[i] = loop[k] + f * (loop[k + 1] - loop[k])
-    return out
+    return ObstacleMotion(obstacles).at(t)
 
 
 def obstacle_velocities(obstacles, t, dt=1e-3):

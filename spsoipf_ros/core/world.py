@@ -5,7 +5,7 @@ import math
 import numpy as np
 
 from .kinematics import arc_step, wrap_angle
-from .scenario import obstacle_positions
+from .scenario import ObstacleMotion
 
 PHYSICS_STEP = 0.02   # [s], the format's coarsest collision-check interval
 
@@ -82,6 +82,7 @@ class World:
         self.physics_step = physics_step
         self.scenario = scenario
         self.radii = np.array([o.radius for o in scenario.obstacles])
+        self.motion = ObstacleMotion(scenario.obstacles)
         self.boxes = scenario.map.cell_boxes() if scenario.map is not None else np.zeros((0, 4))
         self.reset()
 
@@ -112,7 +113,7 @@ class World:
 
     def obstacles_at(self, t=None):
         """(M, 2) obstacle centres at time t (default now) [m]."""
-        return obstacle_positions(self.scenario.obstacles, self.t if t is None else t)
+        return self.motion.at(self.t if t is None else t)
 
     def discs(self, robot=0):
         """What robot ``robot`` (index) can touch now, as discs: ((M + B - 1, 2) centres [m],
