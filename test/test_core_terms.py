@@ -111,3 +111,19 @@ def test_preferred_speed_brakes_for_the_goal_and_turns_into_a_target_off_the_hea
     off = np.array([math.cos(math.pi / 6), math.sin(math.pi / 6)])
     assert preferred_speed(at, off, cfg) == pytest.approx(W_MAX * 1.0)
     assert preferred_speed(at, np.array([-1.0, 0.0]), cfg) == pytest.approx(W_MAX * 0.5)
+
+
+def test_people_term_keeps_its_distance_from_movers_and_fleet_robots_standing_or_not():
+    """A disc 0.2 m of clearance ahead of the standing robot: nothing if it is a standing
+    obstacle, (1 - 0.2 / 0.5)^2 if it is a robot of the fleet standing (it may set off;
+    one parked beside another's way out pinned it there), as for a walker."""
+    center, radius, still = np.array([[0.7, 0.0]]), np.array([0.3]), np.array([5.0])
+    cfg = dict(people_distance=0.5, robot_radius=0.2)
+    cases = {'post': Tracks(center, radius, still_for=still),
+             'robot': Tracks(center, radius, still_for=still, peer=np.array([True])),
+             'walker': Tracks(center, radius, np.array([[0.0, 0.01]]))}
+    cost = {k: term('people', problem([5.0, 0.0], t, **cfg), [[0.0, 0.0]])[0]
+            for k, t in cases.items()}
+    assert cost['post'] == 0.0
+    assert cost['robot'] == pytest.approx((1 - 0.2 / 0.5) ** 2)
+    assert cost['walker'] == pytest.approx((1 - 0.2 / 0.5) ** 2, abs=0.01)

@@ -91,8 +91,8 @@ PARAMETERS = {
                                      '[m]', 0.0, 100.0),
     'proximity_distance': Spec(1.0, 'Clearance beyond which the proximity term is 0 [m]',
                                1e-3, 100.0),
-    'people_distance': Spec(0.5, 'Clearance to a moving obstacle beyond which the people '
-                            'term is 0 [m]', 1e-3, 10.0),
+    'people_distance': Spec(0.5, 'Clearance to a moving obstacle or a robot of the fleet '
+                            'beyond which the people term is 0 [m]', 1e-3, 10.0),
     'keep_right_distance': Spec(2.0, 'Clearance to an oncoming mover beyond which the '
                                 'passing rule (keep_right) is 0 [m]', 1e-3, 20.0),
     'evasion_horizon': Spec(2.0, 'How long after the rollout horizon the evasion term '
@@ -164,7 +164,8 @@ PARAMETERS = {
     'barrier_weight': Spec(1000.0, 'Weight of the collision barrier', 0.0, 1e12),
     'goal_distance_weight': Spec(1.0, 'Weight of the plain goal distance (mere PSO)', 0.0, 1e9),
     'proximity_weight': Spec(1.0, 'Weight of the obstacle-proximity term (DWA)', 0.0, 1e9),
-    'people_weight': Spec(0.5, 'Weight of the distance kept to moving obstacles', 0.0, 1e9),
+    'people_weight': Spec(0.5, 'Weight of the distance kept to moving obstacles and fleet '
+                          'robots', 0.0, 1e9),
     'keep_right_weight': Spec(1.0, 'Weight of the passing rule: oncoming movers are passed '
                               'on the robot\'s left, by veering right', 0.0, 1e9),
     'evasion_weight': Spec(2.0, 'Weight of the time to collision with the robot at rest at '

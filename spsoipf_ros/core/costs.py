@@ -122,6 +122,13 @@ class Problem:
         return self.tracks.still_for < self.cfg.static_time
 
     @lazy
+    def lively(self):
+        """(M,) True for the obstacles that move (:attr:`moving`) and for the robots of a
+        fleet (Tracks.peer), which may set off at any time, standing or not."""
+        peer = self.tracks.peer
+        return self.moving if peer is None else self.moving | peer
+
+    @lazy
     def radii(self):
         """(K, M) the obstacles' radii at the rollout times, grown by
         ``track_uncertainty_gain`` standard deviations of their predicted centres [m]."""
@@ -143,7 +150,7 @@ class Problem:
         if 'proximity' in cfg.cost_terms:
             reach = np.maximum(reach, cfg.proximity_distance)
         if 'people' in cfg.cost_terms:
-            reach = np.maximum(reach, np.where(self.moving, cfg.people_distance, 0.0))
+            reach = np.maximum(reach, np.where(self.lively, cfg.people_distance, 0.0))
         if 'keep_right' in cfg.cost_terms:
             reach = np.maximum(reach, np.where(self.moving, cfg.keep_right_distance, 0.0))
         if 'repulsion' in cfg.cost_terms:
@@ -363,13 +370,15 @@ def proximity(p, b):
 
 def people(p, b):
     """Distance kept to people, as a costmap's inflation around them: :func:`proximity`
-    over the obstacles that move (not still for ``static_time``) alone, D =
-    ``people_distance``; walls and standing obstacles cost nothing here."""
+    over the obstacles that move (not still for ``static_time``) and the robots of a
+    fleet, standing or not (:attr:`Problem.lively`: a robot parked beside another's way
+    out pinned it there), D = ``people_distance``; walls and standing obstacles cost
+    nothing here."""
     d = p.cfg.people_distance
-    moving = p.moving[b.near]
-    if not moving.any():
+    lively = p.lively[b.near]
+    if not lively.any():
         return np.zeros(len(b.targets))
-    c = least_clearances(b.clearances, np.flatnonzero(moving), np.zeros((0, 0)),
+    c = least_clearances(b.clearances, np.flatnonzero(lively), np.zeros((0, 0)),
                          b.end_index).min(axis=1)
     return (1.0 - np.clip(c, 0.0, d) / d) ** 2
 
