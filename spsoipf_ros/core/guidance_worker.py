@@ -51,13 +51,13 @@ class Result:
 
 
 READY = 'ready'
+"""What the worker process says once it is warm, before it serves requests."""
 SAME_WALLS = 'the walls of the request before'
 """What a request's world carries to the process instead of a map (core.map_field.MapField)
 it was sent the last time (a map's clearance field is half a megabyte or more: pickled and
 pushed through the pipe on every replan, it slowed the ticks around it)."""
 _QUIT = object()
 """What ends a writer thread without a word to its process (which died)."""
-"""What the worker process says once it is warm, before it serves requests."""
 NICENESS = 10
 """How far below the node's the worker process's scheduling priority is (``os.nice``):
 where busy processes outnumber the cores, the control tick runs before the search."""
@@ -80,7 +80,7 @@ def _serve(conn, search):
             return
         if request is None:
             return
-        if getattr(request.world, 'walls', None) == SAME_WALLS:
+        if isinstance(getattr(request.world, 'walls', None), str):      # SAME_WALLS
             request = replace(request, world=replace(request.world, walls=walls))
         walls = getattr(request.world, 'walls', None)
         t0 = time.perf_counter()
