@@ -22,8 +22,8 @@ COLUMNS = ('scenario', 'family', 'planner', 'seed', 'robot', 'perception', 'stat
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
            'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
            'intimate_s', 'mean_abs_w', 'tv_w', 'jerk', 'acc_v', 'acc_w', 'ticks', 'tick_ms_p50',
-           'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99', 'callback_ms_p99', 'straight_s', 'robot_contact',
-           'stuck', 'wall_s') + tuple(f'track_{k}' for k in TRACKING)
+           'tick_ms_p99', 'tick_ms_max', 'tick_late_ms_p99', 'callback_ms_p99', 'straight_s',
+           'robot_contact', 'stuck', 'wall_s') + tuple(f'track_{k}' for k in TRACKING)
 
 
 def family(name):
