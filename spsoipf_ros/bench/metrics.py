@@ -11,7 +11,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from spsoipf_ros.core.laser import LaserPose
-from spsoipf_ros.core.scenario import obstacle_positions, obstacle_velocities
+from spsoipf_ros.core.scenario import ObstacleMotion, obstacle_positions, obstacle_velocities
 from spsoipf_ros.core.world import World
 
 JERK_PERIOD = 0.1
@@ -74,7 +74,8 @@ def people_metrics(scenario, traj, collided, radius=None):
     if moving and len(traj):
         radii = np.array([o.radius for o in moving]) + (
             scenario.robot_radius if radius is None else radius)
-        gaps = np.array([np.min(np.hypot(*(obstacle_positions(moving, t) - xy).T) - radii)
+        motion = ObstacleMotion(moving)
+        gaps = np.array([np.min(np.hypot(*(motion.at(t) - xy).T) - radii)
                          for t, xy in zip(traj[:, 0], traj[:, 1:3])])
         least = float(gaps.min())
         close = float(np.sum(np.diff(traj[:, 0])[gaps[:-1] < INTIMATE]))

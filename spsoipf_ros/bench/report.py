@@ -13,7 +13,7 @@ from spsoipf_ros.bench.metrics import people_metrics, trajectory_metrics
 from spsoipf_ros.bench.planners import control_period
 from spsoipf_ros.bench.plot import plot_runs, read_trajectory
 from spsoipf_ros.core.config import PARAMETERS
-from spsoipf_ros.core.scenario import obstacle_positions
+from spsoipf_ros.core.scenario import ObstacleMotion
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
 TRACKING = ('pos_rmse', 'vel_rmse', 'vel_unknown', 'missed', 'false', 'id_switches')
@@ -355,9 +355,10 @@ def arrival_time(scn, traj):
     rows = traj[:int(np.argmax(near)) + 1]
     clear = StaticWorld.from_scenario(scn).clearance(rows[:, 1:3])
     radii = np.array([o.radius for o in scn.obstacles])
+    motion = ObstacleMotion(scn.obstacles)
     for t, x, y in rows[:, :3]:
         if scn.obstacles:
-            gap = np.hypot(*(obstacle_positions(scn.obstacles, t) - (x, y)).T) - radii
+            gap = np.hypot(*(motion.at(t) - (x, y)).T) - radii
             clear = np.minimum(clear, gap.min())
     if np.min(clear) < scn.robot_radius - 1e-3:
         return None
