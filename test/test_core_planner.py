@@ -33,25 +33,32 @@ def test_core_does_not_import_rclpy():
 
 
 def test_warm_up_compiles_every_kernel_a_run_calls():
-    """After warm_up, a closed loop with walkers, a map and guidance compiles nothing more
-    (a kernel first compiled inside a tick takes a second, or milliseconds from the cache;
-    the swarm's move and the node's dead reckoning once did). In a fresh process, so that
-    no other test has compiled them already."""
+    """After the planner's and the laser's warm-ups, closed loops with walkers, a map and
+    guidance, on tracks and on scans, compile nothing more (a kernel first compiled
+    inside a tick takes a second, or milliseconds from the cache; the swarm's move and the
+    node's dead reckoning once did). In a fresh process, so that no other test has
+    compiled them already."""
     code = """if True:
         from pathlib import Path
-        from spsoipf_ros.core import kernels, kinematics, swarm
+        from spsoipf_ros.core import (kernels, kinematics, local_map, map_field,
+                                      segmentation, swarm)
         from spsoipf_ros.core.closed_loop import run
         from spsoipf_ros.core.config import PlannerConfig
+        from spsoipf_ros.core.perception import Perception
         from spsoipf_ros.core.planner import warm_up
         from spsoipf_ros.core.scenario import load_scenario
         def signatures():
             return {(m.__name__, n): len(getattr(m, n).signatures)
-                    for m in (kernels, kinematics, swarm) for n in dir(m)
+                    for m in (kernels, kinematics, local_map, map_field, segmentation,
+                              swarm) for n in dir(m)
                     if hasattr(getattr(m, n), 'signatures')}
         warm_up(PlannerConfig())
+        Perception.warm_up()
         before = signatures()
-        for name in ('mixed', 'map_door'):
-            run(load_scenario(Path('scenarios') / (name + '.yaml')), PlannerConfig())
+        for name, perception in (('mixed', 'tracks'), ('map_door', 'tracks'),
+                                 ('crossing_walker', 'scan')):
+            run(load_scenario(Path('scenarios') / (name + '.yaml')), PlannerConfig(),
+                perception=perception)
         grown = [k for k, v in signatures().items() if v != before[k]]
         print(grown)
         raise SystemExit(1 if grown else 0)

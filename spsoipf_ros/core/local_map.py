@@ -220,16 +220,6 @@ class LocalMap:
         if not np.array_equal(before, self.occupancy()):
             self.version += 1
 
-    @classmethod
-    def warm_up(cls):
-        """Compile (or load from numba's cache) the free-space pass and the distance
-        transform on a small grid, so that the first real scan does not wait for them."""
-        grid = cls(LocalMapConfig(size=1.0, resolution=0.25))
-        grid.integrate(np.zeros(2), -1.0, 0.5, np.array([0.4, np.inf, 0.0, 0.6, 0.3]),
-                       np.array([True, False, False, False, False]), np.zeros(5, bool),
-                       np.zeros(5, bool))
-        grid.field()
-
     def occupancy(self):
         """(R, C) occupied cells of any layer, row 0 at the bottom."""
         return (self.logodds >= self.cfg.occupied) | (self.objects >= self.cfg.occupied) \

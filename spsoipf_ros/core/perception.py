@@ -17,7 +17,7 @@ tracks (:meth:`Perception.obstacles`).
 import numpy as np
 
 from .kalman_tracker import KalmanTracker, TrackerConfig
-from .laser import LaserPose
+from .laser import LaserPose, LaserSpec
 from .local_map import LocalMap, LocalMapConfig
 from .segmentation import SegmentationConfig, circles
 from .types import Tracks, concat_tracks
@@ -76,6 +76,20 @@ class Perception:
     def clear(self):
         self.tracker.clear()
         self.map.clear()
+
+    @classmethod
+    def warm_up(cls):
+        """Compile (or load from numba's cache) the kernels a scan calls (the circle fit,
+        the grid's free-space pass, its distance transform) on a made-up scan of a disc
+        before a wall, so that the first real scan does not wait for them."""
+        spec = LaserSpec(beams=90, noise=0.0)
+        p = cls(local_map=LocalMapConfig(size=4.0, resolution=0.1))
+        wall = np.array([[1.5, -1.0, 1.6, 1.0]])
+        for k in range(2):
+            scan, _ = spec.read((0.0, 0.0, 0.0), np.array([[0.8, 0.1 * k]]),
+                                np.array([0.2]), wall, None, 0.1 * k)
+            p.process(scan, (0.0, 0.0, 0.0))
+        p.walls()
 
     def process(self, scan, pose):
         """Take ``scan`` (core.laser.Scan) seen with the robot at ``pose`` (x, y, yaw) at

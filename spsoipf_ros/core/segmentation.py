@@ -10,24 +10,25 @@ Split: a group in which two objects touch in the view (a walker in front of anot
 walker against a pillar) is cut where its ranges peak between the two (:func:`_split`).
 
 Circles: a group no wider than ``max_diameter`` is fitted with Kasa's algebraic circle
-(a linear least-squares fit, closed form, summed per group with ``np.add.reduceat`` so
-every group of a scan is fitted at once), refined by a few Gauss-Newton steps of the
-geometric fit (Kasa's alone puts the centre of a noisy short arc several cm towards the
-laser and its radius short: more than the 5 cm safety margin at 3 cm of range noise). The
-fit is accepted where it is plausible for a solid seen from the laser: radius within
-[0.45 chord, max_radius], the centre beyond the points, five returns at least, and,
-unless something hides part of it, no wider in the view than the group: a disc of radius
-r at distance D shows a chord of 2 r sqrt(1 - (r / D)^2) between its tangents, of which
-the group's end returns miss at most a beam's spacing each, plus twice the range noise (a
-small square's face and corner, fitted as a circle, came out with up to 2.5 times its
-half-diagonal as radius). Otherwise
-(short or flat arcs, where any fit is unstable, and a person's two legs) the circle is
-the one spanning the group: radius half its chord (at least ``min_radius``), centre half
-a radius behind the points' mean, away from the laser.
+(a linear least-squares fit, closed form; every group of a scan in one compiled pass,
+:func:`fit_circles`), refined by a few Gauss-Newton steps of the geometric fit (Kasa's
+alone puts the centre of a noisy short arc several cm towards the laser and its radius
+short: more than the 5 cm safety margin at 3 cm of range noise). The fit is accepted
+where it is plausible for a solid seen from the laser: radius within [0.45 chord,
+max_radius], the centre beyond the points, five returns at least, and, unless something
+hides part of it, no wider in the view than the group: a disc of radius r at distance D
+shows a chord of 2 r sqrt(1 - (r / D)^2) between its tangents, of which the group's end
+returns miss at most a beam's spacing each, plus twice the range noise (a small square's
+face and corner, fitted as a circle, came out with up to 2.5 times its half-diagonal as
+radius). Otherwise (short or flat arcs, where any fit is unstable, and a person's two
+legs) the circle is the one spanning the group: radius half its chord (at least
+``min_radius``), centre half a radius behind the points' mean, away from the laser.
 """
 from dataclasses import dataclass
 
 import numpy as np
+
+from .compiled import jit
 
 
 @dataclass(frozen=True)
@@ -106,8 +107,7 @@ def circles(points, beams, scan, origin, cfg, static=None):
     member[idx] = group
     p = points[idx]
     mean = np.add.reduceat(p, np.cumsum(count) - count) / count[:, None]
-    center, radius = _kasa(p - mean[group], group, count)
-    center, radius = _geometric(p - mean[group], group, count, center, radius)
+    center, radius = fit_circles(p - mean[group], np.cumsum(count) - count, count, 4)
     center += mean
     away = mean - origin
     near = np.hypot(*away.T)
@@ -186,54 +186,100 @@ def _merge(points, starts, ends, cfg):
     return s, e, chord
 
 
-def _geometric(p, group, count, center, radius, iterations=4):
-    """Gauss-Newton steps from (center (G, 2), radius (G,)) on the geometric fit, the sum
-    of squared distances of the points ``p`` (K, 2) (of ``group``) to each circle, which
-    Kasa's algebraic fit only approximates (biased towards small circles on short noisy
-    arcs). Singular groups keep what they have."""
-    starts = np.cumsum(count) - count
-    n = count.astype(float)
-    for _ in range(iterations):
-        ok = np.isfinite(radius)
-        rel = p - np.where(ok[:, None], center, 0.0)[group]
-        d = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
-        u, v = rel[:, 0] / d, rel[:, 1] / d
-        e = d - np.where(ok, radius, 0.0)[group]
-        suu, suv, svv, su, sv, sue, sve, se = np.add.reduceat(
-            np.column_stack([u * u, u * v, v * v, u, v, u * e, v * e, e]), starts).T
-        a = np.stack([np.stack([suu, suv, su], -1), np.stack([suv, svv, sv], -1),
-                      np.stack([su, sv, n], -1)], -2)                # (G, 3, 3) = J^T J
-        b = np.stack([sue, sve, se], -1)                             # -J^T e, J = de/d(c, r)
-        ok &= np.abs(np.linalg.det(a)) > 1e-12
-        if not ok.any():
-            break
-        step = np.linalg.solve(a[ok], b[ok][..., None])[..., 0]
-        center[ok] += step[:, :2]
-        radius[ok] += step[:, 2]
-    return center, radius
+@jit
+def _solve3(a, b):
+    """Solve the 3 x 3 system ``a`` x = ``b`` in place by Gaussian elimination with partial
+    pivoting (as LAPACK's does): (x (3,), determinant)."""
+    det = 1.0
+    for k in range(3):
+        pivot = k
+        for i in range(k + 1, 3):
+            if abs(a[i, k]) > abs(a[pivot, k]):
+                pivot = i
+        if pivot != k:
+            det = -det
+            for j in range(3):
+                a[k, j], a[pivot, j] = a[pivot, j], a[k, j]
+            b[k], b[pivot] = b[pivot], b[k]
+        det *= a[k, k]
+        if a[k, k] == 0.0:
+            return b, 0.0
+        for i in range(k + 1, 3):
+            f = a[i, k] / a[k, k]
+            for j in range(k, 3):
+                a[i, j] -= f * a[k, j]
+            b[i] -= f * b[k]
+    for k in range(2, -1, -1):
+        for j in range(k + 1, 3):
+            b[k] -= a[k, j] * b[j]
+        b[k] /= a[k, k]
+    return b, det
 
 
-def _kasa(p, group, count):
-    """Kasa's algebraic circle per group of centred points ``p`` (K, 2) [m] (``group``
-    (K,) their group, ``count`` (G,) points per group): minimises
-    sum (x^2 + y^2 + D x + E y + F)^2, a linear least-squares problem whose normal
-    equations are summed per group. -> (centers (G, 2), radii (G,), NaN where singular)."""
-    starts = np.cumsum(count) - count
-    x, y = p[:, 0], p[:, 1]
-    z = x * x + y * y
-    sums = np.add.reduceat(np.column_stack([x * x, x * y, y * y, x, y, z * x, z * y, z]),
-                           starts)
-    sxx, sxy, syy, sx, sy, szx, szy, sz = sums.T
-    n = count.astype(float)
-    a = np.stack([np.stack([sxx, sxy, sx], -1), np.stack([sxy, syy, sy], -1),
-                  np.stack([sx, sy, n], -1)], -2)                    # (G, 3, 3)
-    b = -np.stack([szx, szy, sz], -1)
-    ok = np.abs(np.linalg.det(a)) > 1e-12
-    sol = np.full((len(n), 3), np.nan)
-    if ok.any():
-        sol[ok] = np.linalg.solve(a[ok], b[ok][..., None])[..., 0]
-    d, e, f = sol.T
-    center = np.column_stack([-d / 2, -e / 2])
-    with np.errstate(invalid='ignore'):
-        radius = np.sqrt(d * d / 4 + e * e / 4 - f)
+@jit
+def _normal(a, b, s, n):
+    """Fill the normal equations ``a`` (3, 3), ``b`` (3,) of a circle fit from the sums
+    ``s`` (8,) (xx, xy, yy, x, y and the three right-hand sides) over n points."""
+    a[0, 0], a[0, 1], a[0, 2] = s[0], s[1], s[3]
+    a[1, 0], a[1, 1], a[1, 2] = s[1], s[2], s[4]
+    a[2, 0], a[2, 1], a[2, 2] = s[3], s[4], n
+    b[0], b[1], b[2] = s[5], s[6], s[7]
+
+
+@jit
+def fit_circles(p, starts, count, iterations):
+    """Circles through the groups of centred points ``p`` (K, 2) [m] (group g: the
+    ``count[g]`` rows from ``starts[g]``): Kasa's algebraic fit, which minimises
+    sum (x^2 + y^2 + D x + E y + F)^2 (a linear least-squares problem, closed form), then
+    ``iterations`` Gauss-Newton steps on the geometric fit, the sum of squared distances
+    of the points to the circle, which Kasa's only approximates (biased towards small
+    circles on short noisy arcs). A group whose normal equations are singular keeps what
+    it has (NaN radius if Kasa's fails). -> (centers (G, 2), radii (G,)) [m]."""
+    g_count = starts.shape[0]
+    center = np.zeros((g_count, 2))
+    radius = np.full(g_count, np.nan)
+    a, b, s = np.empty((3, 3)), np.empty(3), np.empty(8)
+    for g in range(g_count):
+        n = float(count[g])
+        s[:] = 0.0
+        for k in range(starts[g], starts[g] + count[g]):
+            x, y = p[k, 0], p[k, 1]
+            z = x * x + y * y
+            s[0] += x * x
+            s[1] += x * y
+            s[2] += y * y
+            s[3] += x
+            s[4] += y
+            s[5] -= z * x
+            s[6] -= z * y
+            s[7] -= z
+        _normal(a, b, s, n)
+        sol, det = _solve3(a, b)
+        if not abs(det) > 1e-12:
+            continue
+        cx, cy = -sol[0] / 2, -sol[1] / 2
+        r = np.sqrt(sol[0] * sol[0] / 4 + sol[1] * sol[1] / 4 - sol[2])
+        for _ in range(iterations):
+            if not np.isfinite(r):
+                break
+            s[:] = 0.0
+            for k in range(starts[g], starts[g] + count[g]):
+                rx, ry = p[k, 0] - cx, p[k, 1] - cy
+                d = max(np.sqrt(rx * rx + ry * ry), 1e-9)
+                u, v = rx / d, ry / d
+                e = d - r
+                s[0] += u * u
+                s[1] += u * v
+                s[2] += v * v
+                s[3] += u
+                s[4] += v
+                s[5] += u * e
+                s[6] += v * e
+                s[7] += e                        # J^T J and -J^T e, J = de/d(c, r)
+            _normal(a, b, s, n)
+            step, det = _solve3(a, b)
+            if not abs(det) > 1e-12:
+                break
+            cx, cy, r = cx + step[0], cy + step[1], r + step[2]
+        center[g, 0], center[g, 1], radius[g] = cx, cy, r
     return center, radius

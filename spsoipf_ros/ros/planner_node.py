@@ -22,7 +22,6 @@ from spsoipf_ros.core.guidance import search
 from spsoipf_ros.core.guidance_worker import GuidanceWorker
 from spsoipf_ros.core.intents import IntentBoard
 from spsoipf_ros.core.kinematics import dead_reckon
-from spsoipf_ros.core.local_map import LocalMap
 from spsoipf_ros.core.map_field import MapField, combine
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.perception import Perception, perceived
@@ -115,7 +114,7 @@ class PlannerNode(Node):
             if self.values['guidance_in_background'] else None
         self.configure()
         warm_up(self.cfg)             # compile (or load) the core's kernels now, not in a tick
-        LocalMap.warm_up()            # and the laser grid's, not at the first scan
+        Perception.warm_up()          # and the laser's, not at the first scan
         if self.worker is not None and not self.worker.wait_ready(WORKER_START):
             self.get_logger().warn(f'guidance worker not up after {WORKER_START} s: the first '
                                    'goals may be planned without guidance for a while')
