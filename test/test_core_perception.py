@@ -221,22 +221,28 @@ def test_laser_mounting_pose():
     assert np.allclose(pose, (1.0, 2.1, 1.5 * np.pi))
 
 
-def test_the_free_space_pass_lowers_the_cells_each_one_s_nearest_beam_passed():
-    """core.local_map.pass_beams (compiled, with its own atan2) against the rule written
-    out with numpy in float64; cells within 1e-6 beams of a tie are left out."""
+@pytest.mark.parametrize('inc, x0, y0', [(4.0 / 90, -3.02, -2.97), (3.0 / 90, -3.02, -2.97),
+                                         (2 * np.pi / 90, -3.02, -2.97),
+                                         (4.0 / 90, -2.95, -3.0)])
+def test_the_free_space_pass_lowers_the_cells_each_one_s_nearest_beam_passed(inc, x0, y0):
+    """core.local_map.pass_beams (compiled, with its own atan2, walking along the rows)
+    against the rule written out with numpy in float64, for lasers with a blind side
+    narrower and wider than half a turn, one that sees all round and a grid whose middle
+    row runs through the laser; cells within 1e-6 beams of a tie are left out."""
     rng, n, res, n_beams = np.random.default_rng(3), 60, 0.1, 90
     ranges = rng.uniform(0.5, 4.0, n_beams)
     ranges[::9], ranges[5] = np.inf, 0.0                  # saw nothing; no reading
     reach = ranges - res
     reach2 = np.where(reach > 0, reach * reach, -1.0)
-    a_min, inc, x0, y0 = -2.0, 4.0 / n_beams, -3.02, -2.97
+    a_min = -2.0
     hit = rng.uniform(size=(n, n)) < 0.05
     before = rng.uniform(-2.0, 3.5, (2, n, n)).astype(np.float32)
     row, col = np.mgrid[0:n, 0:n]
     x, y = x0 + col * res, y0 + row * res
     b = ((np.arctan2(y, x) - a_min) % (2 * np.pi)) / inc
     beam = np.floor(b + 0.5).astype(int)
-    tie = np.abs(b - np.floor(b) - 0.5) < 1e-6
+    beam[b >= 2 * np.pi / inc - 0.5] = 0              # the first beam's half before it
+    tie = (np.abs(b - np.floor(b) - 0.5) < 1e-6) | (np.abs(b - 2 * np.pi / inc + 0.5) < 1e-6)
     passed = (beam < n_beams) & (x * x + y * y < reach2[np.minimum(beam, n_beams - 1)]) & ~hit
     expect = np.where(passed, np.maximum(before - np.float32(0.4), -2.0), before)
     assert 200 < passed.sum() < n * n - 200

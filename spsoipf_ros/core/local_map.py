@@ -57,30 +57,68 @@ def bearing(y, x):
 
 
 @jit
+def nearest_beam(x, y, angle_min, angle_increment, n_beams):
+    """Index of the beam nearest the bearing of (x, y) [m] from the laser (beam i at
+    angle_min + i * angle_increment [rad]; the first beam's half spacing before
+    angle_min is its own too), -1 where no beam is within half a spacing (the blind side
+    of a laser that does not see all round)."""
+    turn = 2.0 * math.pi
+    a = bearing(y, x) - angle_min
+    while a < 0.0:
+        a += turn
+    while a >= turn:
+        a -= turn
+    beam = int(a / angle_increment + 0.5)
+    if beam < n_beams:
+        return beam
+    return 0 if turn - a <= 0.5 * angle_increment else -1
+
+
+@jit
 def pass_beams(layers, hit, x0, y0, resolution, angle_min, angle_increment, reach2, miss,
                low):
     """Add ``miss`` (clamped at ``low``) to every layer of ``layers`` (L, R, C) float32
     log-odds, in place, at the cells a scan's beams passed and ``hit`` (R, C) bool does not
-    hold: a cell is passed by the beam nearest its bearing (beam i at angle_min + i *
-    angle_increment [rad]) when its centre's squared distance from the laser is below that
-    beam's ``reach2`` (N,) [m^2] (negative: never). The centre of cell (0, 0) lies at
-    (x0, y0) [m] from the laser, cells ``resolution`` [m] apart (row = y)."""
+    hold: a cell is passed by the beam nearest its bearing (:func:`nearest_beam`) when its
+    centre's squared distance from the laser is below that beam's ``reach2`` (N,) [m^2]
+    (negative: never). The centre of cell (0, 0) lies at (x0, y0) [m] from the laser,
+    cells ``resolution`` [m] apart (row = y).
+
+    Along a row the bearing turns one way, so each cell's beam is found from the last
+    one's by stepping over the beams' borders (border j, between beams j - 1 and j, at
+    angle_min + (j - 0.5) angle_increment: which side of it a cell lies on is the sign of
+    a cross product), not by an arctangent per cell, and so is a blind side narrower than
+    half a turn; where the row passes so near the laser that one cell's step turns the
+    bearing by nearly half a turn, or the last cell was blind on a wider blind side, the
+    arctangent is taken."""
     n_beams = reach2.shape[0]
-    turn, per_beam, farthest = 2.0 * math.pi, 1.0 / angle_increment, reach2.max()
+    farthest = reach2.max()
+    border = angle_min + (np.arange(n_beams + 1) - 0.5) * angle_increment
+    bx, by = np.cos(border), np.sin(border)
+    near = resolution * math.tan(min(angle_increment, 1.0))
+    narrow_blind = n_beams * angle_increment > math.pi    # the blind side, under a half turn
     for r in range(hit.shape[0]):
         y = y0 + r * resolution
+        walk = abs(y) > near
+        beam = -2                              # -2: not known, -1: blind
         for c in range(hit.shape[1]):
             x = x0 + c * resolution
             d2 = x * x + y * y
             if hit[r, c] or not d2 < farthest:
                 continue
-            a = bearing(y, x) - angle_min
-            while a < 0.0:
-                a += turn
-            while a >= turn:
-                a -= turn
-            beam = int(a * per_beam + 0.5)
-            if beam >= n_beams or not d2 < reach2[beam]:
+            if beam == -1 and walk and narrow_blind and by[0] * x - bx[0] * y > 0.0 \
+                    and bx[n_beams] * y - by[n_beams] * x > 0.0:
+                continue               # still blind: past the last border, before the first
+            if beam < 0 or not walk:
+                beam = nearest_beam(x, y, angle_min, angle_increment, n_beams)
+            else:
+                while beam >= 0 and bx[beam] * y - by[beam] * x < 0.0:
+                    beam -= 1                  # clockwise of the beam's lower border
+                while 0 <= beam < n_beams and bx[beam + 1] * y - by[beam + 1] * x >= 0.0:
+                    beam += 1                  # on or past its upper border
+                if not 0 <= beam < n_beams:
+                    beam = nearest_beam(x, y, angle_min, angle_increment, n_beams)
+            if beam < 0 or not d2 < reach2[beam]:
                 continue
             for k in range(layers.shape[0]):
                 v = layers[k, r, c] + miss
