@@ -105,10 +105,14 @@ class TrackerConfig:
 def innovations(P, noise, d):
     """Covariances S (T, C, 2, 2) of the innovations ``d`` (T, C, 2) [m] of C measurements
     with variance ``noise`` (C,) [m^2] per axis against T tracks of covariance ``P`` (T, 4,
-    4), their inverses and the squared Mahalanobis distances (T, C)."""
+    4), their inverses and the squared Mahalanobis distances (T, C) (S is symmetric 2 x 2:
+    inverted in closed form)."""
     S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)
-    Si = np.linalg.inv(S)
-    return S, Si, np.einsum('tci,tcij,tcj->tc', d, Si, d)
+    a, b, c = S[..., 0, 0], S[..., 0, 1], S[..., 1, 1]
+    det = a * c - b * b
+    Si = np.stack([np.stack([c, -b], -1), np.stack([-b, a], -1)], -2) / det[..., None, None]
+    dx, dy = d[..., 0], d[..., 1]
+    return S, Si, (c * dx * dx - 2 * b * dx * dy + a * dy * dy) / det
 
 
 class KalmanTracker:
@@ -139,17 +143,22 @@ class KalmanTracker:
     def _predicted(self, t):
         """State and covariance of every track predicted to time t [s]: ((T, 4), (T, 4, 4))."""
         dt = np.maximum(t - self.stamp, 0.0)
+        if not dt.any():                # at the stamp already (a scan's tracks, just updated)
+            return self.x.copy(), self.P.copy()
         x = self.x.copy()
         x[:, :2] += dt[:, None] * x[:, 2:]
-        F = np.broadcast_to(np.eye(4), (len(dt), 4, 4)).copy()
-        F[:, 0, 2] = F[:, 1, 3] = dt
-        q = self.cfg.accel_noise
-        Q = np.zeros((len(dt), 4, 4))
+        P, t = self.P.copy(), dt[:, None, None]            # F P F^T, F = [[I, dt I], [0, I]]
+        pv, vp, vv = self.P[:, :2, 2:], self.P[:, 2:, :2], self.P[:, 2:, 2:]
+        P[:, :2, :2] += t * (pv + vp) + t * t * vv
+        P[:, :2, 2:] += t * vv
+        P[:, 2:, :2] += t * vv
+        q = self.cfg.accel_noise                           # + Q, white acceleration
         for i in range(2):
-            Q[:, i, i] = q * dt ** 3 / 3
-            Q[:, i, i + 2] = Q[:, i + 2, i] = q * dt ** 2 / 2
-            Q[:, i + 2, i + 2] = q * dt
-        return x, F @ self.P @ F.transpose(0, 2, 1) + Q
+            P[:, i, i] += q * dt ** 3 / 3
+            P[:, i, i + 2] += q * dt ** 2 / 2
+            P[:, i + 2, i] += q * dt ** 2 / 2
+            P[:, i + 2, i + 2] += q * dt
+        return x, P
 
     def update(self, t, centers, radii, in_view=None, partial=None):
         """Take one scan's circle measurements (``centers`` (C, 2) [m], ``radii`` (C,)
@@ -291,11 +300,12 @@ class KalmanTracker:
         unmatched (``rows``, ``cols`` matched; ``d`` (T, C, 2) innovations), paired by
         least distance within ``manoeuvre_gate`` [m] (a walker turning round, which a
         constant-velocity prediction overshoots). -> (track rows, measurement cols)."""
-        free_t = np.setdiff1d(np.arange(d.shape[0]), rows)
-        free_c = np.setdiff1d(np.arange(d.shape[1]), cols)
-        if not len(free_t) or not len(free_c):
-            return np.zeros(0, int), np.zeros(0, int)
+        free_t, free_c = np.ones(d.shape[0], bool), np.ones(d.shape[1], bool)
+        free_t[rows] = free_c[cols] = False
+        free_t, free_c = np.flatnonzero(free_t), np.flatnonzero(free_c)
         dist = np.hypot(d[free_t][:, free_c, 0], d[free_t][:, free_c, 1])
+        if not (dist <= self.cfg.manoeuvre_gate).any():
+            return np.zeros(0, int), np.zeros(0, int)
         r, c = linear_sum_assignment(np.where(dist <= self.cfg.manoeuvre_gate, dist, BIG))
         ok = dist[r, c] <= self.cfg.manoeuvre_gate
         return free_t[r[ok]], free_c[c[ok]]
@@ -306,7 +316,8 @@ class KalmanTracker:
         ``S``, all (T, C, ...)) against a standing model (the position alone, drifting by
         ``standing_drift`` [m^2/s]), and update the standing model."""
         cfg = self.cfg
-        det = np.linalg.det(S[rows, cols])
+        s = S[rows, cols]
+        det = s[:, 0, 0] * s[:, 1, 1] - s[:, 0, 1] * s[:, 1, 0]
         moving = -0.5 * m2[rows, cols] - 0.5 * np.log(det)
         var = self.Ps[rows] + cfg.standing_drift * np.maximum(t - self.seen[rows], 0)
         ds = centers[cols] - self.xs[rows]
