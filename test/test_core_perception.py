@@ -11,7 +11,7 @@ from spsoipf_ros.core.laser import LaserPose, LaserSpec, Scan, cast
 from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig, pass_beams
 from spsoipf_ros.core.perception import Perception
 from spsoipf_ros.core.pose_history import PoseHistory
-from spsoipf_ros.core.segmentation import SegmentationConfig, circles
+from spsoipf_ros.core.segmentation import SegmentationConfig, circles, split_at_peaks
 
 NO_BOXES = np.zeros((0, 4))
 LASER = LaserSpec(noise=0.0)
@@ -86,6 +86,35 @@ def test_two_touching_discs_are_two_circles_and_a_wall_is_none():
     wall = np.array([[2.0, -3.0, 2.1, 3.0]])
     c = measure(take(LASER, [], [], wall))
     assert len(c.radii) == 0 and np.all(c.member == -1)
+
+
+def cut_at_peaks(r, s, e, shortest, prominence):
+    """The splitting rule written out recursively: [(start, end), ...] of ranges r[s..e]."""
+    if e - s + 1 >= shortest:
+        seg = r[s:e + 1]
+        peak = [seg[i] - max(seg[:i].min(), seg[i + 1:].min()) for i in range(1, len(seg) - 1)]
+        i = int(np.argmax(peak)) + 1
+        if peak[i - 1] > prominence:
+            return cut_at_peaks(r, s, s + i - 1, shortest, prominence) + \
+                cut_at_peaks(r, s + i, e, shortest, prominence)
+    return [(s, e)]
+
+
+def test_groups_are_cut_at_every_peak_between_two_objects():
+    """core.segmentation.split_at_peaks (compiled, and uncompiled) against the rule written
+    out recursively, on random ranges of one to four valleys (objects) per group."""
+    rng, cuts = np.random.default_rng(5), 0
+    for _ in range(200):
+        r = np.concatenate([2.0 + rng.uniform(0.0, 0.3) * np.linspace(-1, 1, n) ** 2
+                            + rng.normal(0.0, 0.01, n) for n in rng.integers(2, 15, 4)])
+        starts = np.unique(np.concatenate([[0], rng.integers(1, len(r), 2)]))
+        ends = np.append(starts[1:], len(r)) - 1
+        expect = [p for s, e in zip(starts, ends) for p in cut_at_peaks(r, s, e, 6, 0.05)]
+        cuts += len(expect) - len(starts)
+        for run in (split_at_peaks, getattr(split_at_peaks, 'py_func', split_at_peaks)):
+            got = run(r, starts, ends, 6, 0.05)
+            assert list(zip(*got)) == expect
+    assert cuts > 100
 
 
 def test_a_person_s_two_legs_are_one_circle():

@@ -146,23 +146,48 @@ def _split(ranges, starts, ends, cfg):
     lies farther than the nearest return on each side of it by more than three range
     noises (seen from the laser, a single convex object's ranges fall from its edges to
     its middle with no such peak). Repeated until no group has one: (starts, ends)."""
-    out_s, out_e, todo = [], [], list(zip(starts, ends))
-    prominence = 3.0 * cfg.range_noise + 0.02
-    while todo:
-        s, e = todo.pop()
-        r = ranges[s:e + 1]
-        if len(r) >= 2 * cfg.min_points:
-            left = np.minimum.accumulate(r)
-            right = np.minimum.accumulate(r[::-1])[::-1]
-            peak = r[1:-1] - np.maximum(left[:-2], right[2:])
-            i = int(np.argmax(peak)) + 1
-            if peak[i - 1] > prominence:
-                todo += [(s, s + i - 1), (s + i, e)]
-                continue
-        out_s.append(s)
-        out_e.append(e)
-    order = np.argsort(out_s)
-    return np.array(out_s, int)[order], np.array(out_e, int)[order]
+    return split_at_peaks(ranges, starts, ends, 2 * cfg.min_points,
+                          3.0 * cfg.range_noise + 0.02)
+
+
+@jit
+def split_at_peaks(ranges, starts, ends, shortest, prominence):
+    """The groups (``starts``, ``ends`` (G,), indices into ``ranges`` (K,) [m], in order)
+    cut at the return of each group of ``shortest`` returns or more that stands out most
+    above the nearest return on each side of it, where by more than ``prominence`` [m],
+    and their pieces likewise: (starts, ends), in order."""
+    out_s, out_e = np.empty(len(ranges), np.int64), np.empty(len(ranges), np.int64)
+    stack_s, stack_e = np.empty(len(ranges), np.int64), np.empty(len(ranges), np.int64)
+    left = np.empty(len(ranges))
+    n = 0
+    for g in range(len(starts)):
+        top = 0
+        stack_s[0], stack_e[0] = starts[g], ends[g]
+        while top >= 0:
+            s, e = stack_s[top], stack_e[top]             # the leftmost piece left
+            top -= 1
+            cut = -1
+            if e - s + 1 >= shortest:
+                low = ranges[s]
+                for k in range(s, e + 1):                 # nearest return up to k
+                    low = min(low, ranges[k])
+                    left[k] = low
+                right, best = ranges[e], -np.inf
+                for k in range(e - 1, s, -1):             # k interior, right: beyond k
+                    right = min(right, ranges[k + 1])
+                    peak = ranges[k] - max(left[k - 1], right)
+                    if peak >= best:                      # the first of equal peaks
+                        best, cut = peak, k
+                if not best > prominence:
+                    cut = -1
+            if cut < 0:
+                out_s[n], out_e[n] = s, e
+                n += 1
+            else:                                         # the left piece on top
+                stack_s[top + 1], stack_e[top + 1] = cut, e
+                stack_s[top + 2], stack_e[top + 2] = s, cut - 1
+                top += 2
+    return out_s[:n], out_e[:n]
 
 
 def _merge(points, starts, ends, cfg):
