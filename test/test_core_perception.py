@@ -167,6 +167,15 @@ def test_the_filter_converges_to_a_walker_s_velocity():
     assert tracks.velocity_std[0] > 0 and tracks.position_std[0] < 0.05
 
 
+def test_moving_ids_name_the_tracks_that_move():
+    tr = KalmanTracker()
+    ids = walk(tr, lambda t: np.array([[1.0 + 0.5 * t, 2.0], [3.0, -1.0]]), 30)
+    walker, pillar = ids[-1]
+    assert tr.moving_ids([walker, pillar, -1, tr.next_id]).tolist() == [True, False, False,
+                                                                        False]
+    assert KalmanTracker().moving_ids([0, -1]).tolist() == [False, False]
+
+
 def test_two_crossing_walkers_keep_their_ids():
     tr = KalmanTracker()
     truth = lambda t: np.array([[-2.0 + 0.8 * t, -2.0 + 0.8 * t],    # noqa: E731

@@ -336,6 +336,15 @@ class KalmanTracker:
         return self.confirmed & (self.evidence > self.cfg.moving_evidence) & \
             np.isnan(self.since)
 
+    def moving_ids(self, ids):
+        """(N,) bool: which of ``ids`` (N,) int are tracks that move (:meth:`moving`); ids
+        of no track (-1, or dropped) are not. Ids are kept in increasing order."""
+        ids = np.asarray(ids)
+        row = np.minimum(np.searchsorted(self.ids, ids), max(len(self.ids) - 1, 0))
+        if not len(self.ids):
+            return np.zeros(len(ids), bool)
+        return (self.ids[row] == ids) & self.moving()[row]
+
     def _position_std(self, P):
         """(T,) per-axis position standard deviation [m] of covariances (T, 4, 4)."""
         return np.sqrt(np.maximum((P[:, 0, 0] + P[:, 1, 1]) / 2, 0.0))

@@ -103,8 +103,8 @@ class Perception:
                                   lambda c, r: in_view(scan, origin, c, r), circ.occluded)
         self.tracker.drop(self.map.lookup(walls, self.tracker.x[:, :2]))     # in a wall
         ranges = np.where(scan.clear, np.inf, np.where(scan.returns, scan.ranges, 0.0))
-        still = np.flatnonzero(~np.isin(ids, self.tracker.ids[self.tracker.moving()]))
-        held = np.isin(circ.member, still)               # returns of circles not moving
+        still = ~self.tracker.moving_ids(ids)              # (C,) circles not moving
+        held = np.append(still, False)[circ.member]        # their returns (-1: none)
         loose = (circ.member < 0) & ~circ.wide           # returns too few to fit
         layers = []
         for which in (circ.wide, held | loose, (circ.member >= 0) & ~held):
