@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.kalman_tracker import KalmanTracker, TrackerConfig
+from spsoipf_ros.core.kalman_tracker import KalmanTracker, TrackerConfig, duplicates
 from spsoipf_ros.core.laser import LaserPose, LaserSpec, Scan, cast
 from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig, pass_beams
 from spsoipf_ros.core.perception import Perception
@@ -174,6 +174,28 @@ def test_moving_ids_name_the_tracks_that_move():
     assert tr.moving_ids([walker, pillar, -1, tr.next_id]).tolist() == [True, False, False,
                                                                         False]
     assert KalmanTracker().moving_ids([0, -1]).tolist() == [False, False]
+
+
+def test_a_track_inside_a_better_one_is_a_duplicate_unless_both_pass_each_other():
+    """core.kalman_tracker.duplicates (compiled, and uncompiled) against the rule written
+    out with numpy over all pairs, on random tracks crowded in a 2 m square."""
+    rng, found = np.random.default_rng(4), 0
+    for _ in range(100):
+        n = int(rng.integers(0, 12))
+        x = np.column_stack([rng.uniform(0, 2, (n, 2)), rng.uniform(-1, 1, (n, 2))])
+        radius, moving = rng.uniform(0.05, 0.4, n), rng.uniform(size=n) < 0.5
+        hits, ids = rng.integers(1, 4, n), rng.permutation(n)
+        inside = np.hypot(*(x[:, None, :2] - x[None, :, :2]).transpose(2, 0, 1)) \
+            < np.maximum(radius[:, None], radius[None])
+        passing = moving[:, None] & moving[None] & (np.hypot(
+            *(x[:, None, 2:] - x[None, :, 2:]).transpose(2, 0, 1)) > 0.3)
+        better = (hits[None] > hits[:, None]) | ((hits[None] == hits[:, None])
+                                                 & (ids[None] < ids[:, None]))
+        expect = (inside & ~passing & better).any(axis=1)
+        found += expect.sum()
+        for run in (duplicates, getattr(duplicates, 'py_func', duplicates)):
+            assert run(x, radius, moving, hits, ids, 0.3).tolist() == expect.tolist()
+    assert found > 50
 
 
 def test_two_crossing_walkers_keep_their_ids():

@@ -40,8 +40,8 @@ def test_warm_up_compiles_every_kernel_a_run_calls():
     compiled them already."""
     code = """if True:
         from pathlib import Path
-        from spsoipf_ros.core import (kernels, kinematics, local_map, map_field,
-                                      segmentation, swarm)
+        from spsoipf_ros.core import (kalman_tracker, kernels, kinematics, local_map,
+                                      map_field, segmentation, swarm)
         from spsoipf_ros.core.closed_loop import run
         from spsoipf_ros.core.config import PlannerConfig
         from spsoipf_ros.core.perception import Perception
@@ -49,8 +49,8 @@ def test_warm_up_compiles_every_kernel_a_run_calls():
         from spsoipf_ros.core.scenario import load_scenario
         def signatures():
             return {(m.__name__, n): len(getattr(m, n).signatures)
-                    for m in (kernels, kinematics, local_map, map_field, segmentation,
-                              swarm) for n in dir(m)
+                    for m in (kalman_tracker, kernels, kinematics, local_map, map_field,
+                              segmentation, swarm) for n in dir(m)
                     if hasattr(getattr(m, n), 'signatures')}
         warm_up(PlannerConfig())
         Perception.warm_up()

@@ -48,6 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from .compiled import jit
 from .types import Tracks
 
 CHI2_GATE = 13.8
@@ -102,17 +103,46 @@ class TrackerConfig:
     passing_speed: float = 0.3
 
 
-def innovations(P, noise, d):
-    """Covariances S (T, C, 2, 2) of the innovations ``d`` (T, C, 2) [m] of C measurements
-    with variance ``noise`` (C,) [m^2] per axis against T tracks of covariance ``P`` (T, 4,
-    4), their inverses and the squared Mahalanobis distances (T, C) (S is symmetric 2 x 2:
-    inverted in closed form)."""
-    S = P[:, None, :2, :2] + noise[None, :, None, None] * np.eye(2)
-    a, b, c = S[..., 0, 0], S[..., 0, 1], S[..., 1, 1]
-    det = a * c - b * b
-    Si = np.stack([np.stack([c, -b], -1), np.stack([-b, a], -1)], -2) / det[..., None, None]
+def innovations(P, noise):
+    """Covariances (A, 2, 2) of the innovations of A measurements of variance ``noise``
+    (A,) [m^2] per axis against tracks of covariance ``P`` (A, 4, 4), and their inverses
+    (symmetric 2 x 2: in closed form)."""
+    S = P[:, :2, :2] + noise[:, None, None] * np.eye(2)
+    a, b, c = S[:, 0, 0], S[:, 0, 1], S[:, 1, 1]
+    Si = np.stack([np.stack([c, -b], -1), np.stack([-b, a], -1)], -2)
+    return S, Si / (a * c - b * b)[:, None, None]
+
+
+def mahalanobis(P, noise, d):
+    """Squared Mahalanobis distances (T, C) of the innovations ``d`` (T, C, 2) [m] of C
+    measurements of variance ``noise`` (C,) [m^2] per axis against T tracks of covariance
+    ``P`` (T, 4, 4)."""
+    a, b, c = P[:, None, 0, 0] + noise[None], P[:, None, 0, 1], P[:, None, 1, 1] + noise[None]
     dx, dy = d[..., 0], d[..., 1]
-    return S, Si, (c * dx * dx - 2 * b * dx * dy + a * dy * dy) / det
+    return (c * dx * dx - 2 * b * dx * dy + a * dy * dy) / (a * c - b * b)
+
+
+@jit
+def duplicates(x, radius, moving, hits, ids, passing_speed):
+    """(T,) bool: the tracks (states ``x`` (T, 4), ``radius`` (T,) [m], ``moving`` (T,)
+    bool, ``hits`` and ``ids`` (T,) int) whose centre lies inside the disc of another with
+    more hits (or as many and an older id), unless both move with velocities more than
+    ``passing_speed`` [m/s] apart."""
+    n = len(ids)
+    out = np.zeros(n, np.bool_)
+    for i in range(n):
+        for j in range(n):
+            if hits[j] < hits[i] or (hits[j] == hits[i] and not ids[j] < ids[i]):
+                continue
+            dx, dy = x[i, 0] - x[j, 0], x[i, 1] - x[j, 1]
+            if not np.sqrt(dx * dx + dy * dy) < max(radius[i], radius[j]):
+                continue
+            du, dv = x[i, 2] - x[j, 2], x[i, 3] - x[j, 3]
+            if moving[i] and moving[j] and np.sqrt(du * du + dv * dv) > passing_speed:
+                continue
+            out[i] = True
+            break
+    return out
 
 
 class KalmanTracker:
@@ -184,13 +214,13 @@ class KalmanTracker:
         assigned = np.full(len(centers), -1)
         if len(x) and len(centers):
             d = centers[None] - x[:, None, :2]                       # (T, C, 2)
-            S, Si, m2 = innovations(P, noise, d)
+            m2 = mahalanobis(P, noise, d)
             gated = (m2 <= CHI2_GATE) & (np.hypot(d[..., 0], d[..., 1]) <= cfg.gate_distance)
             merged = gated[self.moving()].sum(axis=0) >= 2        # (C,) two walkers as one
             if merged.any():
                 partial = partial | merged
                 noise = np.where(partial, cfg.partial_noise, cfg.measurement_noise) ** 2
-                S, Si, m2 = innovations(P, noise, d)
+                m2 = mahalanobis(P, noise, d)
             cost = np.where(gated, m2, BIG)
             rows, cols = linear_sum_assignment(cost)
             ok = gated[rows, cols]
@@ -198,11 +228,12 @@ class KalmanTracker:
             turned = self._manoeuvres(rows, cols, d)
             if len(turned[0]):                  # a fresh velocity for the turned ones
                 P[turned[0], 2:, 2:] += cfg.initial_speed ** 2 * np.eye(2)
-                S, Si, m2 = innovations(P, noise, d)
+                m2 = mahalanobis(P, noise, d)
                 rows, cols = np.append(rows, turned[0]), np.append(cols, turned[1])
             assigned[cols] = rows
-            self._weigh(rows, cols, centers, noise, d, m2, S, t)
-            K = P[rows][:, :, :2] @ Si[rows, cols]                  # (A, 4, 2)
+            S, Si = innovations(P[rows], noise[cols])
+            self._weigh(rows, cols, centers, noise, m2, S, t)
+            K = P[rows][:, :, :2] @ Si                              # (A, 4, 2)
             x[rows] += np.einsum('aij,aj->ai', K, d[rows, cols])
             I_KH = np.eye(4) - K @ np.eye(2, 4)
             self.P[rows] = I_KH @ P[rows]
@@ -252,17 +283,8 @@ class KalmanTracker:
     def _duplicates(self):
         """(T,) bool: tracks whose centre lies inside another track's disc that has more
         hits (ties: the younger id goes), but for two moving ones passing each other."""
-        if len(self.ids) < 2:
-            return np.zeros(len(self.ids), bool)
-        d = np.hypot(*(self.x[:, None, :2] - self.x[None, :, :2]).transpose(2, 0, 1))
-        inside = d < np.maximum(self.radius[:, None], self.radius[None])
-        moving = self.moving()
-        du = self.x[:, None, 2:] - self.x[None, :, 2:]
-        inside &= ~(moving[:, None] & moving[None] & (
-            np.hypot(du[..., 0], du[..., 1]) > self.cfg.passing_speed))
-        better = (self.hits[None] > self.hits[:, None]) | (
-            (self.hits[None] == self.hits[:, None]) & (self.ids[None] < self.ids[:, None]))
-        return (inside & better).any(axis=1)
+        return duplicates(self.x, self.radius, self.moving(), self.hits, self.ids,
+                          self.cfg.passing_speed)
 
     def drop(self, which):
         """Drop the tracks where ``which`` (T,) bool holds."""
@@ -310,14 +332,14 @@ class KalmanTracker:
         ok = dist[r, c] <= self.cfg.manoeuvre_gate
         return free_t[r[ok]], free_c[c[ok]]
 
-    def _weigh(self, rows, cols, centers, noise, d, m2, S, t):
+    def _weigh(self, rows, cols, centers, noise, m2, S, t):
         """Weigh the assigned measurements (tracks ``rows``, measurements ``cols``) under
-        the constant-velocity filter (innovations ``d``, Mahalanobis ``m2``, covariances
-        ``S``, all (T, C, ...)) against a standing model (the position alone, drifting by
-        ``standing_drift`` [m^2/s]), and update the standing model."""
+        the constant-velocity filter (squared Mahalanobis distances ``m2`` (T, C), the
+        pairs' innovation covariances ``S`` (A, 2, 2)) against a standing model (the
+        position alone, drifting by ``standing_drift`` [m^2/s]), and update the standing
+        model."""
         cfg = self.cfg
-        s = S[rows, cols]
-        det = s[:, 0, 0] * s[:, 1, 1] - s[:, 0, 1] * s[:, 1, 0]
+        det = S[:, 0, 0] * S[:, 1, 1] - S[:, 0, 1] * S[:, 1, 0]
         moving = -0.5 * m2[rows, cols] - 0.5 * np.log(det)
         var = self.Ps[rows] + cfg.standing_drift * np.maximum(t - self.seen[rows], 0)
         ds = centers[cols] - self.xs[rows]
