@@ -41,7 +41,7 @@ def test_warm_up_compiles_every_kernel_a_run_calls():
     code = """if True:
         from pathlib import Path
         from spsoipf_ros.core import (kalman_tracker, kernels, kinematics, local_map,
-                                      map_field, segmentation, swarm)
+                                      map_field, segmentation, swarm, tracking)
         from spsoipf_ros.core.closed_loop import run
         from spsoipf_ros.core.config import PlannerConfig
         from spsoipf_ros.core.perception import Perception
@@ -50,7 +50,7 @@ def test_warm_up_compiles_every_kernel_a_run_calls():
         def signatures():
             return {(m.__name__, n): len(getattr(m, n).signatures)
                     for m in (kalman_tracker, kernels, kinematics, local_map, map_field,
-                              segmentation, swarm) for n in dir(m)
+                              segmentation, swarm, tracking) for n in dir(m)
                     if hasattr(getattr(m, n), 'signatures')}
         warm_up(PlannerConfig())
         Perception.warm_up()

@@ -22,6 +22,7 @@ from .swarm import (
     remember,
     to_commands,
 )
+from .tracking import TrackTable
 from .types import RobotState, Tracks, finite_array
 
 
@@ -311,10 +312,10 @@ OPTIMISERS = {'swarm': _swarm, 'grid': _grid, 'gradient': _gradient}
 def warm_up(cfg):
     """Two ticks of ``cfg`` on a made-up scene (a walker coming at the robot, a disc
     standing, a wall, a path to follow, a cost-to-go, a line of sight; the second moves the
-    swarm of the first) and a pose carried by dead reckoning, so that the core's compiled
-    kernels (core.compiled) are compiled, or loaded from numba's cache, before a real
-    tick would wait for them (a second each, the first time). Returns the second tick's
-    StepResult."""
+    swarm of the first), a pose carried by dead reckoning and a track table fed, so that
+    the core's compiled kernels (core.compiled) are compiled, or loaded from numba's
+    cache, before a real tick would wait for them (a second each, the first time).
+    Returns the second tick's StepResult."""
     tracks = Tracks(np.array([[0.9, 0.2], [1.5, -0.8]]), np.array([0.3, 0.2]),
                     np.array([[-0.8, 0.0], [0.0, 0.0]]))
     wall = np.zeros((30, 30), dtype=bool)
@@ -323,6 +324,9 @@ def warm_up(cfg):
     StaticWorld(tracks.centers, tracks.radii, walls.boxes, walls).visible(
         np.zeros((1, 2)), np.ones((1, 2)), 0.3, 0.05)           # the guidance's sight line
     dead_reckon((0.0, 0.0, 0.0), 0.0, 0.1, [(0.0, 0.5, 0.1)])  # the node's pose carried
+    table = TrackTable()                                        # and its obstacle tracks
+    for k in range(3):
+        table.update_many(['walker'], tracks.centers[:1] + 0.1 * k, tracks.radii[:1], [0.1 * k])
     step = None
     for _ in range(2):
         step = plan(RobotState(0.0, 0.0, 0.0, 0.5, 0.0), np.array([3.0, 0.0]), tracks, cfg,

@@ -2,6 +2,7 @@
 held in arrays and updated a batch of observations at a time."""
 import numpy as np
 
+from .compiled import jit
 from .types import Tracks
 
 MIN_STEP = 1e-6
@@ -33,6 +34,90 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype, value
     '_hist_y': ((HISTORY,), float, 0.0),
     '_next': ((), int, 0),                  # the ring's column written next
 }
+
+
+@jit
+def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, vel_std,
+               hist_t, hist_x, hist_y, next_col, window, smoothing, still_speed):
+    """Record the observations ``p`` (K, 2) [m] at ``t`` (K,) [s] of the table's ``rows``
+    (K,) (distinct, each newer than the row's stamp) and fit each row again, in place on
+    the table's columns (see TrackTable and _COLUMNS): a manoeuvre's reset, the ring's
+    new entry, the least-squares line over the last ``window`` [s] (at least the last two
+    observations), its scatter low-pass filtered with ``smoothing``, the standard
+    deviations of position and slope, the filtered velocity and whether it stands still
+    (below ``still_speed`` [m/s])."""
+    size = hist_t.shape[1]
+    use = np.empty(size, np.bool_)
+    for k in range(len(rows)):
+        r, px, py, tk = rows[k], p[k, 0], p[k, 1], t[k]
+        ahead = tk - stamp[r] if observed[r] else 0.0
+        mx, my = px - pos[r, 0] - ahead * vel[r, 0], py - pos[r, 1] - ahead * vel[r, 1]
+        miss = np.sqrt(mx * mx + my * my)
+        spread = np.sqrt(scatter[r] + pos_std[r] ** 2 + (ahead * vel_std[r]) ** 2)
+        turned = observed[r] and miss > max(TURN_SIGMAS * spread, TURN_FLOOR)
+        if turned:                      # keep only the last observation before this one
+            last = (next_col[r] - 1) % size
+            for j in range(size):
+                if j != last:
+                    hist_t[r, j] = np.nan
+            observed[r] = False         # the new slope unfiltered
+        col = next_col[r]
+        hist_t[r, col], stamp[r] = tk, tk
+        hist_x[r, col], hist_y[r, col] = px, py
+        next_col[r] = (col + 1) % size
+        prev = (col - 1) % size
+        seen_before = np.isfinite(hist_t[r, prev])
+        n, t_sum, x_sum, y_sum = 0, 0.0, 0.0, 0.0
+        for j in range(size):
+            rel = hist_t[r, j] - tk
+            use[j] = rel >= -window or (j == prev and seen_before)
+            if use[j]:
+                n += 1
+                t_sum += rel
+                x_sum += hist_x[r, j]
+                y_sum += hist_y[r, j]
+        t_mean, x_mean, y_mean = t_sum / n, x_sum / n, y_sum / n
+        var, sx, sy = 0.0, 0.0, 0.0
+        for j in range(size):
+            if use[j]:
+                tc = hist_t[r, j] - tk - t_mean
+                var += tc * tc
+                sx += tc * hist_x[r, j]
+                sy += tc * hist_y[r, j]
+        if var == 0.0:
+            var = 1.0
+        slope_x, slope_y = sx / var, sy / var                     # [m/s]
+        fit_x, fit_y = x_mean - slope_x * t_mean, y_mean - slope_y * t_mean
+        if not seen_before:
+            fit_x, fit_y = px, py
+        res = 0.0
+        for j in range(size):
+            if use[j]:
+                rel = hist_t[r, j] - tk
+                rx = hist_x[r, j] - fit_x - slope_x * rel
+                ry = hist_y[r, j] - fit_y - slope_y * rel
+                res += rx * rx + ry * ry
+        fresh = res / (2.0 * max(n - 2, 1))                      # per axis [m^2]
+        old = scatter[r]
+        sc = old
+        if n >= 3:
+            sc = smoothing * fresh + (1.0 - smoothing) * old if old > 0 else fresh
+        if turned:
+            sc = max(sc, miss * miss / 2)
+        scatter[r] = sc
+        pos_std[r] = np.sqrt(sc * (1.0 / n + t_mean * t_mean / var))
+        vel_std[r] = np.sqrt(sc / var)
+        if observed[r]:
+            slope_x = smoothing * slope_x + (1.0 - smoothing) * vel[r, 0]
+            slope_y = smoothing * slope_y + (1.0 - smoothing) * vel[r, 1]
+        vel[r, 0], vel[r, 1] = (slope_x, slope_y) if seen_before else (0.0, 0.0)
+        observed[r] = seen_before
+        pos[r, 0], pos[r, 1] = fit_x, fit_y
+        if seen_before and np.sqrt(vel[r, 0] ** 2 + vel[r, 1] ** 2) < still_speed:
+            if not since[r] <= tk:
+                since[r] = tk
+        else:
+            since[r] = np.nan
 
 
 class TrackTable:
@@ -134,63 +219,10 @@ class TrackTable:
         self._radius[rows] = r
 
         new = ~same
-        rows, p, t = rows[new], p[new], t[new]
-        tracked = self._observed[rows]
-        ahead = np.where(tracked, t - self._stamp[rows], 0.0)[:, None]
-        miss = np.hypot(*(p - self._pos[rows] - ahead * self._vel[rows]).T)
-        spread = np.sqrt(self._scatter[rows] + self._pos_std[rows] ** 2
-                         + (ahead[:, 0] * self._vel_std[rows]) ** 2)
-        turned = tracked & (miss > np.maximum(TURN_SIGMAS * spread, TURN_FLOOR))
-        if turned.any():                 # keep only the last observation before this one
-            ring = self._hist_t[rows[turned]]
-            last_col = (self._next[rows[turned]] - 1) % HISTORY
-            kept = ring[np.arange(len(ring)), last_col]
-            ring[:] = np.nan
-            ring[np.arange(len(ring)), last_col] = kept
-            self._hist_t[rows[turned]] = ring
-            self._observed[rows[turned]] = False          # the new slope unfiltered
-        col = self._next[rows]
-        self._hist_t[rows, col], self._stamp[rows] = t, t
-        self._hist_x[rows, col], self._hist_y[rows, col] = p[:, 0], p[:, 1]
-        self._next[rows] = (col + 1) % HISTORY
-        prev = (col - 1) % HISTORY
-        seen_before = np.isfinite(self._hist_t[rows, prev])
-        rel = self._hist_t[rows] - t[:, None]                     # (K, H) [s], <= 0
-        use = rel >= -self.window                                 # NaN compares False
-        use[np.arange(len(rows)), prev] |= seen_before            # at least the last two
-        n = use.sum(axis=1)
-        x, y = self._hist_x[rows], self._hist_y[rows]
-        t_mean = np.where(use, rel, 0.0).sum(axis=1) / n
-        x_mean, y_mean = (np.where(use, v, 0.0).sum(axis=1) / n for v in (x, y))
-        tc = np.where(use, rel - t_mean[:, None], 0.0)
-        var = np.einsum('ij,ij->i', tc, tc)
-        var[var == 0] = 1.0
-        slope = np.column_stack([np.einsum('ij,ij->i', tc, x), np.einsum('ij,ij->i', tc, y)]) \
-            / var[:, None]                                        # (K, 2) [m/s]
-        fit = np.column_stack([x_mean, y_mean]) - slope * t_mean[:, None]
-        fit = np.where(seen_before[:, None], fit, p)
-        rx = np.where(use, x - fit[:, :1] - slope[:, :1] * rel, 0.0)
-        ry = np.where(use, y - fit[:, 1:] - slope[:, 1:] * rel, 0.0)
-        scatter = (np.einsum('ij,ij->i', rx, rx) + np.einsum('ij,ij->i', ry, ry)) \
-            / (2.0 * np.maximum(n - 2, 1))                        # (K,) per axis [m^2]
-        known = n >= 3
-        old = self._scatter[rows]
-        scatter = np.where(known, np.where(old > 0, self.smoothing * scatter
-                                           + (1.0 - self.smoothing) * old, scatter), old)
-        scatter = np.where(turned, np.maximum(scatter, miss ** 2 / 2), scatter)
-        self._scatter[rows] = scatter
-        self._pos_std[rows] = np.sqrt(scatter * (1.0 / n + t_mean ** 2 / var))
-        self._vel_std[rows] = np.sqrt(scatter / var)
-
-        was = self._observed[rows]
-        vel = np.where(was[:, None], self.smoothing * slope
-                       + (1.0 - self.smoothing) * self._vel[rows], slope)
-        self._vel[rows] = np.where(seen_before[:, None], vel, 0.0)
-        self._observed[rows] = seen_before
-        self._pos[rows] = fit
-        still = seen_before & (np.hypot(*self._vel[rows].T) < self.still_speed)
-        since = self._since[rows]
-        self._since[rows] = np.where(still, np.where(since <= t, since, t), np.nan)
+        fit_tracks(rows[new], p[new], t[new], self._pos, self._stamp, self._vel,
+                   self._observed, self._since, self._scatter, self._pos_std, self._vel_std,
+                   self._hist_t, self._hist_x, self._hist_y, self._next, self.window,
+                   self.smoothing, self.still_speed)
 
     def expire(self, now):
         """Drop tracks last seen more than ``timeout`` before ``now`` [s] (or in its future
