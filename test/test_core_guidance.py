@@ -76,6 +76,52 @@ def test_boxed_in_robot_replans_rotates_then_stops_blocked():
     assert 'rotate' in modes[20:] and 'rotate' not in modes[:19] and modes[-1] == 'stop'
 
 
+def test_a_swarm_collapsed_onto_standing_still_is_sown_afresh_only_while_stalled():
+    """Every particle on the stop command, none moving: while the robot stands without
+    progress for RESOW_AFTER the swarm is sown afresh; moving, or before that, it is kept
+    as it is (a swarm sown every tick would dither)."""
+    from spsoipf_ros.core.navigator import COLLAPSED, RESOW_AFTER
+    from spsoipf_ros.core.swarm import Swarm
+
+    def collapsed(n=CFG.particles):
+        at = np.tile([-CFG.limits.low[0] / (CFG.limits.high[0] - CFG.limits.low[0]), 0.5],
+                     (n, 1))                                  # the stop command, (0, 0)
+        return Swarm(at, np.zeros((n, 2)), at.copy(), np.zeros(n))
+
+    spreads = {}
+    for label, command, stalled in (('standing, stalled', (0.0, 0.0), RESOW_AFTER + 0.5),
+                                    ('standing, not yet', (0.0, 0.0), RESOW_AFTER - 0.5),
+                                    ('moving, stalled', (0.3, 0.0), RESOW_AFTER + 0.5)):
+        nav = Navigator(CFG.with_values(guidance=False), np.random.default_rng(0))
+        nav.set_goal([5.0, 0.0])
+        nav.tick(0.0, RobotState(0.0, 0.0, 0.0, *command), Tracks(), Tracks())
+        nav.progress[1] = -stalled                           # no progress since then
+        nav.swarm, nav.command = collapsed(), np.array(command)
+        nav.tick(0.0, RobotState(0.0, 0.0, 0.0, *command), Tracks(), Tracks())
+        spreads[label] = nav.swarm.spread
+    assert spreads['standing, stalled'] > 0.3
+    assert spreads['standing, not yet'] < COLLAPSED and spreads['moving, stalled'] < COLLAPSED
+
+
+def test_the_recovery_turns_towards_the_path_in_sight_not_the_target_behind_a_block(
+        scenario_dir):
+    """A robot of a BARN-like field stopped 0.1 m before a block, its lookahead target
+    straight ahead beyond the block and its path bending up past the block's corner (as
+    ``barn_scattered_20`` left one, which then stood until it gave up): the recovery
+    rotation turns it left, to the point of the path it can drive to."""
+    from spsoipf_ros.core.map_field import MapField
+    scn = load_scenario(scenario_dir / 'barn_scattered' / 'barn_scattered_20.yaml')
+    walls = MapField.from_grid_map(scn.map)
+    nav = Navigator(CFG, np.random.default_rng(0))
+    nav.set_goal(scn.goal)
+    stuck = RobotState(2.11, 0.33, -0.18)
+    first = nav.tick(0.0, stuck, Tracks(), Tracks(), walls)
+    assert first.mode == 'plan' and not np.any(first.command)     # nothing drives on
+    nav.progress[1] = -(2 * CFG.blocked_timeout / 3 + 0.5)
+    d = nav.tick(0.1, stuck, Tracks(), Tracks(), walls)
+    assert d.mode == 'rotate' and d.command[0] == 0 and d.command[1] > 0
+
+
 def test_navigator_measures_progress_along_the_path():
     nav = Navigator(CFG, np.random.default_rng(0))
     nav.set_goal([5.0, 0.0])

@@ -4,8 +4,9 @@ goal, swarm, command in force, global guidance, progress checking and recovery.
 Per tick: reached (``GOAL_CONFIRM`` ticks in a row)? -> guidance (replanned when due) ->
 progress check (along the guidance's cost-to-go, measured afresh from where the robot is
 when a new field comes; no progress for a third of ``blocked_timeout``: replan; for two
-thirds: rotate in place towards the path; for all of it: blocked) -> one SPSO-IPF step
-(core.planner.plan) down the guidance's cost-to-go.
+thirds: rotate in place towards the point of the path in sight; for all of it: blocked;
+a swarm collapsed while the robot stands without progress among things standing: sown
+afresh) -> one SPSO-IPF step (core.planner.plan) down the guidance's cost-to-go.
 """
 import math
 from dataclasses import dataclass, field
@@ -19,6 +20,16 @@ from .planner import FOLLOW_LOOKAHEAD, StepResult, bearing_to, goal_reached, pla
 
 ALIGNED = 0.2
 """Heading error [rad] at which an in-place recovery rotation ends."""
+RESOW_AFTER = 1.0
+"""Time [s] without progress after which a swarm collapsed (COLLAPSED) while the robot
+stands still among things that stand still too is sown afresh: collapsed onto the stop
+command, every particle there and none moving, it explores nothing more, and where
+nothing around changes it stays so, though a slow turn out of the corner may score
+better. Among things that move (or whose motion is not known yet) the stop is kept: the
+scene changes by itself, and the fixed candidates and manoeuvres still explore."""
+COLLAPSED = 1e-3
+"""Extent of the particles (Swarm.spread, a fraction of each command range) below which the
+swarm has collapsed onto one command."""
 GOAL_CONFIRM = 3
 """Ticks in a row the pose must be within the goal tolerance before the goal counts as
 reached (meanwhile the robot keeps closing in), so one noisy pose just inside does not
@@ -37,6 +48,12 @@ class Decision:
     reason: str = ''
     step: StepResult = None
     info: dict = field(default_factory=dict)
+
+
+def _anything_moves(tracks, cfg):
+    """Whether any of ``tracks`` (core.types.Tracks) moves faster than ``static_speed``
+    or moves as far as anyone knows (velocity not observed yet)."""
+    return bool(np.any(~tracks.observed | (np.hypot(*tracks.velocities.T) > cfg.static_speed)))
 
 
 class Navigator:
@@ -158,7 +175,7 @@ class Navigator:
             target, left, sighted = self.guidance.aims(state.position, goal)
             field = self.guidance.field
             info['replanned'] = True
-        bearing = bearing_to(state, target)
+        bearing = bearing_to(state, sighted)          # where the path can be driven to
         if stalled > 2 * cfg.blocked_timeout / 3 and not self.progress[3]:
             if abs(bearing) > ALIGNED:
                 turn = np.array([0.0, math.copysign(cfg.max_angular_velocity, bearing)])
@@ -168,6 +185,9 @@ class Navigator:
                 self.swarm = None
                 return Decision(self.command, 'navigating', 'rotate', info=info)
             self.progress[3] = True           # aligned: one rotation per stall
+        if stalled > RESOW_AFTER and not np.any(self.command) and self.swarm is not None \
+                and self.swarm.spread < COLLAPSED and not _anything_moves(tracks, cfg):
+            self.swarm = None
         reach = self.guidance.room_ahead(state.position, cfg.max_linear_velocity * cfg.horizon) \
             if field is not None and cfg.static_reach_from_path else math.inf
         follow = self.guidance.ahead(state.position, cfg.max_linear_velocity * cfg.horizon

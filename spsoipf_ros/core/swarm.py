@@ -29,6 +29,11 @@ class Swarm:
     def __len__(self):
         return self.positions.shape[0]
 
+    @property
+    def spread(self):
+        """Largest extent of the positions along either axis of the unit square."""
+        return float(np.ptp(self.positions, axis=0).max()) if len(self) else 0.0
+
     def copy(self):
         return Swarm(self.positions.copy(), self.velocities.copy(),
                      self.best_positions.copy(), self.best_costs.copy())
