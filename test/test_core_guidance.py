@@ -10,7 +10,7 @@ from spsoipf_ros.core.guidance import BRUTE_FORCE, MIN_REPLAN, Guidance, drift, 
 from spsoipf_ros.core.navigator import Navigator
 from spsoipf_ros.core.scenario import load_scenario, parse_scenario
 from spsoipf_ros.core.tracking import TrackTable
-from spsoipf_ros.core.types import RobotState, Tracks
+from spsoipf_ros.core.types import RobotState, Tracks, concat_tracks
 
 CFG = PlannerConfig()
 
@@ -74,6 +74,30 @@ def test_boxed_in_robot_replans_rotates_then_stops_blocked():
                    np.array([o.radius for o in scn.obstacles]), np.zeros((16, 2)))
     modes = [nav.tick(0.1 * k, held, still, still).mode for k in range(35)]
     assert 'rotate' in modes[20:] and 'rotate' not in modes[:19] and modes[-1] == 'stop'
+
+
+def test_a_robot_held_by_something_moving_near_it_waits_instead_of_giving_up():
+    """Boxed in by a ring of pillars, the robot gives its goal up after blocked_timeout;
+    with a walker pacing beside it (within WAIT_NEAR) it keeps waiting; with the walker
+    farther off it gives up as before."""
+    from spsoipf_ros.core.navigator import WAIT_NEAR
+    cfg = CFG.with_values(blocked_timeout=2.0)
+    ring = np.array([[1.2 * math.cos(a), 1.2 * math.sin(a)]
+                     for a in np.linspace(0, 2 * math.pi, 16, endpoint=False)])
+    pillars = Tracks(ring, np.full(16, 0.3), np.zeros((16, 2)))
+    outcomes = {}
+    for label, at in (('none', None), ('near', 0.2 + 0.1 + WAIT_NEAR - 0.3),
+                      ('far', 0.2 + 0.1 + WAIT_NEAR + 2.0)):
+        nav = Navigator(cfg, np.random.default_rng(0))
+        nav.set_goal([4.0, 0.0])
+        tracks = pillars if at is None else concat_tracks(
+            [pillars, Tracks(np.array([[-at, 0.0]]), np.array([0.1]), np.array([[0.0, 0.3]]))])
+        for k in range(30):
+            d = nav.tick(0.1 * k, RobotState(0.0, 0.0, 0.0), tracks, pillars)
+            if d.status != 'navigating':
+                break
+        outcomes[label] = d.status
+    assert outcomes == {'none': 'blocked', 'near': 'navigating', 'far': 'blocked'}
 
 
 def test_a_swarm_collapsed_onto_standing_still_is_sown_afresh_only_while_stalled():

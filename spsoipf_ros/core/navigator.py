@@ -4,9 +4,10 @@ goal, swarm, command in force, global guidance, progress checking and recovery.
 Per tick: reached (``GOAL_CONFIRM`` ticks in a row)? -> guidance (replanned when due) ->
 progress check (along the guidance's cost-to-go, measured afresh from where the robot is
 when a new field comes; no progress for a third of ``blocked_timeout``: replan; for two
-thirds: rotate in place towards the point of the path in sight; for all of it: blocked;
-a swarm collapsed while the robot stands without progress among things standing: sown
-afresh) -> one SPSO-IPF step (core.planner.plan) down the guidance's cost-to-go.
+thirds: rotate in place towards the point of the path in sight; for all of it: blocked,
+unless something moves within WAIT_NEAR; a swarm collapsed while the robot stands without
+progress among things standing: sown afresh) -> one SPSO-IPF step (core.planner.plan)
+down the guidance's cost-to-go.
 """
 import math
 from dataclasses import dataclass, field
@@ -30,6 +31,11 @@ scene changes by itself, and the fixed candidates and manoeuvres still explore."
 COLLAPSED = 1e-3
 """Extent of the particles (Swarm.spread, a fraction of each command range) below which the
 swarm has collapsed onto one command."""
+WAIT_NEAR = 1.0
+"""Distance [m] from the robot's edge within which something that moves keeps a robot
+without progress waiting instead of giving its goal up as blocked: held by people or by
+the robots of its fleet, it is not in a dead end (a robot of a 16-robot circle gave up in
+the crowded centre)."""
 GOAL_CONFIRM = 3
 """Ticks in a row the pose must be within the goal tolerance before the goal counts as
 reached (meanwhile the robot keeps closing in), so one noisy pose just inside does not
@@ -50,10 +56,15 @@ class Decision:
     info: dict = field(default_factory=dict)
 
 
-def _anything_moves(tracks, cfg):
+def _anything_moves(tracks, cfg, position=None, within=math.inf):
     """Whether any of ``tracks`` (core.types.Tracks) moves faster than ``static_speed``
-    or moves as far as anyone knows (velocity not observed yet)."""
-    return bool(np.any(~tracks.observed | (np.hypot(*tracks.velocities.T) > cfg.static_speed)))
+    or moves as far as anyone knows (velocity not observed yet); with ``position`` (2,)
+    [m], of those within ``within`` [m] of the robot's edge there."""
+    moving = ~tracks.observed | (np.hypot(*tracks.velocities.T) > cfg.static_speed)
+    if position is not None:
+        moving &= np.hypot(*(tracks.centers - position).T) - tracks.radii \
+            - cfg.robot_radius <= within
+    return bool(np.any(moving))
 
 
 class Navigator:
@@ -165,7 +176,8 @@ class Navigator:
         info = dict(guided=bool((cfg.guidance or external) and self.guidance.path is not None),
                     external_plan=external, replanned=replanned, stalled_s=stalled,
                     path_left_m=measure, guidance_age_s=now - self.guidance.planned_at)
-        if stalled > cfg.blocked_timeout:
+        if stalled > cfg.blocked_timeout and not _anything_moves(tracks, cfg, state.position,
+                                                                  WAIT_NEAR):
             return self._stop('blocked', 'stop', f'no progress of {cfg.progress_distance} m '
                               f'towards the goal in {cfg.blocked_timeout} s')
         if cfg.guidance and not external and stalled > cfg.blocked_timeout / 3 \
