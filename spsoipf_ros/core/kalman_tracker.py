@@ -177,11 +177,11 @@ class KalmanTracker:
             return self.x.copy(), self.P.copy()
         x = self.x.copy()
         x[:, :2] += dt[:, None] * x[:, 2:]
-        P, t = self.P.copy(), dt[:, None, None]            # F P F^T, F = [[I, dt I], [0, I]]
+        P, h = self.P.copy(), dt[:, None, None]            # F P F^T, F = [[I, dt I], [0, I]]
         pv, vp, vv = self.P[:, :2, 2:], self.P[:, 2:, :2], self.P[:, 2:, 2:]
-        P[:, :2, :2] += t * (pv + vp) + t * t * vv
-        P[:, :2, 2:] += t * vv
-        P[:, 2:, :2] += t * vv
+        P[:, :2, :2] += h * (pv + vp) + h * h * vv
+        P[:, :2, 2:] += h * vv
+        P[:, 2:, :2] += h * vv
         q = self.cfg.accel_noise                           # + Q, white acceleration
         for i in range(2):
             P[:, i, i] += q * dt ** 3 / 3

@@ -79,9 +79,10 @@ class Perception:
 
     @classmethod
     def warm_up(cls):
-        """Compile (or load from numba's cache) the kernels a scan calls (the circle fit,
-        the grid's free-space pass, its distance transform) on a made-up scan of a disc
-        before a wall, so that the first real scan does not wait for them."""
+        """Compile (or load from numba's cache) the kernels a scan calls (the
+        segmentation's, the tracker's, the grid's free-space pass and distance transform)
+        on two made-up scans of a disc before a wall, so that the first real scan does not
+        wait for them."""
         spec = LaserSpec(beams=90, noise=0.0)
         p = cls(local_map=LocalMapConfig(size=4.0, resolution=0.1))
         wall = np.array([[1.5, -1.0, 1.6, 1.0]])
