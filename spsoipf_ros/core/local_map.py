@@ -238,14 +238,15 @@ class LocalMap:
         before = self.occupancy()
         hits, hit = [], np.zeros((n, n), bool)
         none = np.zeros(len(ranges), bool)
+        ends = np.flatnonzero(np.isfinite(ranges))           # every return's cell, once
+        a = angle_min + angle_increment * ends
+        beyond = ranges[ends] + 0.5 * cfg.resolution
+        row, col, inside = self.cell_of(np.column_stack(
+            [origin[0] + beyond * np.cos(a), origin[1] + beyond * np.sin(a)]))
+        cell = row * n + col
         for which in (marks, none if objects is None else objects, none if now is None
                       else now):
-            ends = np.flatnonzero(which & np.isfinite(ranges))
-            a = angle_min + angle_increment * ends
-            beyond = ranges[ends] + 0.5 * cfg.resolution
-            row, col, inside = self.cell_of(np.column_stack(
-                [origin[0] + beyond * np.cos(a), origin[1] + beyond * np.sin(a)]))
-            hits.append(np.unique((row * n + col)[inside]))
+            hits.append(np.unique(cell[inside & np.asarray(which)[ends]]))
             hit.reshape(-1)[hits[-1]] = True
         corner = self.origin + 0.5 * cfg.resolution - np.asarray(origin, dtype=float)
         pass_beams(self.layers, hit, float(corner[0]), float(corner[1]), float(cfg.resolution),
