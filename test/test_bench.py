@@ -183,7 +183,10 @@ def test_step_bench_times_the_pure_loop_on_scenario_files(scenario_dir, capsys):
     assert [r[1:3] for r in rows] == [['0', '0'], ['0', '2']]
     for name, seed, delay, status, end_speed, simulated, wall, per_tick, speed in rows:
         assert status == 'success'
-        assert float(speed) == pytest.approx(float(simulated) / float(wall), rel=0.05)
+        # the printed figures are rounded: the ratio lies within their half last digits
+        lo = (float(simulated) - 0.05) / (float(wall) + 0.0005)
+        hi = (float(simulated) + 0.05) / (float(wall) - 0.0005)
+        assert lo - 0.05 <= float(speed) <= hi + 0.05
         assert float(per_tick) > 0
     assert float(rows[1][5]) == pytest.approx(float(rows[0][5]) + 2.0, abs=0.15)  # stood 2 s
     assert lines[-1] == '| 2 | success 1 |'

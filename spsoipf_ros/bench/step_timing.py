@@ -155,7 +155,7 @@ def time_loop(paths, delays=(0.0,), perception='tracks', seeds=1):
                                      and speed > MOVING_CONTACT else '')
             outcomes[delay][status] = outcomes[delay].get(status, 0) + 1
             print(f'| {scn.name} | {seed} | {delay:g} | {world.status} | {speed:.2f} | '
-                  f'{world.t:.1f} | {wall:.2f} | {1e3 * wall / max(len(decisions), 1):.2f} | '
+                  f'{world.t:.1f} | {wall:.3f} | {1e3 * wall / max(len(decisions), 1):.2f} | '
                   f'{world.t / wall:.1f} |', flush=True)
     print('\n| start delay [s] | outcomes |\n|---:|---|')
     for delay, counts in outcomes.items():
