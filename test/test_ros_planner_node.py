@@ -1,4 +1,5 @@
 """The planner node's contract: parameters, stale input, frames, bounds, send_goal."""
+import gc
 import os
 import pathlib
 import signal
@@ -89,6 +90,21 @@ def test_moves_towards_goal_within_bounds_then_stale_odometry_stops(rig):
     assert len(probe.cmds) == n                                # one zero, then silence
     moving = next(i for i, (v, _) in enumerate(probe.cmds) if v > 0)
     assert probe.cmds[moving:].count((0.0, 0.0)) == 1         # (an idle zero may precede)
+
+
+def test_what_lives_on_after_start_up_is_left_out_of_later_collections(rig):
+    """The planner freezes what start-up made (modules, compiled kernels, ROS: a full
+    collection of it took 30-60 ms, a stall in whichever tick it fell), so the oldest
+    generation holds only what came since, and a tick still runs after a collection."""
+    planner, probe, executor = rig
+    frozen = gc.get_freeze_count()
+    assert frozen > 50_000
+    assert len(gc.get_objects(generation=2)) < frozen / 10
+    gc.collect()
+    probe.send_odom()
+    probe.send_goal(5.0, 0.0)
+    assert drive(executor, probe, lambda: len(probe.cmds) > 3)
+    assert all(np.isfinite(c).all() for c in probe.cmds)
 
 
 def test_after_an_odometry_gap_the_command_ramps_up_from_the_stop(rig):

@@ -1,6 +1,7 @@
 """The ``spsoipf_planner`` node: odometry, goal, obstacle tracks and laser scans in; one
 SPSO-IPF epoch per control tick; a clamped ``cmd_vel`` out. Plumbing only: convert, cache,
 call, publish."""
+import gc
 import time
 from collections import deque
 
@@ -115,6 +116,8 @@ class PlannerNode(Node):
         self.configure()
         warm_up(self.cfg)             # compile (or load) the core's kernels now, not in a tick
         Perception.warm_up()          # and the laser's, not at the first scan
+        gc.collect()                  # and leave what lives on (modules, kernels, ROS) out of
+        gc.freeze()                   # every later collection: a full one took 30-60 ms
         if self.worker is not None and not self.worker.wait_ready(WORKER_START):
             self.get_logger().warn(f'guidance worker not up after {WORKER_START} s: the first '
                                    'goals may be planned without guidance for a while')
