@@ -94,7 +94,7 @@ def test_moves_towards_goal_within_bounds_then_stale_odometry_stops(rig):
 
 def test_what_lives_on_after_start_up_is_left_out_of_later_collections(rig):
     """The planner freezes what start-up made (modules, compiled kernels, ROS: a full
-    collection of it took 30-60 ms, a stall in whichever tick it fell), so the oldest
+    collection of it took 50-180 ms, a stall in whichever tick it fell), so the oldest
     generation holds only what came since, and a tick still runs after a collection."""
     planner, probe, executor = rig
     frozen = gc.get_freeze_count()

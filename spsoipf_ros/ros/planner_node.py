@@ -117,7 +117,7 @@ class PlannerNode(Node):
         warm_up(self.cfg)             # compile (or load) the core's kernels now, not in a tick
         Perception.warm_up()          # and the laser's, not at the first scan
         gc.collect()                  # and leave what lives on (modules, kernels, ROS) out of
-        gc.freeze()                   # every later collection: a full one took 30-60 ms
+        gc.freeze()                   # every later collection: a full one took 50-180 ms
         if self.worker is not None and not self.worker.wait_ready(WORKER_START):
             self.get_logger().warn(f'guidance worker not up after {WORKER_START} s: the first '
                                    'goals may be planned without guidance for a while')
