@@ -89,6 +89,20 @@ def test_an_arrived_robot_parks_and_is_an_obstacle():
     assert world.bodies[1].status == 'success' and world.status == 'collision'
 
 
+def test_a_robot_parked_at_its_goal_says_no_more_intents():
+    # it plans no more once parked, as a planner node that stopped publishes nothing; its
+    # last plan, stamped anew each tick, had its peers predict it driving on for ever
+    from spsoipf_ros.core.closed_loop import _Driver
+    scn = parse_scenario(two())
+    world = World(scn)
+    driver = _Driver(scn.robots[0], PlannerConfig(), 0, None, True)
+    rng = np.random.default_rng(0)
+    driver.tick(world, 0, None, True, False, None, None, rng)
+    assert driver.intent('r0', world.t, world.bodies[0]) is not None
+    world.bodies[0].status = 'success'
+    assert driver.intent('r0', world.t, world.bodies[0]) is None
+
+
 def test_tracks_follow_their_path_and_concat_keeps_it():
     cv = Tracks(np.array([[0.0, 0.0]]), np.array([0.2]), np.array([[1.0, 0.0]]))
     bend = np.array([[0.0, 0.0]]) + np.stack([np.zeros(10), np.arange(10) * PATH_DT], 1)

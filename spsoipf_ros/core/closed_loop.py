@@ -72,8 +72,10 @@ class _Driver:
         return self.command
 
     def intent(self, name, now, body):
-        """This robot's plan of the last tick as an Intent, or None."""
-        step = self.decisions[-1].step if self.decisions else None
+        """This robot's plan of the last tick as an Intent, or None (none once its body is
+        no longer running: parked at its goal, it plans no more, as a planner node that
+        stopped publishes nothing)."""
+        step = self.decisions[-1].step if self.decisions and body.status == 'running' else None
         if step is None or step.path is None:
             return None
         points = np.vstack([[body.x, body.y], step.path[:, :2]])
