@@ -56,6 +56,7 @@
     fleet_priority: name
     intent_timeout: 0.5
     intent_gate: 0.5
+    fleet_roundabout: 1.5
     static_speed: 0.05
     static_time: 0.3
     cost_terms: [attraction, repulsion, kinematic, speed, smoothness, heading, barrier, people,

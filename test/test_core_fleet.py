@@ -103,6 +103,49 @@ def test_a_robot_parked_at_its_goal_says_no_more_intents():
     assert driver.intent('r0', world.t, world.bodies[0]) is None
 
 
+def crossing_peers(n, behind=False):
+    """Tracks of n peers whose paths cross the x axis at x = 2 (or -2) over the next 3 s,
+    and one walker (not a peer) crossing there too."""
+    t = np.arange(PATH_STEPS)[None, :, None] * PATH_DT
+    x0 = -2.0 if behind else 2.0
+    starts = np.array([[x0, -1.5], [x0 + 0.3, 1.5], [x0 - 0.2, -1.2], [x0, 0.0]])[:n + 1]
+    v = np.array([[0.0, 0.8], [0.0, -0.8], [0.0, 0.6], [0.0, 0.0]])[:n + 1]
+    path = starts[:, None] + t * v[:, None]
+    return Tracks(starts, np.full(n + 1, 0.2), v, path=path,
+                  peer=np.arange(n + 1) < n)
+
+
+def test_the_roundabout_aims_right_of_where_peers_cross_the_course():
+    from spsoipf_ros.core.intents import roundabout_point
+    here, goal = np.zeros(2), np.array([5.0, 0.0])
+    point = roundabout_point(here, goal, crossing_peers(2), 1.5)
+    assert point is not None
+    assert 1.5 < point[0] < 2.5 and point[1] == pytest.approx(-1.5, abs=0.2)   # right of them
+    assert roundabout_point(here, goal, crossing_peers(1), 1.5) is None      # one: a swap
+    assert roundabout_point(here, goal, crossing_peers(2, behind=True), 1.5) is None
+    assert roundabout_point(here, np.array([1.0, 0.0]), crossing_peers(2), 1.5) is None
+    plain = crossing_peers(2)
+    assert roundabout_point(here, goal, Tracks(plain.centers, plain.radii, plain.velocities),
+                            1.5) is None                                     # no intents
+
+
+@pytest.mark.parametrize('radius', [0.0, 1.5])
+def test_a_circle_of_robots_turns_one_way_round_its_centre_with_the_roundabout(
+        scenario_dir, radius):
+    world, decisions = run_fleet(load_scenario(scenario_dir / 'fleet' / 'circle_swap_01.yaml'),
+                                 PlannerConfig(fleet_roundabout=radius))
+    assert all(b.status == 'success' for b in world.bodies)
+    turning, nearest = [], []          # each robot's angular momentum round (0, 0), closest
+    for b in world.bodies:
+        rows = np.array(b.rows)
+        x, y, v = rows[:, 1], rows[:, 2], np.diff(rows[:, 1:3], axis=0)
+        turning.append(float(np.sum(x[:-1] * v[:, 1] - y[:-1] * v[:, 0])))
+        nearest.append(float(np.hypot(x, y).min()))
+    used = [any(d.info.get('roundabout') for d in ds) for ds in decisions]
+    round_it = all(m > 5.0 for m in turning) and min(nearest) > 0.5   # all anticlockwise
+    assert all(used) and round_it if radius else not any(used) and not round_it
+
+
 def test_tracks_follow_their_path_and_concat_keeps_it():
     cv = Tracks(np.array([[0.0, 0.0]]), np.array([0.2]), np.array([[1.0, 0.0]]))
     bend = np.array([[0.0, 0.0]]) + np.stack([np.zeros(10), np.arange(10) * PATH_DT], 1)

@@ -141,6 +141,10 @@ PARAMETERS = {
                            0.01, 10.0),
     'intent_gate': Spec(0.5, 'Largest distance between where an intent puts its robot now '
                         'and the track it is matched to [m]', 0.01, 5.0),
+    'fleet_roundabout': Spec(1.5, 'Where the intents of two or more peers cross its course '
+                             'ahead, a robot aims this far [m] to the right of where they '
+                             'cross, keeping the crowd on its left as at a roundabout, '
+                             'instead of along the guidance; 0: off', 0.0, 10.0),
     'static_speed': Spec(0.05, 'A track slower than this counts as standing still [m/s]',
                          0.0, 10.0),
     'static_time': Spec(0.3, 'A track still for this long joins the static world [s]',

@@ -54,6 +54,48 @@ class Intent:
         return out
 
 
+ROUNDABOUT_CORRIDOR = 0.8
+"""[m] A peer's intent passing this near a robot's straight course to its goal crosses it."""
+ROUNDABOUT_AHEAD = 4.0
+"""[m] How far along that course crossings count."""
+ROUNDABOUT_STEPS = 30
+"""Points of each peer's path looked at (at PATH_DT: its next 3 s)."""
+ROUNDABOUT_PEERS = 2
+"""Peers that must cross the course for the roundabout to act (one peer is a swap or a
+door, which the priority rule settles)."""
+
+
+def roundabout_point(position, goal, tracks, radius):
+    """Where a robot at ``position`` (2,) [m] bound for ``goal`` (2,) [m] aims when the
+    paths (core.types.Tracks.path) of ROUNDABOUT_PEERS or more of the fleet's peers
+    (Tracks.peer) cross its straight course within ROUNDABOUT_AHEAD: ``radius`` [m] to the
+    right of the mean of where they cross it, so that every robot of a crowd converging on
+    one place keeps that place on its left and they turn round it one way (a roundabout)
+    instead of queueing for it. -> (2,) [m], or None where the rule does not act."""
+    if tracks.peer is None or tracks.path is None or tracks.peer.sum() < ROUNDABOUT_PEERS:
+        return None
+    position, goal = np.asarray(position, dtype=float), np.asarray(goal, dtype=float)
+    course = goal - position
+    length = float(np.hypot(*course))
+    if length < 1e-6:
+        return None
+    u = course / length
+    rel = tracks.path[tracks.peer][:, :ROUNDABOUT_STEPS] - position       # (J, S, 2)
+    along, across = rel @ u, rel @ np.array([-u[1], u[0]])
+    near = (np.abs(across) < ROUNDABOUT_CORRIDOR) & (along > 0) \
+        & (along < min(length, ROUNDABOUT_AHEAD))
+    crossing = near.any(axis=1)
+    if crossing.sum() < ROUNDABOUT_PEERS:
+        return None
+    where = rel[crossing] + position                                      # (J', S, 2)
+    centre = np.mean([w[n].mean(axis=0) for w, n in zip(where, near[crossing])], axis=0)
+    d = centre - position
+    dist = float(np.hypot(*d))
+    if dist < 0.3 or d @ u <= 0:              # on it already, or behind
+        return None
+    return centre + radius * np.array([d[1], -d[0]]) / dist
+
+
 def name_key(name):
     """Sort key of a robot name, numbers by value: r2 before r10."""
     return tuple((0, int(part), '') if part.isdigit() else (1, 0, part)

@@ -16,6 +16,7 @@ import numpy as np
 
 from .guidance import Guidance, same_goal, world_from
 from .guidance_worker import Request
+from .intents import roundabout_point
 from .kinematics import ramp
 from .planner import FOLLOW_LOOKAHEAD, StepResult, bearing_to, goal_reached, plan
 
@@ -204,8 +205,15 @@ class Navigator:
             if field is not None and cfg.static_reach_from_path else math.inf
         follow = self.guidance.ahead(state.position, cfg.max_linear_velocity * cfg.horizon
                                      + FOLLOW_LOOKAHEAD) if cfg.guidance or external else None
+        to_go = field if cfg.guidance_cost_to_go else None
+        turn = roundabout_point(state.position, goal, tracks, cfg.fleet_roundabout) \
+            if cfg.fleet_roundabout > 0 else None
+        if turn is not None:                  # round a crowd of peers, not along the path
+            target, left, sighted, follow, to_go = turn, float(np.hypot(*(goal - turn))), \
+                turn, None, None
+            info['roundabout'] = True
         step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
-                    left, map_field, field if cfg.guidance_cost_to_go else None,
-                    max(reach, cfg.safety_margin), sighted, follow, period, hold)
+                    left, map_field, to_go, max(reach, cfg.safety_margin), sighted, follow,
+                    period, hold)
         self.swarm, self.command = step.swarm, step.command
         return Decision(step.command, 'navigating', 'plan', step=step, info=info)
