@@ -144,6 +144,8 @@ def test_a_circle_of_robots_turns_one_way_round_its_centre_with_the_roundabout(
     used = [any(d.info.get('roundabout') for d in ds) for ds in decisions]
     round_it = all(m > 5.0 for m in turning) and min(nearest) > 0.5   # all anticlockwise
     assert all(used) and round_it if radius else not any(used) and not round_it
+    makespan = max(b.rows[-1][0] for b in world.bodies)    # the straight lines take 9.75 s
+    assert makespan < 1.5 * 9.75 if radius else makespan > 1.5 * 9.75
 
 
 def test_tracks_follow_their_path_and_concat_keeps_it():

@@ -10,7 +10,7 @@ progress among things standing: sown afresh) -> one SPSO-IPF step (core.planner.
 down the guidance's cost-to-go.
 """
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -211,6 +211,7 @@ class Navigator:
         if turn is not None:                  # round a crowd of peers, not along the path
             target, left, sighted, follow, to_go = turn, float(np.hypot(*(goal - turn))), \
                 turn, None, None
+            tracks = replace(tracks, assumed=None)    # and no one goes first: all go round
             info['roundabout'] = True
         step = plan(state, goal, tracks, cfg, self.rng, self.swarm, self.command, target,
                     left, map_field, to_go, max(reach, cfg.safety_margin), sighted, follow,
