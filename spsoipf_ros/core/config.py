@@ -144,7 +144,8 @@ PARAMETERS = {
     'fleet_roundabout': Spec(1.5, 'Where the intents of two or more peers cross its course '
                              'ahead, a robot aims this far [m] to the right of where they '
                              'cross, keeping the crowd on its left as at a roundabout, '
-                             'instead of along the guidance; 0: off', 0.0, 10.0),
+                             'instead of along the guidance, and gives none of them '
+                             'priority meanwhile; 0: off', 0.0, 10.0),
     'static_speed': Spec(0.05, 'A track slower than this counts as standing still [m/s]',
                          0.0, 10.0),
     'static_time': Spec(0.3, 'A track still for this long joins the static world [s]',
