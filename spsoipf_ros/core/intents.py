@@ -87,13 +87,11 @@ def roundabout_point(position, goal, tracks, radius):
     crossing = near.any(axis=1)
     if crossing.sum() < ROUNDABOUT_PEERS:
         return None
-    where = rel[crossing] + position                                      # (J', S, 2)
-    centre = np.mean([w[n].mean(axis=0) for w, n in zip(where, near[crossing])], axis=0)
-    d = centre - position
-    dist = float(np.hypot(*d))
+    d = np.mean([r[n].mean(axis=0) for r, n in zip(rel[crossing], near[crossing])], axis=0)
+    dist = float(np.hypot(*d))                # d: from the robot to where they cross
     if dist < 0.3 or d @ u <= 0:              # on it already, or behind
         return None
-    return centre + radius * np.array([d[1], -d[0]]) / dist
+    return position + d + radius * np.array([d[1], -d[0]]) / dist
 
 
 def name_key(name):

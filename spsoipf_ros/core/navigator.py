@@ -203,12 +203,14 @@ class Navigator:
             self.swarm = None
         reach = self.guidance.room_ahead(state.position, cfg.max_linear_velocity * cfg.horizon) \
             if field is not None and cfg.static_reach_from_path else math.inf
-        follow = self.guidance.ahead(state.position, cfg.max_linear_velocity * cfg.horizon
-                                     + FOLLOW_LOOKAHEAD) if cfg.guidance or external else None
-        to_go = field if cfg.guidance_cost_to_go else None
         turn = roundabout_point(state.position, goal, tracks, cfg.fleet_roundabout) \
             if cfg.fleet_roundabout > 0 else None
-        if turn is not None:                  # round a crowd of peers, not along the path
+        if turn is None:
+            follow = self.guidance.ahead(state.position, cfg.max_linear_velocity * cfg.horizon
+                                         + FOLLOW_LOOKAHEAD) if cfg.guidance or external \
+                else None
+            to_go = field if cfg.guidance_cost_to_go else None
+        else:                                 # round a crowd of peers, not along the path
             target, left, sighted, follow, to_go = turn, float(np.hypot(*(goal - turn))), \
                 turn, None, None
             tracks = replace(tracks, assumed=None)    # and no one goes first: all go round
