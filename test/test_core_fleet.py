@@ -116,7 +116,7 @@ def crossing_peers(n, behind=False):
 
 
 def test_the_roundabout_aims_right_of_where_peers_cross_the_course():
-    from spsoipf_ros.core.intents import roundabout_point
+    from spsoipf_ros.core.intents import ROUNDABOUT_EXIT, roundabout_point
     here, goal = np.zeros(2), np.array([5.0, 0.0])
     point = roundabout_point(here, goal, crossing_peers(2), 1.5)
     assert point is not None
@@ -124,6 +124,8 @@ def test_the_roundabout_aims_right_of_where_peers_cross_the_course():
     assert roundabout_point(here, goal, crossing_peers(1), 1.5) is None      # one: a swap
     assert roundabout_point(here, goal, crossing_peers(2, behind=True), 1.5) is None
     assert roundabout_point(here, np.array([1.0, 0.0]), crossing_peers(2), 1.5) is None
+    near_goal = np.array([ROUNDABOUT_EXIT - 0.1, 0.0])           # they cross before it
+    assert roundabout_point(here, near_goal, crossing_peers(2), 1.5) is None
     plain = crossing_peers(2)
     assert roundabout_point(here, goal, Tracks(plain.centers, plain.radii, plain.velocities),
                             1.5) is None                                     # no intents

@@ -60,6 +60,10 @@ ROUNDABOUT_AHEAD = 4.0
 """[m] How far along that course crossings count."""
 ROUNDABOUT_STEPS = 30
 """Points of each peer's path looked at (at PATH_DT: its next 3 s)."""
+ROUNDABOUT_EXIT = 3.0
+"""[m] Within this distance of its goal a robot makes for the goal instead of going round
+(two turning radii at full speed and the turn-rate limit: 2 x 0.8 / 0.52 m, so it can turn
+onto the goal, where leaving the ring later swept it wide past the goal)."""
 ROUNDABOUT_PEERS = 2
 """Peers that must cross the course for the roundabout to act (one peer is a swap or a
 door, which the priority rule settles)."""
@@ -71,13 +75,14 @@ def roundabout_point(position, goal, tracks, radius):
     (Tracks.peer) cross its straight course within ROUNDABOUT_AHEAD: ``radius`` [m] to the
     right of the mean of where they cross it, so that every robot of a crowd converging on
     one place keeps that place on its left and they turn round it one way (a roundabout)
-    instead of queueing for it. -> (2,) [m], or None where the rule does not act."""
+    instead of queueing for it; within ROUNDABOUT_EXIT of the goal it leaves the ring.
+    -> (2,) [m], or None where the rule does not act."""
     if tracks.peer is None or tracks.path is None or tracks.peer.sum() < ROUNDABOUT_PEERS:
         return None
     position, goal = np.asarray(position, dtype=float), np.asarray(goal, dtype=float)
     course = goal - position
     length = float(np.hypot(*course))
-    if length < 1e-6:
+    if length < ROUNDABOUT_EXIT:
         return None
     u = course / length
     rel = tracks.path[tracks.peer][:, :ROUNDABOUT_STEPS] - position       # (J, S, 2)
