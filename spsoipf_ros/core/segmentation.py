@@ -59,7 +59,7 @@ def breakpoints(points, angles, ranges, cfg):
     lam = cfg.grazing_angle
     with np.errstate(divide='ignore', invalid='ignore'):
         reach = np.minimum(ranges[:-1], ranges[1:]) * np.sin(dphi) / np.sin(lam - dphi) \
-            + 3.0 * np.sqrt(2.0) * cfg.range_noise    # 3 sigma of two ranges' difference
+            + 3.0 * cfg.range_noise
     cut = (gap > reach) | (dphi >= lam / 2)
     return np.concatenate([[0], np.flatnonzero(cut) + 1])
 
