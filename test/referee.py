@@ -7,6 +7,11 @@ import sys
 
 REFEREE = pathlib.Path(__file__).resolve().parents[2] / 'shared' / 'tools' / 'check_runs.py'
 
+ONE_STEP = dict(time=0.021, path=0.8 * 0.02 + 1e-4)
+"""How far the referee's time [s] and path length [m] may be from ours: it reads positions
+rounded to 6 decimals and so may see an arrival one physics step (0.02 s) before or after,
+at most 0.8 m/s (config/planner.yaml's top speed) of path."""
+
 
 def referee(scenario_files, trajectory_dir, work_dir):
     """The referee's JSON rows for the trajectories in ``trajectory_dir``, or None when the

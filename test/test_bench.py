@@ -5,7 +5,7 @@ import os
 
 import numpy as np
 import pytest
-from referee import referee
+from referee import ONE_STEP, referee
 
 from spsoipf_ros.bench.report import read_csv
 from spsoipf_ros.bench.run_bench import main
@@ -56,8 +56,8 @@ def test_bench_writes_results_figures_and_matches_the_referee(scenario_dir, tmp_
     for j in judged:
         r = ours[(j['scenario'], j['planner'])]
         assert j['success'] == r['success'] and j['collision'] == r['collision']
-        assert j['time'] == pytest.approx(r['time_s'], abs=0.021)
-        assert j['path_length'] == pytest.approx(r['path_length_m'], rel=1e-3)
+        assert j['time'] == pytest.approx(r['time_s'], abs=ONE_STEP['time'])
+        assert j['path_length'] == pytest.approx(r['path_length_m'], abs=ONE_STEP['path'])
         assert j['tv_w'] == pytest.approx(r['tv_w'], rel=1e-3, abs=1e-4)
         assert j['mean_abs_w'] == pytest.approx(r['mean_abs_w'], rel=1e-3, abs=1e-4)
 

@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 import pytest
-from referee import referee
+from referee import ONE_STEP, referee
 from ros_fixtures import next_domain
 
 from spsoipf_ros.bench.metrics import command_accelerations
@@ -30,8 +30,8 @@ def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
     res = referee([scenario_dir / f'{name}.yaml'], tmp_path, tmp_path)
     if res is not None:     # the shared referee recomputes the outcome from the CSV alone
         assert len(res) == 1 and res[0]['success'] and not res[0]['collision']
-        assert res[0]['time'] == pytest.approx(out['time'], abs=0.021)
-        assert res[0]['path_length'] == pytest.approx(out['path_length'], rel=1e-3)
+        assert res[0]['time'] == pytest.approx(out['time'], abs=ONE_STEP['time'])
+        assert res[0]['path_length'] == pytest.approx(out['path_length'], abs=ONE_STEP['path'])
 
 
 def test_faults_injected_by_the_fake_world_leave_commands_safe(scenario_dir, tmp_path):

@@ -171,7 +171,7 @@ class World:
                 if c < 0:
                     body.status = 'collision'
                 elif math.hypot(body.x - body.goal[0], body.y - body.goal[1]) \
-                        <= body.spec.goal_tolerance + 1e-9:     # the boundary counts
+                        <= body.spec.goal_tolerance + 1e-6:     # the referee's allowance
                     body.status = 'success'
                 elif self.t - body.started >= limit - 1e-9:
                     body.status = 'timeout'
