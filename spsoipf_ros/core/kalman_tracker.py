@@ -49,6 +49,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from .compiled import jit
+from .kalman_filter import correct, innovations, mahalanobis, predict
 from .types import Tracks
 
 CHI2_GATE = 13.8
@@ -103,25 +104,6 @@ class TrackerConfig:
     passing_speed: float = 0.3
 
 
-def innovations(P, noise):
-    """Covariances (A, 2, 2) of the innovations of A measurements of variance ``noise``
-    (A,) [m^2] per axis against tracks of covariance ``P`` (A, 4, 4), and their inverses
-    (symmetric 2 x 2: in closed form)."""
-    S = P[:, :2, :2] + noise[:, None, None] * np.eye(2)
-    a, b, c = S[:, 0, 0], S[:, 0, 1], S[:, 1, 1]
-    Si = np.stack([np.stack([c, -b], -1), np.stack([-b, a], -1)], -2)
-    return S, Si / (a * c - b * b)[:, None, None]
-
-
-def mahalanobis(P, noise, d):
-    """Squared Mahalanobis distances (T, C) of the innovations ``d`` (T, C, 2) [m] of C
-    measurements of variance ``noise`` (C,) [m^2] per axis against T tracks of covariance
-    ``P`` (T, 4, 4)."""
-    a, b, c = P[:, None, 0, 0] + noise[None], P[:, None, 0, 1], P[:, None, 1, 1] + noise[None]
-    dx, dy = d[..., 0], d[..., 1]
-    return (c * dx * dx - 2 * b * dx * dy + a * dy * dy) / (a * c - b * b)
-
-
 @jit
 def duplicates(x, radius, moving, hits, ids, passing_speed):
     """(T,) bool: the tracks (states ``x`` (T, 4), ``radius`` (T,) [m], ``moving`` (T,)
@@ -172,23 +154,7 @@ class KalmanTracker:
 
     def _predicted(self, t):
         """State and covariance of every track predicted to time t [s]: ((T, 4), (T, 4, 4))."""
-        dt = np.maximum(t - self.stamp, 0.0)
-        if not dt.any():                # at the stamp already (a scan's tracks, just updated)
-            return self.x.copy(), self.P.copy()
-        x = self.x.copy()
-        x[:, :2] += dt[:, None] * x[:, 2:]
-        P, h = self.P.copy(), dt[:, None, None]            # F P F^T, F = [[I, dt I], [0, I]]
-        pv, vp, vv = self.P[:, :2, 2:], self.P[:, 2:, :2], self.P[:, 2:, 2:]
-        P[:, :2, :2] += h * (pv + vp) + h * h * vv
-        P[:, :2, 2:] += h * vv
-        P[:, 2:, :2] += h * vv
-        q = self.cfg.accel_noise                           # + Q, white acceleration
-        for i in range(2):
-            P[:, i, i] += q * dt ** 3 / 3
-            P[:, i, i + 2] += q * dt ** 2 / 2
-            P[:, i + 2, i] += q * dt ** 2 / 2
-            P[:, i + 2, i + 2] += q * dt
-        return x, P
+        return predict(self.x, self.P, np.maximum(t - self.stamp, 0.0), self.cfg.accel_noise)
 
     def update(self, t, centers, radii, in_view=None, partial=None):
         """Take one scan's circle measurements (``centers`` (C, 2) [m], ``radii`` (C,)
@@ -213,9 +179,8 @@ class KalmanTracker:
         noise = np.where(partial, cfg.partial_noise, cfg.measurement_noise) ** 2     # (C,)
         assigned = np.full(len(centers), -1)
         if len(x) and len(centers):
-            d = centers[None] - x[:, None, :2]                       # (T, C, 2)
-            m2 = mahalanobis(P, noise, d)
-            gated = (m2 <= CHI2_GATE) & (np.hypot(d[..., 0], d[..., 1]) <= cfg.gate_distance)
+            d, dist, m2 = innovations(x, P, centers, noise)          # (T, C, 2), (T, C) x 2
+            gated = (m2 <= CHI2_GATE) & (dist <= cfg.gate_distance)
             merged = gated[self.moving()].sum(axis=0) >= 2        # (C,) two walkers as one
             if merged.any():
                 partial = partial | merged
@@ -225,18 +190,13 @@ class KalmanTracker:
             rows, cols = linear_sum_assignment(cost)
             ok = gated[rows, cols]
             rows, cols = rows[ok], cols[ok]
-            turned = self._manoeuvres(rows, cols, d)
+            turned = self._manoeuvres(rows, cols, dist)
             if len(turned[0]):                  # a fresh velocity for the turned ones
                 P[turned[0], 2:, 2:] += cfg.initial_speed ** 2 * np.eye(2)
                 m2 = mahalanobis(P, noise, d)
                 rows, cols = np.append(rows, turned[0]), np.append(cols, turned[1])
             assigned[cols] = rows
-            S, Si = innovations(P[rows], noise[cols])
-            self._weigh(rows, cols, centers, noise, m2, S, t)
-            K = P[rows][:, :, :2] @ Si                              # (A, 4, 2)
-            x[rows] += np.einsum('aij,aj->ai', K, d[rows, cols])
-            I_KH = np.eye(4) - K @ np.eye(2, 4)
-            self.P[rows] = I_KH @ P[rows]
+            self._weigh(rows, cols, centers, noise, m2, correct(x, P, rows, cols, d, noise), t)
             a = np.where(partial[cols], 0.0, np.where(
                 radii[cols] > self.radius[rows], cfg.radius_rise, cfg.radius_smoothing))
             self.radius[rows] = a * radii[cols] + (1 - a) * self.radius[rows]
@@ -317,30 +277,30 @@ class KalmanTracker:
             rows &= self.confirmed
         return self._tracks(now, rows)
 
-    def _manoeuvres(self, rows, cols, d):
+    def _manoeuvres(self, rows, cols, distances):
         """Second pass of the assignment: tracks and measurements the gated one left
-        unmatched (``rows``, ``cols`` matched; ``d`` (T, C, 2) innovations), paired by
-        least distance within ``manoeuvre_gate`` [m] (a walker turning round, which a
-        constant-velocity prediction overshoots). -> (track rows, measurement cols)."""
-        free_t, free_c = np.ones(d.shape[0], bool), np.ones(d.shape[1], bool)
+        unmatched (``rows``, ``cols`` matched; ``distances`` (T, C) [m] of the
+        innovations), paired by least distance within ``manoeuvre_gate`` [m] (a walker
+        turning round, which a constant-velocity prediction overshoots). -> (track rows,
+        measurement cols)."""
+        free_t, free_c = np.ones(distances.shape[0], bool), np.ones(distances.shape[1], bool)
         free_t[rows] = free_c[cols] = False
         free_t, free_c = np.flatnonzero(free_t), np.flatnonzero(free_c)
-        dist = np.hypot(d[free_t][:, free_c, 0], d[free_t][:, free_c, 1])
+        dist = distances[free_t][:, free_c]
         if not (dist <= self.cfg.manoeuvre_gate).any():
             return np.zeros(0, int), np.zeros(0, int)
         r, c = linear_sum_assignment(np.where(dist <= self.cfg.manoeuvre_gate, dist, BIG))
         ok = dist[r, c] <= self.cfg.manoeuvre_gate
         return free_t[r[ok]], free_c[c[ok]]
 
-    def _weigh(self, rows, cols, centers, noise, m2, S, t):
+    def _weigh(self, rows, cols, centers, noise, m2, logdet, t):
         """Weigh the assigned measurements (tracks ``rows``, measurements ``cols``) under
-        the constant-velocity filter (squared Mahalanobis distances ``m2`` (T, C), the
-        pairs' innovation covariances ``S`` (A, 2, 2)) against a standing model (the
-        position alone, drifting by ``standing_drift`` [m^2/s]), and update the standing
-        model."""
+        the constant-velocity filter (squared Mahalanobis distances ``m2`` (T, C), the log
+        determinants ``logdet`` (A,) of the pairs' innovation covariances) against a
+        standing model (the position alone, drifting by ``standing_drift`` [m^2/s]), and
+        update the standing model."""
         cfg = self.cfg
-        det = S[:, 0, 0] * S[:, 1, 1] - S[:, 0, 1] * S[:, 1, 0]
-        moving = -0.5 * m2[rows, cols] - 0.5 * np.log(det)
+        moving = -0.5 * m2[rows, cols] - 0.5 * logdet
         var = self.Ps[rows] + cfg.standing_drift * np.maximum(t - self.seen[rows], 0)
         ds = centers[cols] - self.xs[rows]
         ss = var + noise[cols]

@@ -6,6 +6,7 @@ nothing within range along the beam; anything else (NaN, -inf, out of range) is 
 reading at all.
 """
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -52,7 +53,7 @@ class LaserSpec:
         full = self.fov >= 2 * np.pi - 1e-9
         return self.fov / (self.beams if full else self.beams - 1)
 
-    @property
+    @cached_property
     def angles(self):
         """(beams,) [rad] in the laser's frame."""
         return -self.fov / 2 + self.increment * np.arange(self.beams)
@@ -78,7 +79,8 @@ beams over a full turn, 0.12-3.5 m, 5 Hz)."""
 @dataclass(frozen=True)
 class Scan:
     """One scan. ranges: (N,) [m]; beam i at angle_min + i * angle_increment [rad];
-    range_min, range_max [m]; stamp [s] (the time of its first beam)."""
+    range_min, range_max [m]; stamp [s] (the time of its first beam). Its beams' angles
+    and kinds (:attr:`returns`, :attr:`clear`) are worked out once, on first use."""
 
     ranges: np.ndarray
     angle_min: float
@@ -105,19 +107,19 @@ class Scan:
                              f'range_max {self.range_max}')
         object.__setattr__(self, 'ranges', r)
 
-    @property
+    @cached_property
     def angles(self):
         """(N,) beam angles [rad]."""
         return self.angle_min + self.angle_increment * np.arange(len(self.ranges))
 
-    @property
+    @cached_property
     def returns(self):
         """(N,) bool, the beams that hit something within range."""
         r = self.ranges
         with np.errstate(invalid='ignore'):
             return np.isfinite(r) & (r >= self.range_min) & (r <= self.range_max)
 
-    @property
+    @cached_property
     def clear(self):
         """(N,) bool, the beams that saw nothing within range (+inf, or beyond
         range_max): free space up to range_max."""

@@ -150,6 +150,7 @@ class LocalMap:
         self.now = np.zeros(self.layers.shape[1:], bool)   # moving circles' cells, this scan
         self.version = 0                 # bumped whenever the occupied set may change
         self._field = None               # (version, MapField or None)
+        self._occupied = None            # occupancy() after the last scan
 
     @property
     def logodds(self):
@@ -235,10 +236,9 @@ class LocalMap:
         ranges = np.asarray(ranges, dtype=float)
         reach = ranges - cfg.resolution
         reach2 = np.where(reach > 0, reach * reach, -1.0)           # squared, inf stays
-        before = self.occupancy()
         hits, hit = [], np.zeros((n, n), bool)
         none = np.zeros(len(ranges), bool)
-        ends = np.flatnonzero(np.isfinite(ranges))           # every return's cell, once
+        ends = np.flatnonzero(np.isfinite(ranges))           # the returns' beams
         a = angle_min + angle_increment * ends
         beyond = ranges[ends] + 0.5 * cfg.resolution
         row, col, inside = self.cell_of(np.column_stack(
@@ -246,7 +246,7 @@ class LocalMap:
         cell = row * n + col
         for which in (marks, none if objects is None else objects, none if now is None
                       else now):
-            hits.append(np.unique(cell[inside & np.asarray(which)[ends]]))
+            hits.append(cell[inside & np.asarray(which)[ends]])    # a cell may repeat
             hit.reshape(-1)[hits[-1]] = True
         corner = self.origin + 0.5 * cfg.resolution - np.asarray(origin, dtype=float)
         pass_beams(self.layers, hit, float(corner[0]), float(corner[1]), float(cfg.resolution),
@@ -255,9 +255,12 @@ class LocalMap:
         self.now = np.zeros_like(self.now)
         self.now.reshape(-1)[hits[2]] = True
         for grid, cells in zip((self.logodds.reshape(-1), self.objects.reshape(-1)), hits):
+            # one hit per cell and scan: a repeated cell writes the same sum twice
             grid[cells] = np.minimum(grid[cells] + np.float32(cfg.hit), np.float32(cfg.high))
-        if not np.array_equal(before, self.occupancy()):
+        occupied = self.occupancy()
+        if self._occupied is None or not np.array_equal(occupied, self._occupied):
             self.version += 1
+        self._occupied = occupied
 
     def occupancy(self):
         """(R, C) occupied cells of any layer, row 0 at the bottom."""

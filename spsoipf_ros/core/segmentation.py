@@ -24,6 +24,7 @@ radius). Otherwise (short or flat arcs, where any fit is unstable, and a person'
 legs) the circle is the one spanning the group: radius half its chord (at least
 ``min_radius``), centre half a radius behind the points' mean, away from the laser.
 """
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,16 +53,28 @@ class SegmentationConfig:
 def breakpoints(points, angles, ranges, cfg):
     """Start index of each group in ``points`` (K, 2) [m] (returns in beam order, beam
     ``angles`` (K,) [rad] and ``ranges`` (K,) [m]): (G,) int, the first 0."""
-    if not len(points):
-        return np.zeros(0, int)
-    gap = np.hypot(*np.diff(points, axis=0).T)                        # (K-1,)
-    dphi = np.diff(angles)
-    lam = cfg.grazing_angle
-    with np.errstate(divide='ignore', invalid='ignore'):
-        reach = np.minimum(ranges[:-1], ranges[1:]) * np.sin(dphi) / np.sin(lam - dphi) \
-            + 3.0 * cfg.range_noise
-    cut = (gap > reach) | (dphi >= lam / 2)
-    return np.concatenate([[0], np.flatnonzero(cut) + 1])
+    return group_starts(points, angles, ranges, cfg.grazing_angle, 3.0 * cfg.range_noise)
+
+
+@jit
+def group_starts(points, angles, ranges, grazing_angle, allowance):
+    """Start index of each group (:func:`breakpoints`; ``allowance`` [m] for the range
+    noise): (G,) int, the first 0 (none for no points)."""
+    out = np.empty(len(points), np.int64)
+    n = 0
+    for k in range(len(points)):
+        if k == 0:
+            out[0] = 0
+            n = 1
+            continue
+        dphi = angles[k] - angles[k - 1]
+        gap = math.hypot(points[k, 0] - points[k - 1, 0], points[k, 1] - points[k - 1, 1])
+        reach = min(ranges[k - 1], ranges[k]) * math.sin(dphi) / math.sin(
+            grazing_angle - dphi) + allowance
+        if gap > reach or dphi >= grazing_angle / 2:
+            out[n] = k
+            n += 1
+    return out[:n]
 
 
 @dataclass(frozen=True)
@@ -103,10 +116,10 @@ def circles(points, beams, scan, origin, cfg, static=None):
     if not len(starts):
         return Circles(np.zeros((0, 2)), np.zeros(0), member, wide, np.zeros(0, bool))
     group = np.repeat(np.arange(len(starts)), count)
-    idx = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
+    first = np.cumsum(count) - count                     # each group's first row in p
+    idx = np.arange(len(group)) + np.repeat(starts - first, count)    # their returns
     member[idx] = group
     p = points[idx]
-    first = np.cumsum(count) - count                     # each group's first row in p
     mean = np.add.reduceat(p, first) / count[:, None]
     center, radius = fit_circles(p - mean[group], first, count, 4)
     center += mean
@@ -195,21 +208,36 @@ def _merge(points, starts, ends, cfg):
     """Join neighbouring compact groups (in beam order) no wider than ``merge_width`` and
     closer than ``merge_distance`` whose union stays within ``max_diameter``: (starts,
     ends, chords)."""
-    out_s, out_e = [], []
-    narrow = np.hypot(*(points[ends] - points[starts]).T) <= cfg.merge_width
-    last_small = False
-    for s, e, small in zip(starts, ends, narrow):
-        if out_s and cfg.merge_distance > 0 and small and last_small \
-                and np.hypot(*(points[s] - points[out_e[-1]])) <= cfg.merge_distance \
-                and np.hypot(*(points[e] - points[out_s[-1]])) <= cfg.max_diameter:
-            out_e[-1] = e
-        else:
-            out_s.append(s)
-            out_e.append(e)
-        last_small = small
-    s, e = np.array(out_s, int), np.array(out_e, int)
+    s, e = merge_groups(points, starts, ends, cfg.merge_distance, cfg.merge_width,
+                        cfg.max_diameter)
     chord = np.hypot(*(points[e] - points[s]).T) if len(s) else np.zeros(0)
     return s, e, chord
+
+
+@jit
+def merge_groups(points, starts, ends, merge_distance, merge_width, max_diameter):
+    """The groups (``starts``, ``ends`` (G,), indices into ``points`` (K, 2) [m], in
+    order) with each run of neighbours no wider than ``merge_width`` [m] joined while the
+    next lies within ``merge_distance`` [m] of the last and the union within
+    ``max_diameter`` [m] (merge_distance 0: never): (starts, ends)."""
+    out_s, out_e = np.empty(len(starts), np.int64), np.empty(len(starts), np.int64)
+    n = 0
+    last_small = False
+    for g in range(len(starts)):
+        s, e = starts[g], ends[g]
+        small = math.hypot(points[e, 0] - points[s, 0], points[e, 1] - points[s, 1]) \
+            <= merge_width
+        if n and merge_distance > 0 and small and last_small \
+                and math.hypot(points[s, 0] - points[out_e[n - 1], 0],
+                               points[s, 1] - points[out_e[n - 1], 1]) <= merge_distance \
+                and math.hypot(points[e, 0] - points[out_s[n - 1], 0],
+                               points[e, 1] - points[out_s[n - 1], 1]) <= max_diameter:
+            out_e[n - 1] = e
+        else:
+            out_s[n], out_e[n] = s, e
+            n += 1
+        last_small = small
+    return out_s[:n], out_e[:n]
 
 
 @jit
