@@ -117,6 +117,20 @@ def test_groups_are_cut_at_every_peak_between_two_objects():
     assert cuts > 100
 
 
+def test_a_block_s_straight_face_is_structure_and_a_walker_s_arc_a_circle():
+    """The face of a box 0.6 m wide seen straight on (with noise) is no circle, its returns
+    structure; the front of a walker of 0.3 m as wide, and part of one, stay circles."""
+    noisy = LaserSpec(noise=0.01)
+    box = np.array([[2.0, -0.3, 2.6, 0.3]])
+    c = measure(take(noisy, np.zeros((0, 2)), np.zeros(0), box))
+    assert len(c.radii) == 0 and c.wide.sum() >= 20
+    walker = measure(take(noisy, [[2.3, 0.0]], [0.3]))
+    assert len(walker.radii) == 1 and walker.centers[0] == pytest.approx([2.3, 0.0], abs=0.06)
+    hidden = take(noisy, [[2.3, 0.0], [1.2, 0.12]], [0.3, 0.05])      # a pole before it
+    part = measure(hidden)
+    assert any(np.hypot(*(part.centers - [2.3, 0.0]).T) < 0.15)
+
+
 def test_a_person_s_two_legs_are_one_circle():
     c = measure(take(LASER, [[2.0, -0.12], [2.0, 0.12]], [0.06, 0.06]))
     assert len(c.radii) == 1
@@ -381,7 +395,7 @@ def test_a_standing_pillar_leaves_the_obstacles_to_the_grid_that_holds_it(grid):
     watch_walker(p, np.array([[2.0, 1.5]]), [0.2])
     assert len(p.tracks(2.9, 0.3)) == 1                 # the pillar stands still
     obstacles, still = p.seen(2.9, 0.3)
-    assert len(still) == 1
+    assert len(still) == (0 if grid else 1)             # a disc for the static world
     assert len(obstacles) == (1 if grid else 2)
     assert np.hypot(*(obstacles.centers[0] - [3.0, 0.24])) < 0.1
     if grid:                                            # the pillar's near side, as seen

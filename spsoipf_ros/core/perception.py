@@ -10,9 +10,10 @@ the walls (a piece of wall that came and went past walkers, tracked as a circle)
 beam's free space, and the returns of wide groups (structure), into the grid
 (core.local_map). Circles whose track does not move, and the small groups too few to fit,
 mark the grid's second layer (which never makes a wall of what later walks off), circles
-that move never do; a track that stands still also joins the static world as a disc, as
-MarkerArray tracks do, and, held by the grid, is no longer one of the planner's obstacle
-tracks (:meth:`Perception.obstacles`).
+that move never do; a track that stands still, held by the grid at the shape seen, is
+neither one of the planner's obstacle tracks nor a disc of its static world any more
+(:meth:`Perception.seen`); without the grid it joins the static world as a disc, as
+MarkerArray tracks do.
 """
 import numpy as np
 
@@ -129,13 +130,15 @@ class Perception:
         planner is to avoid as obstacles, all of them but, with the grid, those standing
         still for ``still_for`` [s] or more, whose returns the grid's second layer holds at
         the shape seen (as circles too they would count twice, and a circle fitted to the
-        seen part of a block is rounder and wider than the block); and those standing
-        still that long, for the static world."""
+        seen part of a block is rounder and wider than the block); and, without the grid,
+        those standing still that long, for the static world (with it none: the grid
+        holds them for the static world too)."""
         tracks = self.tracks(now)
         if not len(tracks):
             return tracks, tracks
-        still = tracks.subset(self.tracker.standing(now, still_for))
-        return (tracks.subset(tracks.still_for < still_for) if self.grid else tracks), still
+        if self.grid:
+            return tracks.subset(tracks.still_for < still_for), NO_TRACKS
+        return tracks, tracks.subset(self.tracker.standing(now, still_for))
 
     def walls(self):
         """The occupancy grid's occupied cells as a core.map_field.MapField, or None."""

@@ -9,7 +9,13 @@ Beams with no return in between widen dphi; a gap of ``lambda / 2`` or more alwa
 Split: a group in which two objects touch in the view (a walker in front of another, a
 walker against a pillar) is cut where its ranges peak between the two (:func:`_split`).
 
-Circles: a group no wider than ``max_diameter`` is fitted with Kasa's algebraic circle
+Faces: a group of returns on every beam between its ends, ``flat_chord`` or more end to
+end and within ``flat_rms`` (root mean square) of a straight line, is the face of a block
+or a wall, not a circle (:func:`_flat`): measured as a circle, a face's disc bulges into
+the free space before it (by up to half its width) and its centre, shifting as the view
+changes, leaves its motion unknown; no walker is so wide and so straight.
+
+Circles: any other group no wider than ``max_diameter`` is fitted with Kasa's algebraic circle
 (a linear least-squares fit, closed form; every group of a scan in one compiled pass,
 :func:`fit_circles`), refined by a few Gauss-Newton steps of the geometric fit (Kasa's
 alone puts the centre of a noisy short arc several cm towards the laser and its radius
@@ -38,7 +44,8 @@ class SegmentationConfig:
     measured as a circle [m]; min_points: fewest returns of a circle; min_radius,
     max_radius: bounds of a circle's radius [m]; merge_distance: neighbouring groups each
     no wider than ``merge_width`` [m] (legs) closer than this [m] whose union is still no
-    wider than ``max_diameter`` are one measurement (0 = never)."""
+    wider than ``max_diameter`` are one measurement (0 = never); flat_chord [m], flat_rms
+    [m]: a face (see the module's docstring)."""
 
     grazing_angle: float = np.radians(10.0)
     range_noise: float = 0.03
@@ -48,6 +55,8 @@ class SegmentationConfig:
     max_radius: float = 0.6
     merge_distance: float = 0.3
     merge_width: float = 0.25
+    flat_chord: float = 0.4
+    flat_rms: float = 0.015
 
 
 def breakpoints(points, angles, ranges, cfg):
@@ -104,7 +113,8 @@ def circles(points, beams, scan, origin, cfg, static=None):
     starts, ends = _split(ranges, starts, np.append(starts[1:], k) - 1, cfg)
     count = ends - starts + 1
     chord = np.hypot(*(points[ends] - points[starts]).T) if k else np.zeros(0)
-    compact = (chord <= cfg.max_diameter) & (count >= 2)
+    compact = (chord <= cfg.max_diameter) & (count >= 2) & ~_flat(points, beams, starts,
+                                                                  ends, chord, cfg)
     if static is not None and k:
         compact &= np.add.reduceat(static.astype(int), starts) * 2 < count
     wide = np.repeat(~compact, count) if k else np.zeros(0, bool)
@@ -138,6 +148,27 @@ def circles(points, beams, scan, origin, cfg, static=None):
     radius = np.where(fits, radius, span)
     center = np.where(fits[:, None], center, mean + 0.5 * span[:, None] * away)
     return Circles(center, np.maximum(radius, cfg.min_radius), member, wide, occluded)
+
+
+def _flat(points, beams, starts, ends, chord, cfg):
+    """(G,) bool: groups (``starts``, ``ends`` into ``points`` (K, 2) [m] on ``beams``
+    (K,), their end-to-end ``chord`` (G,) [m]) that are faces of something flat: returns
+    on every beam between their ends, ``flat_chord`` [m] or more end to end, within
+    ``flat_rms`` [m] (root mean square) of a straight line. A circle fitted to a block's
+    face bulges into the free space before it; no walker is so wide and so straight."""
+    if not len(starts):
+        return np.zeros(0, bool)
+    count = ends - starts + 1
+    group = np.repeat(np.arange(len(starts)), count)
+    mean = np.add.reduceat(points, starts) / count[:, None]
+    rel = points - mean[group]
+    xx, xy, yy = (np.add.reduceat(a * b, starts) for a, b in
+                  ((rel[:, 0], rel[:, 0]), (rel[:, 0], rel[:, 1]), (rel[:, 1], rel[:, 1])))
+    half = (xx + yy) / 2
+    least = half - np.sqrt(np.maximum(half ** 2 - (xx * yy - xy ** 2), 0.0))  # eigenvalue
+    rms = np.sqrt(np.maximum(least, 0.0) / count)
+    return (beams[ends] - beams[starts] + 1 == count) & (chord >= cfg.flat_chord) \
+        & (rms <= cfg.flat_rms)
 
 
 def _occluded(scan, first, last, ranges, starts, count):
