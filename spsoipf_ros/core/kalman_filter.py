@@ -59,19 +59,14 @@ def innovations(x, P, centers, noise):
     return d, dist, m2
 
 
-@jit
 def mahalanobis(P, noise, d):
     """Squared Mahalanobis distances (T, C) of the innovations ``d`` (T, C, 2) [m] of C
     measurements of variance ``noise`` (C,) [m^2] per axis against T tracks of covariance
-    ``P`` (T, 4, 4)."""
-    n_t, n_c = d.shape[0], d.shape[1]
-    m2 = np.empty((n_t, n_c))
-    for i in range(n_t):
-        for j in range(n_c):
-            dx, dy = d[i, j, 0], d[i, j, 1]
-            a, b, c = P[i, 0, 0] + noise[j], P[i, 0, 1], P[i, 1, 1] + noise[j]
-            m2[i, j] = (c * dx * dx - 2 * b * dx * dy + a * dy * dy) / (a * c - b * b)
-    return m2
+    ``P`` (T, 4, 4), in numpy: what :func:`innovations` gives, again for other noises or
+    covariances (rare: a merged pair, a manoeuvre), so never compiled mid-run."""
+    a, b, c = P[:, None, 0, 0] + noise[None], P[:, None, 0, 1], P[:, None, 1, 1] + noise[None]
+    dx, dy = d[..., 0], d[..., 1]
+    return (c * dx * dx - 2 * b * dx * dy + a * dy * dy) / (a * c - b * b)
 
 
 @jit
