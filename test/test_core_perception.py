@@ -11,7 +11,7 @@ from spsoipf_ros.core.laser import LaserPose, LaserSpec, Scan, cast
 from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig, pass_beams
 from spsoipf_ros.core.perception import Perception
 from spsoipf_ros.core.pose_history import PoseHistory
-from spsoipf_ros.core.segmentation import Circles, SegmentationConfig, circles, split_at_peaks
+from spsoipf_ros.core.segmentation import SegmentationConfig, circles, split_at_peaks
 
 NO_BOXES = np.zeros((0, 4))
 LASER = LaserSpec(noise=0.0)
@@ -129,23 +129,6 @@ def test_a_block_s_straight_face_is_structure_and_a_walker_s_arc_a_circle():
     hidden = take(noisy, [[2.3, 0.0], [1.2, 0.12]], [0.3, 0.05])      # a pole before it
     part = measure(hidden)
     assert any(np.hypot(*(part.centers - [2.3, 0.0]).T) < 0.15)
-
-
-def test_a_track_never_reaches_in_front_of_the_returns_that_hit_it():
-    """A track whose radius came from a wider view (0.45 m) is hit by a partial view of a
-    face 0.06 m from its centre: its radius comes down to the measured one or to its
-    nearest return; a walker whose returns lie on its disc keeps its radius."""
-    p = Perception()
-    ids = p.tracker.update(0.0, np.array([[2.7, 0.1], [5.0, 0.0]]), np.array([0.45, 0.25]))
-    face = np.column_stack([np.linspace(2.58, 2.84, 14), np.full(14, 0.16)])
-    arc = np.array([5.0, 0.0]) + 0.25 * np.column_stack(
-        [-np.cos(np.linspace(-1, 1, 9)), np.sin(np.linspace(-1, 1, 9))])
-    points = np.vstack([face, arc])
-    circ = Circles(np.array([[2.71, 0.09], [5.0, 0.0]]), np.array([0.13, 0.1]),
-                   np.repeat([0, 1], [14, 9]), np.zeros(23, bool), np.array([True, True]))
-    p._fit_to_returns(ids, circ, points)
-    assert p.tracker.radius[0] == pytest.approx(0.13)
-    assert p.tracker.radius[1] == pytest.approx(0.25)
 
 
 def test_a_person_s_two_legs_are_one_circle():

@@ -246,14 +246,6 @@ class KalmanTracker:
         return duplicates(self.x, self.radius, self.moving(), self.hits, self.ids,
                           self.cfg.passing_speed)
 
-    def cap_radii(self, ids, caps):
-        """Cap the radius of the tracks ``ids`` (N,) at ``caps`` (N,) [m] (ids of no track
-        are skipped)."""
-        ids = np.asarray(ids)
-        row = np.minimum(np.searchsorted(self.ids, ids), max(len(self.ids) - 1, 0))
-        ok = (ids >= 0) & (self.ids[row] == ids) if len(self.ids) else np.zeros(len(ids), bool)
-        self.radius[row[ok]] = np.minimum(self.radius[row[ok]], caps[ok])
-
     def drop(self, which):
         """Drop the tracks where ``which`` (T,) bool holds."""
         if np.any(which):

@@ -104,7 +104,6 @@ class Perception:
         ids = self.tracker.update(scan.stamp, circ.centers, circ.radii,
                                   lambda c, r: in_view(scan, origin, c, r), circ.occluded)
         self.tracker.drop(self.map.lookup(walls, self.tracker.x[:, :2]))     # in a wall
-        self._fit_to_returns(ids, circ, points)
         ranges = np.where(scan.clear, np.inf, np.where(scan.returns, scan.ranges, 0.0))
         still = ~self.tracker.moving_ids(ids)              # (C,) circles not moving
         held = np.append(still, False)[circ.member]        # their returns (-1: none)
@@ -118,25 +117,6 @@ class Perception:
             self.map.integrate(np.asarray(origin[:2]), scan.angle_min + origin[2],
                                scan.angle_increment, ranges, *layers)
         return circ
-
-    def _fit_to_returns(self, ids, circ, points):
-        """Keep each track hit by this scan (``ids`` (C,) of the circles ``circ``) from
-        reaching in front of its returns (``points`` (K, 2)): its radius at most the
-        measured one or the distance from its centre to its nearest return, whichever is
-        larger. A radius taken while more of a thing was seen, kept through partial
-        views (which do not set it), would otherwise stand into the space the laser now
-        sees free."""
-        hit = np.flatnonzero(circ.member >= 0)
-        if not len(hit) or not len(self.tracker):
-            return
-        group = circ.member[hit]
-        row = np.minimum(np.searchsorted(self.tracker.ids, ids), len(self.tracker) - 1)
-        known = (ids >= 0) & (self.tracker.ids[row] == ids)
-        centre = self.tracker.x[row, :2]                                    # (C, 2)
-        gap = np.hypot(*(points[hit] - centre[group]).T)
-        near = np.full(len(ids), np.inf)
-        np.minimum.at(near, group, gap)
-        self.tracker.cap_radii(ids[known], np.maximum(circ.radii, near)[known])
 
     def tracks(self, now, still_for=None):
         """Every track, tentative ones included (core.types.Tracks), predicted to now [s]."""
