@@ -82,7 +82,8 @@ def correct(x, P, rows, cols, d, noise):
         a, b, c = P[i, 0, 0] + noise[j], P[i, 0, 1], P[i, 1, 1] + noise[j]
         det = a * c - P[i, 1, 0] * b
         logdet[k] = np.log(det)
-        s00, s01, s11 = c / (a * c - b * b), -b / (a * c - b * b), a / (a * c - b * b)
+        e = a * c - b * b                              # S^-1 = [[c, -b], [-b, a]] / e
+        s00, s01, s11 = c / e, -b / e, a / e
         for r in range(4):
             K[r, 0] = P[i, r, 0] * s00 + P[i, r, 1] * s01
             K[r, 1] = P[i, r, 0] * s01 + P[i, r, 1] * s11
