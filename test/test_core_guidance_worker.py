@@ -163,6 +163,43 @@ def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
         worker.close()
 
 
+def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
+    # plan_ahead hands the search over with the goal; the ticks meanwhile ask for no other
+    # (none runs twice for one world) and take it up when it is done
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    asked, submit = [], worker.submit
+    worker.submit = lambda r: (asked.append(r.stamp), submit(r))
+    nav = Navigator(CFG, np.random.default_rng(0), worker)
+    nav.set_goal([6.0, 0.0])
+    rock = Tracks([[3.0, 0.0]], [0.5])
+    try:
+        nav.plan_ahead(0.0, np.zeros(2), rock)
+        assert asked == [0.0] and not worker.idle
+        t, t0 = 0.1, time.monotonic()
+        while time.monotonic() - t0 < 5.0 and nav.guidance.path is None:
+            nav.tick(t, RobotState(0.0, 0.0, 0.0), Tracks(), rock, period=0.1)
+            t += 0.1
+            time.sleep(0.05)
+        assert nav.guidance.path is not None and nav.guidance.planned_at == 0.0
+        assert asked == [0.0]
+    finally:
+        worker.close()
+
+
+def test_plan_ahead_does_nothing_without_a_goal_or_a_worker():
+    nav = Navigator(CFG, np.random.default_rng(0))             # inline: the tick's own
+    nav.set_goal([6.0, 0.0])
+    nav.plan_ahead(0.0, np.zeros(2), Tracks())
+    assert nav.guidance.path is None and nav.asked is None
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    try:
+        nav = Navigator(CFG, np.random.default_rng(0), worker)
+        nav.plan_ahead(0.0, np.zeros(2), Tracks())
+        assert nav.asked is None and worker.idle
+    finally:
+        worker.close()
+
+
 class LateWorker:
     """A worker whose searches (the real one, run at once) come back only from navigator
     time ``late`` [s] on: a worker process still starting when the goal came."""

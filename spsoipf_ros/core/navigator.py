@@ -70,8 +70,9 @@ def _anything_moves(tracks, cfg, position=None, within=math.inf):
 
 class Navigator:
     """worker: a core.guidance_worker.GuidanceWorker to run the guidance searches in (the
-    tick then never waits for one, but for the first plan of a new goal, for at most one
-    period), or None to run them inline (reproducible: the pure closed loop)."""
+    tick then never waits for one: the first search for a goal is handed to it as the goal
+    comes in, :meth:`plan_ahead`, and a tick before it is done attracts straight at the
+    goal), or None to run them inline (reproducible: the pure closed loop)."""
 
     def __init__(self, cfg, rng, worker=None):
         self.cfg, self.rng, self.worker = cfg, rng, worker
@@ -114,25 +115,36 @@ class Navigator:
         self.guidance.reset()
         self.asked = None
 
-    def _guide(self, now, position, goal, world, force=False, wait=0.0):
-        """Replan the guidance when due: inline, or through the worker, adopting the newest
-        search it finished for this goal; the first search for a goal is waited for up to
-        ``wait`` [s]. Returns True when the path changed."""
+    def _ask(self, now, position, goal, world):
+        """Hand a guidance search to the worker (a queued one is superseded)."""
+        self.worker.submit(Request(now, np.array(position), np.array(goal), world, self.cfg))
+        self.asked = np.array(goal)
+
+    def plan_ahead(self, now, position, still, map_field=None):
+        """As a goal comes in, at now [s]: its first guidance search handed to the worker
+        from position (2,) [m] in the static world of still (Tracks) and map_field (or
+        None), so that the next tick finds it done rather than waiting for it. Nothing
+        without a goal, the guidance or a worker (searches inline are the tick's)."""
+        if self.goal is not None and self.cfg.guidance and self.worker is not None \
+                and not self.worker.failed and self.external is None:
+            self._ask(now, position, self.goal, world_from(still, map_field))
+
+    def _guide(self, now, position, goal, world, force=False):
+        """Replan the guidance when due: inline, or through the worker, never waiting for
+        it: the newest search it finished for this goal adopted first, then another asked
+        for if one is due after it. Returns True when the path changed."""
         g = self.guidance
         if self.worker is None or self.worker.failed:
             return g.update(now, position, goal, world, force)
+        done = self.worker.take(now)
+        adopted = done is not None and same_goal(done.request.goal, goal)
+        if adopted:
+            g.adopt(done.request.stamp, done.path, done.request.world, done.request.goal,
+                    done.field, done.seconds)
         new = self.asked is None or not same_goal(goal, self.asked)
         if force or new or (self.worker.idle and g.due(now, position, goal, world)):
-            self.worker.submit(Request(now, np.array(position), np.array(goal), world,
-                                       self.cfg))
-            self.asked = np.array(goal)
-        first = g.goal is None and new
-        done = self.worker.take(None if first else now, wait if first else 0.0)
-        if done is None or not same_goal(done.request.goal, goal):
-            return False
-        g.adopt(done.request.stamp, done.path, done.request.world, done.request.goal,
-                done.field, done.seconds)
-        return True
+            self._ask(now, position, goal, world)
+        return adopted
 
     def _stop(self, status, mode, reason=''):
         self.command = np.zeros(2)
@@ -162,8 +174,7 @@ class Navigator:
             if self.external is not None:         # gone stale: plan our own again
                 self.external = None
                 self.guidance.reset()
-            replanned = self._guide(now, state.position, goal, world,
-                                    wait=cfg.rollout_dt if period is None else period)
+            replanned = self._guide(now, state.position, goal, world)
             target, left, sighted = self.guidance.aims(state.position, goal)
         field = self.guidance.field if cfg.guidance and not external else None
         measure = float(field(state.position)) if field is not None else \

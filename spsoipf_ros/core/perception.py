@@ -141,8 +141,14 @@ class Perception:
         return tracks, tracks.subset(self.tracker.standing(now, still_for))
 
     def walls(self):
-        """The occupancy grid's occupied cells as a core.map_field.MapField, or None."""
-        return self.map.field()
+        """The occupancy grid's occupied cells as a core.map_field.MapField (None while the
+        grid is empty) with its wall boxes for the guidance's static world, both built once
+        per change of the grid (the node asks for them as a scan comes in, so that its
+        control tick finds them built)."""
+        field = self.map.field()
+        if field is not None:
+            field.boxes                                 # a cached property: built now
+        return field
 
 
 def perceived(now, table, perception, still_for):

@@ -84,6 +84,7 @@ class PlannerNode(Node):
         self.sent = deque(maxlen=SENT_KEPT)   # (node-clock time [s], v, w) of each command
         self.odom_stamp = None       # stamp [s] of the newest odometry
         self.scans = 0               # scans taken
+        self.scan_ms = 0.0           # the last scan's callback time [ms]
         self.local_map_sent = -float('inf')
         self.views_sent = -float('inf')     # node-clock time [s] of the last ~/plan, ~/swarm
         self.guidance_sent = None           # the guidance path last published
@@ -190,6 +191,10 @@ class PlannerNode(Node):
                                f'"{self.odom_frame}" (no tf here)')
         self.nav.set_goal(goal)
         self.goal_frame = frame
+        now = self.now()
+        if self.state is not None and now - self.odom_received <= self.values['odom_timeout']:
+            _, still, walls = self.perceived(now)
+            self.nav.plan_ahead(now, self.current_state(now).position, still, walls)
         self.stopped = False
         self.get_logger().info(f'new goal ({goal[0]:.2f}, {goal[1]:.2f}) in {frame}')
         self.set_status('navigating', force=True)       # the answer to this goal
@@ -235,8 +240,9 @@ class PlannerNode(Node):
         self.board.add(intent)
 
     def on_scan(self, msg):
-        """A laser scan, placed with the robot's pose at its stamp, into the perception."""
-        now = self.now()
+        """A laser scan, placed with the robot's pose at its stamp, into the perception
+        (``scan_ms`` on /diagnostics: the last one's time to here [ms])."""
+        t0, now = time.perf_counter(), self.now()
         try:
             scan = convert.scan_from_message(msg)
         except ValueError as exc:
@@ -254,7 +260,9 @@ class PlannerNode(Node):
                                    throttle_duration_sec=2.0)
             return
         self.perception.process(scan, pose)
+        self.perception.walls()             # the grid's field built here, not in the tick
         self.scans += 1
+        self.scan_ms = (time.perf_counter() - t0) * 1e3
         if self.odom_frame is None:
             return
         tracks = self.perception.tracker.tracks(now, confirmed_only=True)
@@ -356,18 +364,15 @@ class PlannerNode(Node):
                                     f'odometry frame "{self.odom_frame}" (no tf here)')
             self.nav.goal = None
             return self.halt('idle')
-        self.tracks.expire(now)
         nominal = 1.0 / self.values['control_frequency']
         period = nominal if self.command_sent is None else \
             min(max(now - self.command_sent, 0.0), 2.0 * nominal)
         state = self.current_state(now)
-        tracks, still = perceived(now, self.tracks, self.perception, self.cfg.static_time)
+        tracks, still, walls = self.perceived(now)
         if self.intents_pub is not None:
             tracks, matched = self.board.apply(tracks, now, self.nav.goal, self.cfg.robot_radius)
             self.intents_used = len(matched)
-        decision = self.nav.tick(
-            now, state, tracks, still,
-            combine(self.walls(), self.perception.walls()), period, nominal)
+        decision = self.nav.tick(now, state, tracks, still, walls, period, nominal)
         if decision.status != 'navigating':
             if decision.reason:
                 self.get_logger().error(f'{decision.status}: {decision.reason}; goal dropped')
@@ -383,6 +388,13 @@ class PlannerNode(Node):
                 np.concatenate([[0.0], decision.step.times]), self.odom_frame,
                 convert.sec_to_stamp(now)))
         return decision
+
+    def perceived(self, now):
+        """(obstacles, those standing still: core.types.Tracks, the walls: a MapField or
+        None) at now [s], from the track table, the laser and the map."""
+        self.tracks.expire(now)
+        tracks, still = perceived(now, self.tracks, self.perception, self.cfg.static_time)
+        return tracks, still, combine(self.walls(), self.perception.walls())
 
     def destroy_node(self):
         if self.worker is not None:
@@ -466,6 +478,7 @@ class PlannerNode(Node):
                 'callback_ms': f'{callback_ms:.3f}',
                 'tracks': str(len(self.tracks)),
                 'laser_tracks': str(len(self.perception.tracker)), 'scans': str(self.scans),
+                'scan_ms': f'{self.scan_ms:.3f}',
                 'intents_used': str(self.intents_used)}
         if decision is not None:
             info.update(mode=decision.mode, v=f'{decision.command[0]:.3f}',
