@@ -131,9 +131,9 @@ def test_tracks_and_the_local_map_are_published(rig):
     assert np.hypot(*(centre - [3.0, 0.5])) < 0.02 and radius == pytest.approx(0.25, abs=0.03)
     assert np.array_equal(velocity, [0.0, 0.0])              # then seen standing still
     # with no goal no tick has looked at the walls: the scans' callbacks built them
-    grid = planner.perception.map
-    built, walls = grid._field or (None, None)
-    assert built == grid.version and 'boxes' in vars(walls) and planner.scan_ms > 0
+    local = planner.perception.map
+    built, walls = local._field or (None, None)
+    assert built == local.version and 'boxes' in vars(walls) and planner.scan_ms > 0
     grid = probe.maps[-1]
     assert grid.header.frame_id == 'odom' and grid.info.resolution == pytest.approx(0.05)
     assert max(grid.data) <= 100 and min(grid.data) >= -1
