@@ -208,6 +208,20 @@ def test_drift_is_the_farthest_a_disc_moved_or_grew_with_or_without_a_tree(count
         == math.inf                                                # one fewer
 
 
+def test_walls_that_come_across_a_path_planned_without_any_make_it_replan():
+    # a straight path planned before the map came: the wall crosses its one leg, away from
+    # its corners (a first search asked for as the goal came, before the map)
+    from spsoipf_ros.core.map_field import MapField
+    occupied = np.zeros((40, 40), bool)
+    occupied[:, 19:21] = True                                  # a wall along x = 0
+    walls = MapField(occupied, 0.1, (-2.0, -2.0))
+    path = np.array([[-1.9, 0.0], [1.9, 0.0]])
+    tight = CFG.robot_radius + CFG.safety_margin
+    assert drift(world_from(Tracks()), world_from(Tracks(), walls), path, tight) == math.inf
+    beside = np.array([[-1.9, -1.9], [-1.0, -1.9]])             # well clear of the wall
+    assert drift(world_from(Tracks()), world_from(Tracks(), walls), beside, tight) == 0.0
+
+
 def test_a_costly_search_waits_for_its_budget():
     rng = np.random.default_rng(0)
     cluttered = Tracks(rng.uniform(-30, 30, (400, 2)), np.full(400, 0.2))

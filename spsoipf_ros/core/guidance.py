@@ -23,6 +23,10 @@ BRUTE_FORCE = 64
 """Up to this many discs :func:`drift` compares every pair instead of building a tree."""
 SIGHT = 8.0
 """How far along the path [m] the target may be chosen in sight of the robot."""
+WALL_STEP = 0.05
+"""Spacing [m] of the points along a path planned with no walls at which :func:`drift`
+looks for walls that came (its corners alone leave a wall across a long straight leg
+unseen: a first search run before the map came gave a straight path through it)."""
 
 
 def same_goal(a, b):
@@ -51,7 +55,11 @@ def drift(before, after, path=None, tight=0.0):
     if before.boxes.shape != after.boxes.shape or not np.array_equal(before.boxes,
                                                                       after.boxes):
         walls = StaticWorld(np.zeros((0, 2)), np.zeros(0), after.boxes, after.walls)
-        if path is None or walls.clearance(path[1:]).min(initial=np.inf) < tight:
+        # a path planned with no walls may cross them anywhere along its legs; one planned
+        # among walls kept clear of them, and is looked at where it turns
+        points = points_along(path, tight) if before.walls is None and path is not None \
+            else None if path is None else path[1:]
+        if points is None or walls.clearance(points).min(initial=np.inf) < tight:
             return math.inf
     if not len(after.centers):
         return 0.0
@@ -63,6 +71,16 @@ def drift(before, after, path=None, tight=0.0):
     else:
         d, i = cKDTree(before.centers).query(after.centers)
     return float(np.max(d + np.abs(after.radii - before.radii[i])))
+
+
+def points_along(path, skip=0.0, step=WALL_STEP):
+    """(Q, 2) points [m] along ``path`` (P, 2) at most ``step`` [m] apart, its corners among
+    them, from ``skip`` [m] of its length on (where the robot was, which may lie close to
+    a wall)."""
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    s = np.union1d(arc, np.arange(0.0, arc[-1], step))
+    s = s[s > skip] if arc[-1] > skip else arc[-1:]
+    return np.column_stack([np.interp(s, arc, path[:, 0]), np.interp(s, arc, path[:, 1])])
 
 
 def search(cfg, position, goal, world):
