@@ -55,11 +55,12 @@ def drift(before, after, path=None, tight=0.0):
     if before.boxes.shape != after.boxes.shape or not np.array_equal(before.boxes,
                                                                       after.boxes):
         walls = StaticWorld(np.zeros((0, 2)), np.zeros(0), after.boxes, after.walls)
+        if path is None:
+            return math.inf
         # a path planned with no walls may cross them anywhere along its legs; one planned
         # among walls kept clear of them, and is looked at where it turns
-        points = points_along(path, tight) if before.walls is None and path is not None \
-            else None if path is None else path[1:]
-        if points is None or walls.clearance(points).min(initial=np.inf) < tight:
+        points = points_along(path, tight) if before.walls is None else path[1:]
+        if walls.clearance(points).min(initial=np.inf) < tight:
             return math.inf
     if not len(after.centers):
         return 0.0
@@ -73,11 +74,16 @@ def drift(before, after, path=None, tight=0.0):
     return float(np.max(d + np.abs(after.radii - before.radii[i])))
 
 
+def arc_lengths(path):
+    """(P,) length [m] of ``path`` (P, 2) from its start to each of its points."""
+    return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+
+
 def points_along(path, skip=0.0, step=WALL_STEP):
     """(Q, 2) points [m] along ``path`` (P, 2) at most ``step`` [m] apart, its corners among
     them, from ``skip`` [m] of its length on (where the robot was, which may lie close to
     a wall)."""
-    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    arc = arc_lengths(path)
     s = np.union1d(arc, np.arange(0.0, arc[-1], step))
     s = s[s > skip] if arc[-1] > skip else arc[-1:]
     return np.column_stack([np.interp(s, arc, path[:, 0]), np.interp(s, arc, path[:, 1])])
@@ -150,8 +156,7 @@ class Guidance:
         path = None if path is None else np.asarray(path, dtype=float)
         self.path, self.goal, self.planned_at, self.world = path, goal, now, world
         self.field, self.cost = field, cost
-        self.arc = None if path is None else np.concatenate(
-            [[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+        self.arc = None if path is None else arc_lengths(path)
         self._room = None               # clearance of the path points, when first asked
         self._projected = None          # (position, _project's answer) for this path
 
