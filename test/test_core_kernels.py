@@ -52,11 +52,13 @@ def test_repulsion_squares_are_the_squared_influence_gap_below_d0_only():
     np.testing.assert_allclose(capped, [[(1 / 0.1 - 1 / 0.4) ** 2, 0.0, 0.0]])
 
 
-def test_mean_distances_are_each_point_s_mean_distance_to_the_others():
+@pytest.mark.parametrize('best', [0, 4, 8])
+def test_the_spread_factor_places_the_best_s_mean_distance_between_the_least_and_most(best):
     p = np.random.default_rng(3).uniform(0, 1, (9, 2))
-    expect = np.hypot(*(p[:, None] - p[None]).transpose(2, 0, 1)).sum(axis=1) / 8
-    np.testing.assert_allclose(kernels.mean_distances(p[:, 0].copy(), p[:, 1].copy()),
-                               expect, atol=1e-12)
+    mean = np.hypot(*(p[:, None] - p[None]).transpose(2, 0, 1)).sum(axis=1) / 8
+    expect = (mean[best] - mean.min()) / (mean.max() - mean.min())
+    assert kernels.spread_factor(p, best) == pytest.approx(expect, abs=1e-12)
+    assert kernels.spread_factor(np.zeros((4, 2)), 1) == 0.0           # all alike
 
 
 @pytest.mark.parametrize('seed', range(4))
@@ -118,7 +120,7 @@ def test_the_plain_python_fallback_gives_what_the_compiled_code_gives(seed):
                        ('repulsion_squares', (c, np.abs(x), np.ones(5), np.ones(5),
                                               np.full(5, np.inf), 0.05)),
                        ('near_obstacles', (x, y, ox, oy, radii, np.full(5, 0.3))),
-                       ('mean_distances', (x[:, 0].copy(), y[:, 0].copy()))]:
+                       ('spread_factor', (np.column_stack([x[:, 0], y[:, 0]]), 2))]:
         compiled = getattr(kernels, name)
         if not hasattr(compiled, 'py_func'):
             pytest.skip('numba is not installed: nothing compiled')

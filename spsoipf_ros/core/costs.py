@@ -24,7 +24,7 @@ from .kernels import (
 )
 from .kinematics import ramp, rollout
 from .lazy import lazy
-from .potentials import attractive_from_distance, goal_factor, influence_gap
+from .potentials import attractive_from_distance, goal_power, influence_gap
 
 
 @dataclass(frozen=True)
@@ -93,9 +93,12 @@ class Problem:
 
     @lazy
     def wall_influence(self):
-        """Eq. 8 for a map wall, an obstacle observed standing still: (base, slope)."""
-        base, slope = self._influence(np.zeros((1, 2)), np.ones(1, dtype=bool))
-        return float(base[0]), float(slope[0])
+        """Eq. 8 for a map wall, an obstacle observed standing still: (base, slope) =
+        (d01, T), or (the fixed distance, 0)."""
+        cfg = self.cfg
+        if cfg.fixed_influence_distance > 0:
+            return float(cfg.fixed_influence_distance), 0.0
+        return float(cfg.influence_margin), float(cfg.influence_lookahead)
 
     @lazy
     def influence_cap(self):
@@ -217,6 +220,8 @@ class Batch:
         poses bounds its clearance from below, so the obstacles left out cost exactly 0.
         """
         p = self.problem
+        if not len(p.tracks):
+            return np.zeros(0, dtype=np.intp)
         obs = p.obstacle_positions                                        # (K, M, 2)
         ox, oy = np.ascontiguousarray(obs[..., 0]), np.ascontiguousarray(obs[..., 1])
         return np.flatnonzero(near_obstacles(self.x, self.y, ox, oy, p.radii,
@@ -292,7 +297,7 @@ def repulsion(p, b):
         squares += gap * gap
     if not len(b.near) and b.wall_clearance is None:
         return np.zeros(len(b.targets))
-    factor = goal_factor(b.goal_distance, cfg.repulsion_goal_power, cfg.repulsion_goal_cap)[0]
+    factor = goal_power(b.goal_distance, cfg.repulsion_goal_power, cfg.repulsion_goal_cap)
     u = (0.5 * cfg.repulsion_gain) * squares * factor                    # (N, K)
     return b.mean_to_end(u)
 

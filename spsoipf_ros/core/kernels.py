@@ -289,14 +289,19 @@ def segments_clear(a, b, inflate, step, centers, radii, grid, x0, y0, resolution
 
 
 @jit
-def mean_distances(x, y):
-    """(N,) each of N points' (x, y) (N,) mean distance to the N - 1 others (N >= 2)."""
-    n = len(x)
-    out = np.zeros(n)
+def spread_factor(points, best):
+    """The evolutionary factor of (N, 2) points (N >= 2) for the one at index ``best``:
+    (d_best - d_min) / (d_max - d_min) of each point's mean distance d to the N - 1
+    others, 0 when they are all equal (core.swarm.evolutionary_factor)."""
+    n = points.shape[0]
+    mean = np.zeros(n)
     for i in range(n):
         for j in range(i + 1, n):
-            dx, dy = x[i] - x[j], y[i] - y[j]
+            dx, dy = points[i, 0] - points[j, 0], points[i, 1] - points[j, 1]
             d = math.sqrt(dx * dx + dy * dy)
-            out[i] += d
-            out[j] += d
-    return out / (n - 1)
+            mean[i] += d
+            mean[j] += d
+    mean /= n - 1
+    low = mean.min()
+    span = mean.max() - low
+    return (mean[best] - low) / span if span > 1e-12 else 0.0

@@ -39,18 +39,22 @@ def clearance(q, centers, radii, robot_radius):
     return np.linalg.norm(q[..., None, :] - centers, axis=-1) - radii - robot_radius
 
 
-def goal_factor(rho_g, power, cap):
-    """The Ge & Cui factor ``min(rho_g, cap)^power`` and its derivative in rho_g.
+def goal_power(rho_g, power, cap):
+    """The Ge & Cui factor ``min(rho_g, cap)^power``, shaped like rho_g.
 
     It vanishes at the goal (GNRON) and, capped, stops growing with the distance to a far
     goal (method.md section 8). ``power = 0`` gives 1: the classic (Khatib) field.
-    Returns (factor, dfactor/drho_g), both shaped like rho_g.
     """
     r = np.minimum(rho_g, cap)
+    return np.ones_like(r) if power == 0 else r ** power
+
+
+def goal_factor(rho_g, power, cap):
+    """(:func:`goal_power`, its derivative in rho_g), both shaped like rho_g."""
+    factor = goal_power(rho_g, power, cap)
     if power == 0:
-        return np.ones_like(r), np.zeros_like(r)
-    factor = r ** power
-    deriv = np.where(rho_g < cap, power * r ** (power - 1), 0.0)
+        return factor, np.zeros_like(factor)
+    deriv = np.where(rho_g < cap, power * np.minimum(rho_g, cap) ** (power - 1), 0.0)
     return factor, deriv
 
 
@@ -62,7 +66,7 @@ def repulsive_from_clearance(rho, rho_g, eta, d0, power, cap):
     Returns rho's shape, 0 outside d0.
     """
     gap = influence_gap(rho, d0)
-    return (0.5 * eta) * (gap * gap) * goal_factor(rho_g, power, cap)[0]
+    return (0.5 * eta) * (gap * gap) * goal_power(rho_g, power, cap)
 
 
 def influence_gap(rho, d0, out=None):

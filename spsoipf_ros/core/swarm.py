@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .compiled import jit
-from .kernels import mean_distances
+from .kernels import spread_factor
 from .kinematics import clip
 
 
@@ -63,13 +63,9 @@ def evolutionary_factor(positions, best_index):
     d_i is particle i's mean distance to the others; f_e = (d_g - d_min) / (d_max - d_min)
     with d_g that of the globally best particle; 0 when all d_i are equal.
     """
-    n = positions.shape[0]
-    if n < 2:
+    if positions.shape[0] < 2:
         return 0.0
-    mean = mean_distances(np.ascontiguousarray(positions[:, 0]),
-                          np.ascontiguousarray(positions[:, 1]))
-    span = mean.max() - mean.min()
-    return float((mean[best_index] - mean.min()) / span) if span > 1e-12 else 0.0
+    return float(spread_factor(np.ascontiguousarray(positions, dtype=float), int(best_index)))
 
 
 def adaptive_inertia(f_e):

@@ -3,6 +3,7 @@
 Every array is float64. Positions and radii are in metres, velocities in m/s,
 angles in radians, angular rates in rad/s, times in seconds.
 """
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -13,6 +14,10 @@ def finite_array(name, value, shape=None):
 
     shape: expected shape, ``None`` entries match any length.
     """
+    if shape == () and type(value) in (float, int):     # a plain number: checked cheaply
+        if not math.isfinite(value):
+            raise ValueError(f'{name}: contains NaN or inf')
+        return np.asarray(float(value))
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:
