@@ -86,6 +86,7 @@ def test_failed_search_is_logged_and_a_dead_worker_is_restarted(tmp_path):
     finally:
         worker.close()
     assert not worker._proc.is_alive()
+    assert worker.take() is None and worker.restarts == 1    # closed: not started again
 
 
 def test_submit_never_waits_for_the_process_to_read_a_large_world():

@@ -104,6 +104,7 @@ class GuidanceWorker:
         self._cond = threading.Condition()
         self._busy = self._queued = self._done = self._proc = self._conn = None
         self._outbox = None             # what the writer thread is to send the process
+        self._ended = None              # the pipe the reader found closed at its far end
         self._walls_sent = None         # the map the process has (from the last request)
         self.restarts = 0
         self._closed = self._launching = self._ready = False
@@ -152,8 +153,10 @@ class GuidanceWorker:
         while True:
             try:
                 result = conn.recv()
-            except (EOFError, OSError):
-                return                     # closed, or the process died: see _alive
+            except (EOFError, OSError):    # closed, or the process died: see _alive
+                with self._cond:
+                    self._ended = conn
+                return
             if result == READY:
                 with self._cond:
                     self._ready = True
@@ -195,9 +198,11 @@ class GuidanceWorker:
         self._outbox.put(request)
 
     def _alive(self):
-        """With the lock held: restart a process that died, handing its work back to the
-        new one (queued until it is up)."""
-        if self._launching or self.failed or self._proc.is_alive():
+        """With the lock held: restart a process that died (its pipe's far end closed, as
+        the reader found: asking the process itself costs the tick about 0.1 ms through
+        the fork server's sentinel), handing its work back to the new one (queued until
+        it is up)."""
+        if self._launching or self.failed or self._closed or self._ended is not self._conn:
             return
         self.restarts += 1
         self._log(f'guidance worker died (exit code {self._proc.exitcode}); restarted')
