@@ -156,8 +156,9 @@ def perceived(now, table, perception, still_for):
     ``still_for`` [s] or more), both core.types.Tracks, from the track table
     (core.tracking.TrackTable, expired already) and, unless None, the laser's Perception
     (:meth:`Perception.seen`); each predicted once."""
-    listed = table.tracks(now)
-    moving, still = [listed], [listed.subset(table.standing(now, still_for))]
+    listed = table.tracks(now) if len(table) else NO_TRACKS
+    moving, still = [listed], [listed.subset(table.standing(now, still_for)) if len(listed)
+                               else listed]
     if perception is not None:
         for into, part in zip((moving, still), perception.seen(now, still_for)):
             into.append(part)

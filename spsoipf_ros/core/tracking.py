@@ -250,4 +250,4 @@ class TrackTable:
         return Tracks.trusted(self._pos[rows] + ahead[:, None] * self._vel[rows],
                               self._radius[rows], self._vel[rows], self._observed[rows], std,
                               self._vel_std[rows],
-                              np.nan_to_num(np.maximum(now - self._since[rows], 0.0)))
+                              np.fmax(now - self._since[rows], 0.0))   # NaN: moving, 0

@@ -439,9 +439,10 @@ class PlannerNode(Node):
         self.sent.append((self.command_sent, float(command[0]), float(command[1])))
         if np.any(command != 0):
             self.stopped = False
-        self.cmd_pub.publish(convert.twist(command, self.values['stamped'],
-                                           self.get_clock().now().to_msg(),
-                                           'base_link'))
+        stamped = self.values['stamped']
+        self.cmd_pub.publish(convert.twist(
+            command, stamped, convert.sec_to_stamp(self.command_sent) if stamped else None,
+            'base_link'))
         self.commanded = time.perf_counter()             # a tick's time runs to here
 
     def set_status(self, status, force=False):
