@@ -334,14 +334,19 @@ class KalmanTracker:
     def _lost(self, now):
         """(T,) bool: moving tracks predicted to now [s] with a position spread beyond
         ``max_position_std`` (coasted too long to say where they are)."""
-        return self.moving() & (self._position_std(self._predicted(now)[1])
-                                 > self.cfg.max_position_std)
+        moving = self.moving()
+        if not moving.any():                          # none to predict (static scenes)
+            return moving
+        return moving & (self._position_std(self._predicted(now)[1]) > self.cfg.max_position_std)
 
     def _tracks(self, now, rows):
         moving = self.moving()
-        x, P = self._predicted(now)
-        x = np.where(moving[:, None], x, self.x_seen)[rows]   # the others stay as seen
-        P = np.where(moving[:, None, None], P, self.P_seen)[rows]
+        if moving.any():
+            x, P = self._predicted(now)
+            x = np.where(moving[:, None], x, self.x_seen)[rows]   # the others stay as seen
+            P = np.where(moving[:, None, None], P, self.P_seen)[rows]
+        else:
+            x, P = self.x_seen[rows], self.P_seen[rows]
         pos_std = self._position_std(P)
         vel_std = np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
         moving = moving[rows]
@@ -349,7 +354,7 @@ class KalmanTracker:
         return Tracks.trusted(x[:, :2], self.radius[rows],
                               np.where(moving[:, None], x[:, 2:], 0.0), observed, pos_std,
                               np.where(moving, vel_std, 0.0),
-                              np.nan_to_num(np.maximum(now - self.since[rows], 0.0)))
+                              np.fmax(now - self.since[rows], 0.0))     # NaN: moving, 0
 
     def track_ids(self, confirmed_only=False):
         """(T,) ids in the order :meth:`tracks` gives them (without ``still_for``)."""
