@@ -92,6 +92,7 @@
     scan_accel_noise: 0.5
     scan_confirm_hits: 3
     scan_hidden_timeout: 3.0
+    scan_settle_time: 3.0
     local_map: true
     local_map_size: 12.0
     local_map_resolution: 0.05

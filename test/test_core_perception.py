@@ -264,6 +264,22 @@ def test_a_standing_disc_stands_still_and_a_hidden_track_outlives_the_timeout():
     assert len(tr) == 0
 
 
+def test_a_centre_that_shifts_with_the_view_but_stays_put_settles_and_a_walker_does_not():
+    """A circle fitted to a block's corner slides back and forth as the view of it turns:
+    no motion, but the constant-velocity model explains a slide as well as standing does;
+    kept within settle_radius for settle_time it stands still. A slow walker strays from
+    wherever it was and never does."""
+    corner = lambda t: np.array([[3.0 + 0.15 * np.sin(1.5 * t), 1.0]])  # noqa: E731
+    for cfg, settles in ((TrackerConfig(), True), (TrackerConfig(settle_time=np.inf), False)):
+        tr = KalmanTracker(cfg)
+        walk(tr, corner, 60, noise=0.0)
+        assert (len(tr.tracks(5.9, still_for=1.0)) == 1) is settles
+        assert not tr.moving().any()
+    tr = KalmanTracker()
+    walk(tr, lambda t: np.array([[1.0 + 0.15 * t, 2.0]]), 60, noise=0.03)
+    assert len(tr.tracks(5.9, still_for=0.0)) == 0
+
+
 def test_new_tracks_have_no_velocity_until_they_move():
     tr = KalmanTracker()
     walk(tr, lambda t: np.array([[2.0, 0.0]]), 4, noise=0.03)

@@ -32,7 +32,12 @@ makes a confirmed track moving (its velocity is given), below minus
 ``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
 static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
-jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
+jumps does not. A confirmed track whose filtered centre has kept within
+``settle_radius`` [m] of one point for ``settle_time`` [s] stands still too, whatever
+the ratio says, until it strays from there: a circle fitted to a block's corner slides
+to and fro as the robot's view of it turns, which the constant-velocity model explains
+about as well as standing, and it held the robot before a gap for the rest of the run. In
+between, the velocity counts as unknown (eq. 8's third case), not as
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
 command.
 Two tracks whose centres lie inside each other's discs are one object seen twice: the
@@ -72,6 +77,8 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype)
     'Ps': ((), float),                      # variance per axis [m^2] at ``seen``
     'x_seen': ((4,), float),                # state and covariance after the last hit
     'P_seen': ((4, 4), float),
+    'anchor': ((2,), float),                # where it has kept within settle_radius [m]
+    'anchored': ((), float),                # since [s]
 }
 
 
@@ -81,8 +88,8 @@ class TrackerConfig:
     [m]). initial_speed: standard deviation [m/s] of a new
     track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
     as it shrinks (partial views), radius_rise as it grows; standing_drift,
-    evidence_memory, moving_evidence, standing_evidence, passing_speed: see the module's
-    docstring."""
+    evidence_memory, moving_evidence, standing_evidence, passing_speed, settle_radius,
+    settle_time: see the module's docstring."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
@@ -102,6 +109,8 @@ class TrackerConfig:
     moving_evidence: float = 3.0
     standing_evidence: float = 2.5
     passing_speed: float = 0.3
+    settle_radius: float = 0.2
+    settle_time: float = 3.0
 
 
 @jit
@@ -206,8 +215,11 @@ class KalmanTracker:
         hit = np.zeros(len(x), bool)
         hit[assigned[assigned >= 0]] = True
         self.misses = np.where(hit, 0, self.misses + 1)
-        standing = hit & self.confirmed & (self.evidence < -cfg.standing_evidence)
-        self.since = np.where(hit & (self.evidence > 0), np.nan, np.where(
+        strayed = np.hypot(*(x[:, :2] - self.anchor).T) > cfg.settle_radius
+        self.anchor[strayed], self.anchored[strayed] = x[strayed, :2], t
+        settled = t - self.anchored >= cfg.settle_time
+        standing = hit & self.confirmed & ((self.evidence < -cfg.standing_evidence) | settled)
+        self.since = np.where(hit & (self.evidence > 0) & ~settled, np.nan, np.where(
             standing & np.isnan(self.since), t, self.since))
         keep = np.where(self.confirmed, t - self.seen <= np.where(
             seeable, cfg.timeout, cfg.hidden_timeout), self.misses < cfg.tentative_misses)
@@ -233,7 +245,8 @@ class KalmanTracker:
                           seen=np.full(n, float(t)),
                           hits=np.ones(n, int), misses=np.zeros(n, int),
                           since=np.full(n, np.nan), evidence=np.zeros(n))
-            fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new])
+            fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new],
+                          anchor=centers[new], anchored=np.full(n, float(t)))
             for name, value in fields.items():
                 setattr(self, name, np.concatenate([getattr(self, name), value]))
             out[new] = np.arange(len(self.ids) - n, len(self.ids))

@@ -60,6 +60,7 @@ class Perception:
                    TrackerConfig(measurement_noise=v['scan_measurement_noise'],
                                  accel_noise=v['scan_accel_noise'],
                                  confirm_hits=v['scan_confirm_hits'],
+                                 settle_time=v['scan_settle_time'],
                                  timeout=v['track_timeout'],
                                  hidden_timeout=max(v['scan_hidden_timeout'],
                                                     v['track_timeout'])),

@@ -47,6 +47,9 @@ PLANNER_NODE = {
     'scan_confirm_hits': Spec(3, 'Scans a laser track needs before it is confirmed', 1, 100),
     'scan_hidden_timeout': Spec(3.0, 'A laser track out of the laser\'s view (behind the '
                                 'robot, occluded) coasts this long [s]', 0.0, 60.0),
+    'scan_settle_time': Spec(3.0, 'A laser track whose centre keeps within 0.2 m of one '
+                             'point this long stands still, whatever its motion evidence '
+                             '[s]', 0.5, 600.0),
     'local_map': Spec(True, 'Build a rolling occupancy grid from the laser returns that are '
                       'no circle (false: the laser gives tracks only, a map the walls)'),
     'local_map_size': Spec(12.0, 'Side of the rolling occupancy grid round the robot [m]',
