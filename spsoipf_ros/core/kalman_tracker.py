@@ -32,14 +32,13 @@ makes a confirmed track moving (its velocity is given), below minus
 ``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
 static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
-jumps does not. A confirmed track whose filtered centre has kept within
-``settle_radius`` [m] of one point for ``settle_time`` [s] stands still too, whatever
-the ratio says, until it strays from there: a circle fitted to a block's corner slides
-to and fro as the robot's view of it turns, which the constant-velocity model explains
-about as well as standing, and it held the robot before a gap for the rest of the run. In
-between, the velocity counts as unknown (eq. 8's third case), not as
+jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
-command.
+command. A confirmed track whose filtered centre has kept within ``settle_radius`` [m]
+of one point for ``settle_time`` [s] stands still too, whatever the ratio says, until it
+strays from there: a circle fitted to a block's corner slides to and fro as the robot's
+view of it turns, which the constant-velocity model explains about as well as standing,
+and its unknown motion held the robot before a gap for the rest of a run.
 Two tracks whose centres lie inside each other's discs are one object seen twice: the
 one with fewer hits is dropped, unless both move and their velocities differ by more than
 ``passing_speed`` [m/s] (two walkers passing each other, seen as one group while they
