@@ -79,6 +79,13 @@ def arc_lengths(path):
     return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
 
 
+def point_at(path, arc, s):
+    """The point of ``path`` (P, 2) [m] at arc length s [m] along it (``arc`` (P,): its
+    :func:`arc_lengths`), linear between its points: (2,) for a number, (..., 2) for an
+    array."""
+    return np.stack([np.interp(s, arc, path[:, 0]), np.interp(s, arc, path[:, 1])], axis=-1)
+
+
 def points_along(path, skip=0.0, step=WALL_STEP):
     """(Q, 2) points [m] along ``path`` (P, 2) at most ``step`` [m] apart, its corners among
     them, from ``skip`` [m] of its length on (where the robot was, which may lie close to
@@ -86,7 +93,7 @@ def points_along(path, skip=0.0, step=WALL_STEP):
     arc = arc_lengths(path)
     s = np.union1d(arc, np.arange(0.0, arc[-1], step))
     s = s[s > skip] if arc[-1] > skip else arc[-1:]
-    return np.column_stack([np.interp(s, arc, path[:, 0]), np.interp(s, arc, path[:, 1])])
+    return point_at(path, arc, s)
 
 
 def search(cfg, position, goal, world):
@@ -182,8 +189,7 @@ class Guidance:
         here = self._project(position)[0]
         s = np.concatenate([[here], self.arc[(self.arc > here) & (self.arc < here + distance)],
                             [min(here + distance, self.arc[-1])]])
-        return np.column_stack([np.interp(s, self.arc, self.path[:, 0]),
-                                np.interp(s, self.arc, self.path[:, 1])])
+        return point_at(self.path, self.arc, s)
 
     def _project(self, position):
         """(arc length of the nearest path point [m], distance to it [m]); the last answer
@@ -234,10 +240,7 @@ class Guidance:
         far = min(max(s0, here + SIGHT), length)       # bounded work on long paths
         s = np.append(np.arange(min(here + cfg.guidance_resolution, far), far,
                                 2 * cfg.guidance_resolution), far) if shortcut else [s0]
-        pts = np.column_stack([np.interp(s, self.arc, self.path[:, 0]),
-                               np.interp(s, self.arc, self.path[:, 1])])
-        ahead = np.array([np.interp(s0, self.arc, self.path[:, 0]),
-                          np.interp(s0, self.arc, self.path[:, 1])])
+        pts, ahead = point_at(self.path, self.arc, s), point_at(self.path, self.arc, s0)
         if shortcut:
             start = np.repeat(np.asarray(position, float)[None], len(s), 0)
             for inflate in (cfg.robot_radius + cfg.guidance_margin,
