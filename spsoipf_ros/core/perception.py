@@ -21,10 +21,7 @@ from .kalman_tracker import KalmanTracker, TrackerConfig
 from .laser import LaserPose, LaserSpec
 from .local_map import LocalMap, LocalMapConfig
 from .segmentation import SegmentationConfig, circles
-from .types import Tracks, concat_tracks
-
-NO_TRACKS = Tracks()
-"""What a tracker without tracks gives (immutable, built once)."""
+from .types import NO_TRACKS, concat_tracks
 
 
 def in_view(scan, origin, centers, radii):
@@ -157,9 +154,8 @@ def perceived(now, table, perception, still_for):
     ``still_for`` [s] or more), both core.types.Tracks, from the track table
     (core.tracking.TrackTable, expired already) and, unless None, the laser's Perception
     (:meth:`Perception.seen`); each predicted once."""
-    listed = table.tracks(now) if len(table) else NO_TRACKS
-    moving, still = [listed], [listed.subset(table.standing(now, still_for)) if len(listed)
-                               else listed]
+    listed = table.tracks(now)
+    moving, still = [listed], [listed.subset(table.standing(now, still_for))]
     if perception is not None:
         for into, part in zip((moving, still), perception.seen(now, still_for)):
             into.append(part)

@@ -3,7 +3,7 @@ held in arrays and updated a batch of observations at a time."""
 import numpy as np
 
 from .compiled import jit
-from .types import Tracks
+from .types import NO_TRACKS, Tracks
 
 MIN_STEP = 1e-6
 """Observations closer in time than this [s] count as the same stamp."""
@@ -243,6 +243,8 @@ class TrackTable:
         a track not seen since its last stamp grows with that age a: its position std
         becomes hypot(position_std, a velocity_std, a^2 UNSEEN_ACCEL / 2) (a walker missing
         from a few messages is not as certain as one seen now)."""
+        if not len(self):                        # a robot with a laser alone has none
+            return NO_TRACKS
         rows = slice(None) if still_for is None else self.standing(now, still_for)
         ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)
         std = np.sqrt(self._pos_std[rows] ** 2 + (ahead * self._vel_std[rows]) ** 2

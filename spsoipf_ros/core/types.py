@@ -187,6 +187,8 @@ class Tracks:
 
 PATH_DT = 0.1
 """Spacing [s] of the points of Tracks.path."""
+NO_TRACKS = Tracks()
+"""No obstacle (what an empty tracker gives; shared, never to be written to)."""
 
 _FIELDS = ('centers', 'radii', 'velocities', 'observed', 'position_std', 'velocity_std',
            'still_for')
