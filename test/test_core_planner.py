@@ -279,3 +279,18 @@ def test_the_slowest_control_rate_with_the_shortest_evasion_horizon_keeps_costs_
     step = plan(RobotState(0.0, 0.0, 0.0), [5.0, 0.0], walker, cfg, np.random.default_rng(0),
                 period=0.2, hold=0.2)
     assert np.isfinite(step.cost) and all(np.isfinite(v) for v in step.terms.values())
+
+
+def test_the_plan_parks_where_it_reaches_the_goal():
+    # a robot at full speed 0.5 m short of its goal: its rollout runs on past the goal,
+    # but the plan it shows and shares as its intent stops where it arrives (the world
+    # and the navigator stop it there), so a peer is not told it will drive on
+    cfg = PlannerConfig()
+    step = plan(RobotState(0.0, 0.0, 0.0, 0.8, 0.0), [0.5, 0.0], Tracks(), cfg,
+                np.random.default_rng(0))
+    gap = np.hypot(step.path[:, 0] - 0.5, step.path[:, 1])
+    arrived = int(np.argmax(gap <= cfg.goal_tolerance))
+    assert gap[arrived] <= cfg.goal_tolerance and 0 < arrived < len(gap) - 1
+    np.testing.assert_array_equal(step.path[arrived:], step.path[arrived][None].repeat(
+        len(gap) - arrived, axis=0))
+    assert np.all(np.hypot(*np.diff(step.path[:arrived + 1, :2], axis=0).T) > 0)

@@ -33,7 +33,8 @@ class StepResult:
     command: (2,) (v, w) to publish, finite and within the limits; target: (2,) the chosen
     target command it ramps towards; swarm: state to pass to the next tick (None for the
     optimisers without one); path: (K, 3) predicted poses of the chosen command, at
-    times (K,) [s] from now;
+    times (K,) [s] from now, standing from the first within the goal tolerance on (the
+    robot parks there: the plan shown and shared as its intent does not drive past);
     ends: (N, 2) rollout end points of every command scored this tick [m];
     cost, terms: its total and weighted per-term costs; info: scalar diagnostics.
     """
@@ -215,7 +216,8 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     else:
         command = published[i]
     if path is None:
-        path = batch.poses[j]
+        path = batch.poses[j].copy()
+        path[batch.end_index[j]:] = path[batch.end_index[j]]
     info.update(tracks=len(tracks), tracks_relevant=relevant, tracks_considered=len(considered),
                 tracks_near=len(batch.near),
                 min_clearance=float(batch.min_clearance[i].min()),
