@@ -99,6 +99,20 @@ def test_evasion_prefers_driving_out_of_the_way_of_a_walker_heading_at_a_standin
     assert stand8 == 0.0                   # beyond horizon + evasion_horizon
 
 
+def test_a_robot_of_the_fleet_heading_at_a_standing_one_is_not_waited_out_as_a_walker_is():
+    # the same disc coming at a standing robot: a walker may walk into it, so standing
+    # costs; a robot of the fleet runs this check with the robot standing where it is, so
+    # it stops short, and standing costs nothing for it
+    cfg = PlannerConfig()
+    costs = {}
+    for peer in (False, True):
+        other = Tracks([[2.5, 0.0]], [0.2], [[-0.8, 0.0]], peer=[peer])
+        _, parts, _ = evaluate(problem(cfg, [0, 0, 0], [0.0, 0.0], other),
+                               np.array([[0.0, 0.0]]))
+        costs[peer] = parts['evasion'][0]
+    assert costs[False] > 0.0 and costs[True] == 0.0
+
+
 def test_a_robot_that_braking_leaves_in_a_walkers_way_drives_clear_instead():
     # a walker coming down at 0.8 m/s onto the path just ahead of a robot at full speed:
     # no command passes the check and braking stops the robot in the walker's way; the

@@ -391,13 +391,17 @@ def people(p, b):
 def struck_at_rest(p, points, t):
     """(N,) (1 - s / T)^2 for the soonest s in [0, T] after times t (N,) [s] at which a
     moving obstacle's predicted disc (constant velocity, grown as at t, plus the safety
-    margin) would touch the robot standing at points (N, 2) [m] from then on; the window
+    margin) would touch the robot standing at points (N, 2) [m] from then on (robots of
+    the fleet, Tracks.peer, left out: each checks its commands against this robot
+    standing where it is, core.braking, so they stop short of it); the window
     T = the rollout's last time + ``evasion_horizon`` - t ends at the same instant for
     every point (a rollout that ends early, at the goal, looks as far ahead as one that
     does not); 0 where none would."""
     cfg, tracks = p.cfg, p.tracks
+    velocities = tracks.velocities if tracks.peer is None else np.where(
+        tracks.peer[:, None], 0.0, tracks.velocities)
     columns = (points[:, 0], points[:, 1], np.asarray(t, dtype=float), *tracks.centers.T,
-               *tracks.velocities.T, tracks.radii, tracks.position_std, tracks.velocity_std)
+               *velocities.T, tracks.radii, tracks.position_std, tracks.velocity_std)
     s = soonest_contact(*(np.ascontiguousarray(a, dtype=float) for a in columns),
                         cfg.track_uncertainty_gain, cfg.robot_radius + cfg.safety_margin)
     window = p.times[-1] + cfg.evasion_horizon - t
