@@ -78,6 +78,7 @@
     track_timeout: 1.0
     track_velocity_smoothing: 0.2
     track_velocity_window: 1.0
+    track_settle_time: 3.0
     max_tracks: 2000
     blocked_timeout: 20.0
     progress_distance: 0.3

@@ -100,7 +100,8 @@ def test_any_sequence_gives_finite_tracks(seq):
         assert len(table.tracks(now, still_for=0.0)) <= len(table)
 
 
-@pytest.mark.parametrize('bad', [{'timeout': 0.0}, {'smoothing': 0.0}, {'smoothing': 1.5}])
+@pytest.mark.parametrize('bad', [{'timeout': 0.0}, {'smoothing': 0.0}, {'smoothing': 1.5},
+                                 {'settle_radius': -0.1}, {'settle_time': 0.0}])
 def test_bad_settings_are_refused(bad):
     with pytest.raises(ValueError, match=next(iter(bad))):
         TrackTable(**bad)
@@ -176,3 +177,29 @@ def test_noise_does_not_pass_for_a_manoeuvre():
         if t > 2.0:
             errors.append(np.hypot(*(table.tracks(t).velocities[0] - [0.5, 0.0])))
     assert np.percentile(errors, 90) < 0.15
+
+
+def test_a_noisy_pillar_settles_and_a_walker_setting_off_from_it_does_not_stay_settled():
+    # a pillar seen with 0.1 m of noise: the 1 s fit gives it a velocity of the noise's
+    # size, so it is never still by its speed; once its fitted centre has kept within
+    # the settle radius for settle_time it stands still, at the mean of what was seen,
+    # without a velocity spread. When it walks off at 0.5 m/s it moves again within a
+    # second, and a walker passing by never settles.
+    rng = np.random.default_rng(5)
+    table = TrackTable(timeout=1.0, smoothing=0.2, window=1.0, settle_time=3.0)
+    speeds, states = {}, {}
+    for t in np.round(np.arange(0.0, 9.01, 0.1), 2):
+        pillar = [0.5 * max(t - 6.0, 0.0), 0.0]
+        walker = [0.5 * t, 2.0]
+        table.update_many(['pillar', 'walker'], np.array([pillar, walker])
+                          + rng.normal(0, 0.1, (2, 2)), [0.3, 0.3], [t, t])
+        got = table.tracks(t)
+        speeds[t] = np.hypot(*got.velocities.T)
+        states[t] = (table.standing(t, 0.0), got.velocity_std, got.centers[0])
+    assert max(speeds[t][0] for t in np.arange(1.5, 2.95, 0.1).round(2)) > 0.05
+    for t in np.arange(3.5, 6.05, 0.1).round(2):
+        standing, vel_std, centre = states[t]
+        assert speeds[t][0] == 0.0 and standing[0] and vel_std[0] == 0.0
+        assert np.hypot(*centre) < 0.1
+    assert speeds[7.5][0] > 0.3 and not states[7.5][0][0]
+    assert all(not states[t][0][1] for t in states if t > 1.0)

@@ -19,6 +19,9 @@ starting. The fit then forgets what came before the previous observation."""
 TURN_FLOOR = 0.05
 """Least innovation [m] that counts as a manoeuvre (so a track exact so far is not reset
 by rounding)."""
+SETTLE_SIGMAS = 3.0
+"""A settled track strays once its fitted position is this many of its standard deviations
+beyond the settle radius from where it settled (noise alone does not unsettle it)."""
 _COLUMNS = {                      # per track: (shape of its entry, dtype, value of a new one)
     '_pos': ((2,), float, 0.0),             # fitted position at the newest stamp [m]
     '_radius': ((), float, 0.0),            # [m]
@@ -33,19 +36,24 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype, value
     '_hist_x': ((HISTORY,), float, 0.0),    # positions seen [m]
     '_hist_y': ((HISTORY,), float, 0.0),
     '_next': ((), int, 0),                  # the ring's column written next
+    '_anchor': ((2,), float, 0.0),          # mean of the observations while settled [m]
+    '_anchor_n': ((), int, 0),              # observations in that mean; 0 = none yet
+    '_anchored': ((), float, np.nan),       # kept within settle_radius since [s]
+    '_settled': ((), bool, False),          # kept there for settle_time
 }
 
 
 @jit
 def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, vel_std,
-               hist_t, hist_x, hist_y, next_col, window, smoothing, still_speed):
+               hist_t, hist_x, hist_y, next_col, anchor, anchor_n, anchored, settled,
+               window, smoothing, still_speed, settle_radius, settle_time):
     """Record the observations ``p`` (K, 2) [m] at ``t`` (K,) [s] of the table's ``rows``
     (K,) (distinct, each newer than the row's stamp) and fit each row again, in place on
     the table's columns (see TrackTable and _COLUMNS): a manoeuvre's reset, the ring's
     new entry, the least-squares line over the last ``window`` [s] (at least the last two
     observations), its scatter low-pass filtered with ``smoothing``, the standard
     deviations of position and slope, the filtered velocity and whether it stands still
-    (below ``still_speed`` [m/s])."""
+    (below ``still_speed`` [m/s]) or has settled (see TrackTable)."""
     size = hist_t.shape[1]
     use = np.empty(size, np.bool_)
     for k in range(len(rows)):
@@ -113,7 +121,17 @@ def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, v
         vel[r, 0], vel[r, 1] = (slope_x, slope_y) if seen_before else (0.0, 0.0)
         observed[r] = seen_before
         pos[r, 0], pos[r, 1] = fit_x, fit_y
-        if seen_before and np.sqrt(vel[r, 0] ** 2 + vel[r, 1] ** 2) < still_speed:
+        strayed = np.sqrt((fit_x - anchor[r, 0]) ** 2 + (fit_y - anchor[r, 1]) ** 2) \
+            > settle_radius + SETTLE_SIGMAS * pos_std[r]
+        if anchor_n[r] == 0 or strayed:
+            anchor[r, 0], anchor[r, 1], anchor_n[r], anchored[r] = fit_x, fit_y, 1, tk
+        else:
+            anchor_n[r] += 1
+            anchor[r, 0] += (px - anchor[r, 0]) / anchor_n[r]
+            anchor[r, 1] += (py - anchor[r, 1]) / anchor_n[r]
+        settled[r] = tk - anchored[r] >= settle_time
+        if settled[r] or (seen_before
+                          and np.sqrt(vel[r, 0] ** 2 + vel[r, 1] ** 2) < still_speed):
             if not since[r] <= tk:
                 since[r] = tk
         else:
@@ -136,9 +154,17 @@ class TrackTable:
     An observation farther from the prediction than TURN_SIGMAS standard deviations of it
     is a manoeuvre: the fit restarts from the observation before it, unfiltered, its
     scatter at least the miss.
+    A track whose fitted position has kept within ``settle_radius`` [m] (plus
+    SETTLE_SIGMAS of its standard deviation) of where it settled for ``settle_time`` [s]
+    stands still too, whatever its fitted speed, until it strays from there: at the mean
+    of the observations since it settled, its velocity zero and without a spread. A pillar
+    seen with 0.1 m of noise is fitted at about 0.1 m/s in random directions, never still
+    by its speed, and its disc, grown by that spread over the horizon, held the robot
+    before it for the rest of a run.
     """
 
-    def __init__(self, timeout=1.0, smoothing=0.2, still_speed=0.05, window=1.0):
+    def __init__(self, timeout=1.0, smoothing=0.2, still_speed=0.05, window=1.0,
+                 settle_radius=0.2, settle_time=3.0):
         if not timeout > 0:
             raise ValueError(f'track timeout: must be > 0, got {timeout}')
         if not 0 < smoothing <= 1:
@@ -147,6 +173,11 @@ class TrackTable:
         self.smoothing = float(smoothing)
         self.still_speed = float(still_speed)
         self.window = float(window)
+        if not settle_radius >= 0:
+            raise ValueError(f'track settle_radius: must be >= 0, got {settle_radius}')
+        if not settle_time > 0:
+            raise ValueError(f'track settle_time: must be > 0, got {settle_time}')
+        self.settle_radius, self.settle_time = float(settle_radius), float(settle_time)
         self.clear()
 
     def __len__(self):
@@ -214,6 +245,7 @@ class TrackTable:
         self._observed[rows[back]] = False
         self._since[rows[back]] = np.nan
         self._scatter[rows[back]] = 0.0
+        self._anchor_n[rows[back]] = 0
         same = np.abs(dt) < MIN_STEP
         self._pos[rows[same]] = p[same]
         self._radius[rows] = r
@@ -221,8 +253,9 @@ class TrackTable:
         new = ~same
         fit_tracks(rows[new], p[new], t[new], self._pos, self._stamp, self._vel,
                    self._observed, self._since, self._scatter, self._pos_std, self._vel_std,
-                   self._hist_t, self._hist_x, self._hist_y, self._next, self.window,
-                   self.smoothing, self.still_speed)
+                   self._hist_t, self._hist_x, self._hist_y, self._next, self._anchor,
+                   self._anchor_n, self._anchored, self._settled, self.window,
+                   self.smoothing, self.still_speed, self.settle_radius, self.settle_time)
 
     def expire(self, now):
         """Drop tracks last seen more than ``timeout`` before ``now`` [s] (or in its future
@@ -247,9 +280,14 @@ class TrackTable:
             return NO_TRACKS
         rows = slice(None) if still_for is None else self.standing(now, still_for)
         ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)
-        std = np.sqrt(self._pos_std[rows] ** 2 + (ahead * self._vel_std[rows]) ** 2
+        settled = self._settled[rows]
+        vel = np.where(settled[:, None], 0.0, self._vel[rows])
+        vel_std = np.where(settled, 0.0, self._vel_std[rows])
+        pos_std = np.where(settled, np.sqrt(self._scatter[rows] / np.maximum(
+            self._anchor_n[rows], 1)), self._pos_std[rows])
+        std = np.sqrt(pos_std ** 2 + (ahead * vel_std) ** 2
                       + (0.5 * UNSEEN_ACCEL * ahead ** 2) ** 2)
-        return Tracks.trusted(self._pos[rows] + ahead[:, None] * self._vel[rows],
-                              self._radius[rows], self._vel[rows], self._observed[rows], std,
-                              self._vel_std[rows],
+        pos = np.where(settled[:, None], self._anchor[rows], self._pos[rows])
+        return Tracks.trusted(pos + ahead[:, None] * vel, self._radius[rows], vel,
+                              self._observed[rows] | settled, std, vel_std,
                               np.fmax(now - self._since[rows], 0.0))   # NaN: moving, 0

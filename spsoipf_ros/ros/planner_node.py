@@ -135,9 +135,10 @@ class PlannerNode(Node):
             return changed is None or not changed.isdisjoint(names)
         self.cfg = PlannerConfig(**{k: v[k] for k in PARAMETERS})
         if touched('track_timeout', 'track_velocity_smoothing', 'static_speed',
-                   'track_velocity_window'):
+                   'track_velocity_window', 'track_settle_time'):
             self.tracks = TrackTable(v['track_timeout'], v['track_velocity_smoothing'],
-                                     v['static_speed'], v['track_velocity_window'])
+                                     v['static_speed'], v['track_velocity_window'],
+                                     settle_time=v['track_settle_time'])
         if touched(*PERCEPTION_PARAMETERS):
             self.perception = Perception.from_parameters(v)
         if touched('seed'):
