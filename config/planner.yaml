@@ -40,7 +40,7 @@
     proximity_distance: 1.0
     people_distance: 0.5
     keep_right_distance: 2.0
-    evasion_horizon: 2.0
+    evasion_horizon: 3.0
     line_of_sight_epsilon: 0.01
     guidance: true
     guidance_lookahead: 1.5
@@ -71,7 +71,7 @@
     goal_distance_weight: 1.0
     proximity_weight: 1.0
     people_weight: 0.5
-    evasion_weight: 2.0
+    evasion_weight: 4.0
     keep_right_weight: 1.0
     control_frequency: 10.0
     odom_timeout: 0.5

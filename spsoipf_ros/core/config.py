@@ -95,7 +95,7 @@ PARAMETERS = {
                             'beyond which the people term is 0 [m]', 1e-3, 10.0),
     'keep_right_distance': Spec(2.0, 'Clearance to an oncoming mover beyond which the '
                                 'passing rule (keep_right) is 0 [m]', 1e-3, 20.0),
-    'evasion_horizon': Spec(2.0, 'How long after the rollout horizon the evasion term '
+    'evasion_horizon': Spec(3.0, 'How long after the rollout horizon the evasion term '
                             'looks for an obstacle reaching the robot standing where the '
                             'rollout ends [s]',
                             0.1, 30.0),
@@ -173,7 +173,7 @@ PARAMETERS = {
                           'robots', 0.0, 1e9),
     'keep_right_weight': Spec(1.0, 'Weight of the passing rule: oncoming movers are passed '
                               'on the robot\'s left, by veering right', 0.0, 1e9),
-    'evasion_weight': Spec(2.0, 'Weight of the time to collision with the robot at rest at '
+    'evasion_weight': Spec(4.0, 'Weight of the time to collision with the robot at rest at '
                            'the rollout end', 0.0, 1e9),
 }
 
