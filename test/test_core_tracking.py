@@ -183,8 +183,8 @@ def test_a_noisy_pillar_settles_and_a_walker_setting_off_from_it_does_not_stay_s
     # a pillar seen with 0.1 m of noise: the 1 s fit gives it a velocity of the noise's
     # size, so it is never still by its speed; once its fitted centre has kept within
     # the settle radius for settle_time it stands still, at the mean of what was seen,
-    # without a velocity spread. When it walks off at 0.5 m/s it moves again within a
-    # second, and a walker passing by never settles.
+    # without a velocity spread. When it walks off at 0.5 m/s it moves again (within
+    # 0.9-1.1 s at this noise, 0.6 s without), and a walker passing by never settles.
     rng = np.random.default_rng(5)
     table = TrackTable(timeout=1.0, smoothing=0.2, window=1.0, settle_time=3.0)
     speeds, states = {}, {}
