@@ -203,3 +203,18 @@ def test_a_noisy_pillar_settles_and_a_walker_setting_off_from_it_does_not_stay_s
         assert np.hypot(*centre) < 0.1
     assert speeds[7.5][0] > 0.3 and not states[7.5][0][0]
     assert all(not states[t][0][1] for t in states if t > 1.0)
+
+
+
+def test_a_track_whose_motion_is_measured_does_not_settle():
+    # a robot of a fleet creeping at 0.06 m/s, seen exactly, keeps within the settle
+    # radius for 3.3 s; its fitted speed is beyond still_speed by more than its (zero)
+    # spread, so it keeps moving instead of being predicted standing (a peer edging
+    # forward, settled, drove into the robot beside it)
+    table = TrackTable(settle_time=3.0)
+    for t in np.round(np.arange(0.0, 3.51, 0.1), 2):
+        table.update('peer', [0.06 * t, 0.0], 0.2, t)
+        got = table.tracks(t)
+        assert not table.standing(t, 0.0)[0]
+        if t > 0.0:
+            assert got.velocities[0, 0] == pytest.approx(0.06)

@@ -21,7 +21,8 @@ TURN_FLOOR = 0.05
 by rounding)."""
 SETTLE_SIGMAS = 3.0
 """A settled track strays once its fitted position is this many of its standard deviations
-beyond the settle radius from where it settled (noise alone does not unsettle it)."""
+beyond the settle radius from where it settled, or its fitted speed this many beyond
+``still_speed`` (noise alone does not unsettle it; a motion the fit measures does)."""
 _COLUMNS = {                      # per track: (shape of its entry, dtype, value of a new one)
     '_pos': ((2,), float, 0.0),             # fitted position at the newest stamp [m]
     '_radius': ((), float, 0.0),            # [m]
@@ -121,8 +122,10 @@ def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, v
         vel[r, 0], vel[r, 1] = (slope_x, slope_y) if seen_before else (0.0, 0.0)
         observed[r] = seen_before
         pos[r, 0], pos[r, 1] = fit_x, fit_y
+        speed = np.sqrt(vel[r, 0] ** 2 + vel[r, 1] ** 2)
         strayed = np.sqrt((fit_x - anchor[r, 0]) ** 2 + (fit_y - anchor[r, 1]) ** 2) \
-            > settle_radius + SETTLE_SIGMAS * pos_std[r]
+            > settle_radius + SETTLE_SIGMAS * pos_std[r] \
+            or speed > still_speed + SETTLE_SIGMAS * vel_std[r]
         if anchor_n[r] == 0 or strayed:
             anchor[r, 0], anchor[r, 1], anchor_n[r], anchored[r] = fit_x, fit_y, 1, tk
         else:
@@ -130,8 +133,7 @@ def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, v
             anchor[r, 0] += (px - anchor[r, 0]) / anchor_n[r]
             anchor[r, 1] += (py - anchor[r, 1]) / anchor_n[r]
         settled[r] = tk - anchored[r] >= settle_time
-        if settled[r] or (seen_before
-                          and np.sqrt(vel[r, 0] ** 2 + vel[r, 1] ** 2) < still_speed):
+        if settled[r] or (seen_before and speed < still_speed):
             if not since[r] <= tk:
                 since[r] = tk
         else:
@@ -155,8 +157,9 @@ class TrackTable:
     is a manoeuvre: the fit restarts from the observation before it, unfiltered, its
     scatter at least the miss.
     A track whose fitted position has kept within ``settle_radius`` [m] (plus
-    SETTLE_SIGMAS of its standard deviation) of where it settled for ``settle_time`` [s]
-    stands still too, whatever its fitted speed, until it strays from there: at the mean
+    SETTLE_SIGMAS of its standard deviation) of where it settled for ``settle_time`` [s],
+    its fitted speed within SETTLE_SIGMAS of its spread of ``still_speed`` (motion the fit
+    cannot tell from noise), stands still too, until it strays from there: at the mean
     of the observations since it settled, its velocity zero and without a spread. A pillar
     seen with 0.1 m of noise is fitted at about 0.1 m/s in random directions, never still
     by its speed, and its disc, grown by that spread over the horizon, held the robot

@@ -27,8 +27,8 @@ PLANNER_NODE = {
     'track_velocity_window': Spec(1.0, 'Track velocities are fitted over this much history '
                                   '[s]', 0.0, 10.0),
     'track_settle_time': Spec(3.0, 'A track whose fitted centre keeps within 0.2 m (and 3 of '
-                              'its standard deviations) of one point this long stands still, '
-                              'whatever its fitted velocity [s]', 0.5, 600.0),
+                              'its standard deviations) of one point this long, its speed not '
+                              'measurably above static_speed, stands still [s]', 0.5, 600.0),
     'max_tracks': Spec(2000, 'Tracks updated per obstacle message, the nearest to the robot '
                        '(chosen in numpy); 0 = all', 0, 1000000),
     'laser_x': Spec(0.0, 'Laser position ahead of the base frame origin [m]', -10.0, 10.0),
