@@ -158,8 +158,8 @@ class TrackTable:
     scatter at least the miss.
     A track whose fitted position has kept within ``settle_radius`` [m] (plus
     SETTLE_SIGMAS of its standard deviation) of where it settled for ``settle_time`` [s],
-    its fitted speed within SETTLE_SIGMAS of its spread of ``still_speed`` (motion the fit
-    cannot tell from noise), stands still too, until it strays from there: at the mean
+    its fitted speed no more than SETTLE_SIGMAS of its spread above ``still_speed`` (motion
+    the fit cannot tell from noise), stands still too, until it strays from there: at the mean
     of the observations since it settled, its velocity zero and without a spread. A pillar
     seen with 0.1 m of noise is fitted at about 0.1 m/s in random directions, never still
     by its speed, and its disc, grown by that spread over the horizon, held the robot
