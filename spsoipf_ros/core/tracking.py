@@ -40,14 +40,13 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype, value
     '_anchor': ((2,), float, 0.0),          # mean of the observations while settled [m]
     '_anchor_n': ((), int, 0),              # observations in that mean; 0 = none yet
     '_anchored': ((), float, np.nan),       # kept within settle_radius since [s]
-    '_settled': ((), bool, False),          # kept there for settle_time
 }
 
 
 @jit
 def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, vel_std,
-               hist_t, hist_x, hist_y, next_col, anchor, anchor_n, anchored, settled,
-               window, smoothing, still_speed, settle_radius, settle_time):
+               hist_t, hist_x, hist_y, next_col, anchor, anchor_n, anchored, window,
+               smoothing, still_speed, settle_radius, settle_time):
     """Record the observations ``p`` (K, 2) [m] at ``t`` (K,) [s] of the table's ``rows``
     (K,) (distinct, each newer than the row's stamp) and fit each row again, in place on
     the table's columns (see TrackTable and _COLUMNS): a manoeuvre's reset, the ring's
@@ -132,8 +131,7 @@ def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, v
             anchor_n[r] += 1
             anchor[r, 0] += (px - anchor[r, 0]) / anchor_n[r]
             anchor[r, 1] += (py - anchor[r, 1]) / anchor_n[r]
-        settled[r] = tk - anchored[r] >= settle_time
-        if settled[r] or (seen_before and speed < still_speed):
+        if tk - anchored[r] >= settle_time or (seen_before and speed < still_speed):
             if not since[r] <= tk:
                 since[r] = tk
         else:
@@ -257,8 +255,8 @@ class TrackTable:
         fit_tracks(rows[new], p[new], t[new], self._pos, self._stamp, self._vel,
                    self._observed, self._since, self._scatter, self._pos_std, self._vel_std,
                    self._hist_t, self._hist_x, self._hist_y, self._next, self._anchor,
-                   self._anchor_n, self._anchored, self._settled, self.window,
-                   self.smoothing, self.still_speed, self.settle_radius, self.settle_time)
+                   self._anchor_n, self._anchored, self.window, self.smoothing,
+                   self.still_speed, self.settle_radius, self.settle_time)
 
     def expire(self, now):
         """Drop tracks last seen more than ``timeout`` before ``now`` [s] (or in its future
@@ -283,7 +281,7 @@ class TrackTable:
             return NO_TRACKS
         rows = slice(None) if still_for is None else self.standing(now, still_for)
         ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)
-        settled = self._settled[rows]
+        settled = self._stamp[rows] - self._anchored[rows] >= self.settle_time
         vel = np.where(settled[:, None], 0.0, self._vel[rows])
         vel_std = np.where(settled, 0.0, self._vel_std[rows])
         pos_std = np.where(settled, np.sqrt(self._scatter[rows] / np.maximum(
@@ -292,5 +290,5 @@ class TrackTable:
                       + (0.5 * UNSEEN_ACCEL * ahead ** 2) ** 2)
         pos = np.where(settled[:, None], self._anchor[rows], self._pos[rows])
         return Tracks.trusted(pos + ahead[:, None] * vel, self._radius[rows], vel,
-                              self._observed[rows] | settled, std, vel_std,
+                              self._observed[rows], std, vel_std,
                               np.fmax(now - self._since[rows], 0.0))   # NaN: moving, 0
