@@ -179,6 +179,21 @@ def test_noise_does_not_pass_for_a_manoeuvre():
     assert np.percentile(errors, 90) < 0.15
 
 
+def test_noise_twice_the_margin_does_not_pass_for_a_manoeuvre_either():
+    # a straight walker seen with 0.1 m of noise (the fault matrix's worst): noise alone
+    # misses the prediction by TURN_SIGMAS about once in 3000 observations, and a fit
+    # restarted then from two noisy points was off by up to 5.8 m/s (RMSE 0.37 m/s over
+    # these runs); a manoeuvre takes two such misses in a row
+    errors = []
+    for seed in range(10):
+        rng = np.random.default_rng(seed)
+        table = TrackTable(timeout=1.0, smoothing=0.2, window=1.0)
+        for t in np.round(np.arange(0.0, 30.01, 0.1), 2):
+            table.update('w', [0.5 * t + rng.normal(0, 0.1), rng.normal(0, 0.1)], 0.25, t)
+            if t > 2.0:
+                errors.append(np.hypot(*(table.tracks(t).velocities[0] - [0.5, 0.0])))
+    assert np.sqrt(np.mean(np.square(errors))) < 0.1 and max(errors) < 0.4
+
 def test_a_noisy_pillar_settles_and_a_walker_setting_off_from_it_does_not_stay_settled():
     # a pillar seen with 0.1 m of noise: the 1 s fit gives it a velocity of the noise's
     # size, so it is never still by its speed; once its fitted centre has kept within

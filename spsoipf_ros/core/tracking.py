@@ -13,9 +13,15 @@ turn or start): the spread of its predicted position grows with it."""
 HISTORY = 16
 """Observations kept per track [-]; a window holding more than this uses the newest ones."""
 TURN_SIGMAS = 4.0
-"""A new observation farther from the track's prediction than this many standard
-deviations of it (and than TURN_FLOOR) is a manoeuvre: a walker turning back, stopping or
-starting. The fit then forgets what came before the previous observation."""
+"""Two observations in a row farther from the track's prediction than this many standard
+deviations of it (and than TURN_FLOOR) are a manoeuvre: a walker turning back, stopping or
+starting. The fit then forgets what came before the first of them. One alone is not:
+Gaussian noise alone misses by k deviations in exp(-k^2 / 2) of the observations, 1 in
+3000 at 4, and a fit restarted from two noisy points is off by metres per second."""
+TURN_ONCE = 6.0
+"""One observation farther than this many standard deviations (and than TURN_FLOOR) is a
+manoeuvre by itself (noise alone, 1 in 66 million observations): an exact track's first
+miss past TURN_FLOOR, a walker seen with noise turning back at speed."""
 TURN_FLOOR = 0.05
 """Least innovation [m] that counts as a manoeuvre (so a track exact so far is not reset
 by rounding)."""
@@ -37,6 +43,7 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype, value
     '_hist_x': ((HISTORY,), float, 0.0),    # positions seen [m]
     '_hist_y': ((HISTORY,), float, 0.0),
     '_next': ((), int, 0),                  # the ring's column written next
+    '_missed': ((), bool, False),           # the newest one missed by TURN_SIGMAS
     '_anchor': ((2,), float, 0.0),          # mean of the observations while settled [m]
     '_anchor_n': ((), int, 0),              # observations in that mean; 0 = none yet
     '_anchored': ((), float, np.nan),       # kept within settle_radius since [s]
@@ -45,8 +52,8 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype, value
 
 @jit
 def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, vel_std,
-               hist_t, hist_x, hist_y, next_col, anchor, anchor_n, anchored, window,
-               smoothing, still_speed, settle_radius, settle_time):
+               hist_t, hist_x, hist_y, next_col, missed, anchor, anchor_n, anchored,
+               window, smoothing, still_speed, settle_radius, settle_time):
     """Record the observations ``p`` (K, 2) [m] at ``t`` (K,) [s] of the table's ``rows``
     (K,) (distinct, each newer than the row's stamp) and fit each row again, in place on
     the table's columns (see TrackTable and _COLUMNS): a manoeuvre's reset, the ring's
@@ -62,7 +69,9 @@ def fit_tracks(rows, p, t, pos, stamp, vel, observed, since, scatter, pos_std, v
         mx, my = px - pos[r, 0] - ahead * vel[r, 0], py - pos[r, 1] - ahead * vel[r, 1]
         miss = np.sqrt(mx * mx + my * my)
         spread = np.sqrt(scatter[r] + pos_std[r] ** 2 + (ahead * vel_std[r]) ** 2)
-        turned = observed[r] and miss > max(TURN_SIGMAS * spread, TURN_FLOOR)
+        miss_now = observed[r] and miss > max(TURN_SIGMAS * spread, TURN_FLOOR)
+        turned = miss_now and (missed[r] or miss > max(TURN_ONCE * spread, TURN_FLOOR))
+        missed[r] = miss_now and not turned
         if turned:                      # keep only the last observation before this one
             last = (next_col[r] - 1) % size
             for j in range(size):
@@ -151,9 +160,9 @@ class TrackTable:
     The scatter of the observations about the fitted line (its variance low-pass filtered
     as the velocity) gives the standard deviations of the fitted position and slope, by
     least squares' formulas (a track's own noise, or how far it is from moving straight).
-    An observation farther from the prediction than TURN_SIGMAS standard deviations of it
-    is a manoeuvre: the fit restarts from the observation before it, unfiltered, its
-    scatter at least the miss.
+    Two observations in a row farther from the prediction than TURN_SIGMAS standard
+    deviations of it, or one farther than TURN_ONCE, are a manoeuvre: the fit restarts
+    from the newest two observations, unfiltered, its scatter at least the miss.
     A track whose fitted position has kept within ``settle_radius`` [m] (plus
     SETTLE_SIGMAS of its standard deviation) of where it settled for ``settle_time`` [s],
     its fitted speed no more than SETTLE_SIGMAS of its spread above ``still_speed`` (motion
@@ -247,6 +256,7 @@ class TrackTable:
         self._since[rows[back]] = np.nan
         self._scatter[rows[back]] = 0.0
         self._anchor_n[rows[back]] = 0
+        self._missed[rows[back]] = False
         same = np.abs(dt) < MIN_STEP
         self._pos[rows[same]] = p[same]
         self._radius[rows] = r
@@ -254,9 +264,9 @@ class TrackTable:
         new = ~same
         fit_tracks(rows[new], p[new], t[new], self._pos, self._stamp, self._vel,
                    self._observed, self._since, self._scatter, self._pos_std, self._vel_std,
-                   self._hist_t, self._hist_x, self._hist_y, self._next, self._anchor,
-                   self._anchor_n, self._anchored, self.window, self.smoothing,
-                   self.still_speed, self.settle_radius, self.settle_time)
+                   self._hist_t, self._hist_x, self._hist_y, self._next, self._missed,
+                   self._anchor, self._anchor_n, self._anchored, self.window,
+                   self.smoothing, self.still_speed, self.settle_radius, self.settle_time)
 
     def expire(self, now):
         """Drop tracks last seen more than ``timeout`` before ``now`` [s] (or in its future
