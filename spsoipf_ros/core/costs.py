@@ -394,9 +394,10 @@ def struck_at_rest(p, points, t, grown=True):
     ``grown``, plus the safety margin) would touch the robot standing at points (N, 2)
     [m] from then on (robots of the fleet, Tracks.peer, left out: each checks its
     commands against this robot standing where it is, core.braking, so they stop short
-    of it); the window T = the rollout's last time + ``evasion_horizon`` - t ends at the
-    same instant for every point (a rollout that ends early, at the goal, looks as far
-    ahead as one that does not); 0 where none would."""
+    of it); the window
+    T = the rollout's last time + ``evasion_horizon`` - t ends at the same instant for
+    every point (a rollout that ends early, at the goal, looks as far ahead as one that
+    does not); 0 where none would."""
     cfg, tracks = p.cfg, p.tracks
     velocities = tracks.velocities if tracks.peer is None else np.where(
         tracks.peer[:, None], 0.0, tracks.velocities)
