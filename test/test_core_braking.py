@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 
 from spsoipf_ros.core.braking import passes
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.costs import Problem, evaluate, struck_at_rest
+from spsoipf_ros.core.costs import Problem, evaluate
 from spsoipf_ros.core.kinematics import braking_sequences
 from spsoipf_ros.core.planner import plan
 from spsoipf_ros.core.types import RobotState, Tracks
@@ -98,21 +98,6 @@ def test_evasion_prefers_driving_out_of_the_way_of_a_walker_heading_at_a_standin
     assert arc3 == 0.0
     assert stand8 == 0.0                   # beyond horizon + evasion_horizon
 
-
-def test_evasion_still_prefers_leaving_an_uncertain_walkers_likeliest_way():
-    # the same walker as a laser's track, its velocity known to 0.4 m/s: its grown disc
-    # strikes the end of an arc off its line at once, and the robot standing in its line
-    # a little later, so the grown discs alone would keep the robot standing in its way;
-    # with the discs as predicted beside them the arc wins
-    cfg = PlannerConfig()
-    walker = Tracks([[3.0, 0.0]], [0.25], [[-0.8, 0.0]], position_std=[0.05],
-                    velocity_std=[0.4])
-    p = problem(cfg, [0, 0, 0], [0.0, 0.0], walker)
-    _, parts, b = evaluate(p, np.array([[0.0, 0.0], [0.8, 0.52]]))
-    stand, arc = struck_at_rest(p, b.end[:, :2], p.times[b.end_index])
-    assert 0.0 < stand < arc
-    stand, arc = parts['evasion']
-    assert arc < 0.8 * stand
 
 def test_a_robot_of_the_fleet_heading_at_a_standing_one_is_not_waited_out_as_a_walker_is():
     # the same disc coming at a standing robot: a walker may walk into it, so standing

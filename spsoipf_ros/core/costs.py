@@ -388,13 +388,12 @@ def people(p, b):
     return (1.0 - np.clip(c, 0.0, d) / d) ** 2
 
 
-def struck_at_rest(p, points, t, grown=True):
+def struck_at_rest(p, points, t):
     """(N,) (1 - s / T)^2 for the soonest s in [0, T] after times t (N,) [s] at which a
-    moving obstacle's predicted disc (constant velocity, grown as at t unless not
-    ``grown``, plus the safety margin) would touch the robot standing at points (N, 2)
-    [m] from then on (robots of the fleet, Tracks.peer, left out: each checks its
-    commands against this robot standing where it is, core.braking, so they stop short
-    of it); the window
+    moving obstacle's predicted disc (constant velocity, grown as at t, plus the safety
+    margin) would touch the robot standing at points (N, 2) [m] from then on (robots of
+    the fleet, Tracks.peer, left out: each checks its commands against this robot
+    standing where it is, core.braking, so they stop short of it); the window
     T = the rollout's last time + ``evasion_horizon`` - t ends at the same instant for
     every point (a rollout that ends early, at the goal, looks as far ahead as one that
     does not); 0 where none would."""
@@ -404,25 +403,17 @@ def struck_at_rest(p, points, t, grown=True):
     columns = (points[:, 0], points[:, 1], np.asarray(t, dtype=float), *tracks.centers.T,
                *velocities.T, tracks.radii, tracks.position_std, tracks.velocity_std)
     s = soonest_contact(*(np.ascontiguousarray(a, dtype=float) for a in columns),
-                        cfg.track_uncertainty_gain if grown else 0.0,
-                        cfg.robot_radius + cfg.safety_margin)
+                        cfg.track_uncertainty_gain, cfg.robot_radius + cfg.safety_margin)
     window = p.times[-1] + cfg.evasion_horizon - t
     return (1.0 - np.minimum(s, window) / window) ** 2
 
 
 def evasion(p, b):
     """Time to collision with the robot at rest where the rollout ends
-    (:func:`struck_at_rest`), the mean of it for the discs grown by their uncertainty and
-    for the discs as predicted. When standing is not enough (a walker heading at a
+    (:func:`struck_at_rest`). When standing is not enough (a walker heading at a
     standing robot, at its goal or not) a command that ends out of its way wins over
-    waiting; and where the grown discs of an uncertain walker cover every place the robot
-    can reach, one out of its likeliest way still wins over one in it."""
-    points, t, tracks = b.end[:, :2], p.times[b.end_index], p.tracks
-    grown = struck_at_rest(p, points, t)
-    if not (p.cfg.track_uncertainty_gain and (tracks.position_std.any()
-                                              or tracks.velocity_std.any())):
-        return grown                                   # exact tracks: the same discs
-    return 0.5 * (grown + struck_at_rest(p, points, t, grown=False))
+    waiting."""
+    return struck_at_rest(p, b.end[:, :2], p.times[b.end_index])
 
 
 ONCOMING = -0.5
