@@ -194,6 +194,7 @@ def test_noise_twice_the_margin_does_not_pass_for_a_manoeuvre_either():
                 errors.append(np.hypot(*(table.tracks(t).velocities[0] - [0.5, 0.0])))
     assert np.sqrt(np.mean(np.square(errors))) < 0.1 and max(errors) < 0.4
 
+
 def test_a_noisy_pillar_settles_and_a_walker_setting_off_from_it_does_not_stay_settled():
     # a pillar seen with 0.1 m of noise: the 1 s fit gives it a velocity of the noise's
     # size, so it is never still by its speed; once its fitted centre has kept within
@@ -218,7 +219,6 @@ def test_a_noisy_pillar_settles_and_a_walker_setting_off_from_it_does_not_stay_s
         assert np.hypot(*centre) < 0.1
     assert speeds[7.5][0] > 0.3 and not states[7.5][0][0]
     assert all(not states[t][0][1] for t in states if t > 1.0)
-
 
 
 def test_a_track_whose_motion_is_measured_does_not_settle():

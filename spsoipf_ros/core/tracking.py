@@ -291,14 +291,17 @@ class TrackTable:
             return NO_TRACKS
         rows = slice(None) if still_for is None else self.standing(now, still_for)
         ahead = np.clip(now - self._stamp[rows], 0.0, self.timeout)
+        pos, vel = self._pos[rows], self._vel[rows]
+        pos_std, vel_std = self._pos_std[rows], self._vel_std[rows]
         settled = self._stamp[rows] - self._anchored[rows] >= self.settle_time
-        vel = np.where(settled[:, None], 0.0, self._vel[rows])
-        vel_std = np.where(settled, 0.0, self._vel_std[rows])
-        pos_std = np.where(settled, np.sqrt(self._scatter[rows] / np.maximum(
-            self._anchor_n[rows], 1)), self._pos_std[rows])
+        if settled.any():                        # a crowd of walkers has none
+            vel = np.where(settled[:, None], 0.0, vel)
+            vel_std = np.where(settled, 0.0, vel_std)
+            pos_std = np.where(settled, np.sqrt(self._scatter[rows] / np.maximum(
+                self._anchor_n[rows], 1)), pos_std)
+            pos = np.where(settled[:, None], self._anchor[rows], pos)
         std = np.sqrt(pos_std ** 2 + (ahead * vel_std) ** 2
                       + (0.5 * UNSEEN_ACCEL * ahead ** 2) ** 2)
-        pos = np.where(settled[:, None], self._anchor[rows], self._pos[rows])
         return Tracks.trusted(pos + ahead[:, None] * vel, self._radius[rows], vel,
                               self._observed[rows], std, vel_std,
                               np.fmax(now - self._since[rows], 0.0))   # NaN: moving, 0
