@@ -11,7 +11,12 @@ from spsoipf_ros.core.laser import LaserPose, LaserSpec, Scan, cast
 from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig, pass_beams
 from spsoipf_ros.core.perception import Perception
 from spsoipf_ros.core.pose_history import PoseHistory
-from spsoipf_ros.core.segmentation import SegmentationConfig, circles, split_at_peaks
+from spsoipf_ros.core.segmentation import (
+    SegmentationConfig,
+    circles,
+    median_ranges,
+    split_at_peaks,
+)
 
 NO_BOXES = np.zeros((0, 4))
 LASER = LaserSpec(noise=0.0)
@@ -76,6 +81,35 @@ def test_noisy_discs_are_measured_within_centimetres():
     errors = [np.hypot(*(measure(take(spec, [[d, 0.3]], [0.25], seed=s)).centers[0]
                          - [d, 0.3])) for d in (1.5, 3.0, 6.0) for s in range(10)]
     assert np.mean(errors) < 0.02 and np.max(errors) < 0.05
+
+
+def test_a_near_walker_at_three_centimetres_of_noise_is_one_circle():
+    """At 0.6-1.5 m a walker spans 60-120 beams; cut on the raw ranges, 3 cm of noise
+    split it into two or more circles in 30-70 % of the scans, centres 0.2 m off."""
+    spec = LaserSpec(noise=0.03)
+    for d in (0.6, 0.8, 1.0, 1.5):
+        for s in range(20):
+            c = measure(take(spec, [[d, 0.0]], [0.3], seed=s))
+            assert len(c.radii) == 1, (d, s)
+            assert np.hypot(*(c.centers[0] - [d, 0.0])) < 0.08, (d, s)
+
+
+def test_the_levels_groups_are_cut_at_are_medians_that_keep_edges():
+    """core.segmentation.median_ranges (compiled and not) against np.median over the
+    returns within the arc, on ranges with steps and missing beams."""
+    rng = np.random.default_rng(3)
+    beams = np.sort(rng.choice(400, 300, replace=False))
+    ranges = np.repeat(rng.uniform(0.3, 6.0, 10), 30) + rng.normal(0.0, 0.03, 300)
+    inc, arc = np.radians(0.375), 0.05
+    expect = []
+    for i in range(300):
+        h = min(3, int(arc / (2 * ranges[i] * inc)))
+        expect.append(np.median(ranges[np.abs(beams - beams[i]) <= h]))
+    for run in (median_ranges, getattr(median_ranges, 'py_func', median_ranges)):
+        assert np.allclose(run(ranges, beams, inc, arc, 3), expect)
+    step = np.r_[np.full(20, 1.0), np.full(20, 1.5)]
+    level = median_ranges(step, np.arange(40), inc, arc, 3)
+    assert np.array_equal(level, step)
 
 
 def test_two_touching_discs_are_two_circles_and_a_wall_is_none():

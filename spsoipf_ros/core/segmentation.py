@@ -5,6 +5,14 @@ within the adaptive breakpoint distance of Borges & Aldon (2004),
 ``r sin(dphi) / sin(lambda - dphi) + 3 sigma``: what a surface at the grazing angle
 ``lambda`` would leave between two beams dphi apart at range r, plus the range noise.
 Beams with no return in between widen dphi; a gap of ``lambda / 2`` or more always breaks.
+The groups are cut (here and in the split below) on each return's median range over the
+returns within ``smooth_arc`` of it (:func:`median_ranges`), the circles fitted to the
+returns themselves: near the laser a walker spans a hundred beams or more, and on the raw
+ranges, whose differences have sqrt(2) sigma of noise, some pair among so many passed
+3 sigma, as did some return against the least of its neighbours in the split, so that at
+3 cm of noise a walker 0.6-1.5 m away came out as two or more circles in 30-70 % of the
+scans, their centres 0.2 m off. A median keeps a step (an object's edge) where it is; far
+off, where the beams lie ``smooth_arc`` apart, it takes each return alone.
 
 Split: a group in which two objects touch in the view (a walker in front of another, a
 walker against a pillar) is cut where its ranges peak between the two (:func:`_split`).
@@ -45,7 +53,8 @@ class SegmentationConfig:
     max_radius: bounds of a circle's radius [m]; merge_distance: neighbouring groups each
     no wider than ``merge_width`` [m] (legs) closer than this [m] whose union is still no
     wider than ``max_diameter`` are one measurement (0 = never); flat_chord [m], flat_rms
-    [m]: a face (see the module's docstring)."""
+    [m]: a face; smooth_arc [m]: the arc of the ranges' median the groups are cut on (see
+    the module's docstring)."""
 
     grazing_angle: float = np.radians(10.0)
     range_noise: float = 0.03
@@ -57,6 +66,7 @@ class SegmentationConfig:
     merge_width: float = 0.25
     flat_chord: float = 0.4
     flat_rms: float = 0.015
+    smooth_arc: float = 0.05
 
 
 def breakpoints(points, angles, ranges, cfg):
@@ -86,6 +96,35 @@ def group_starts(points, angles, ranges, grazing_angle, allowance):
     return out[:n]
 
 
+SMOOTH_MOST = 3
+"""Most beams either side of a return in its range's median (:func:`median_ranges`)."""
+
+
+@jit
+def median_ranges(ranges, beams, increment, arc, most):
+    """(K,) each of the ``ranges`` (K,) [m] of returns on ``beams`` (K,) (increasing, beams
+    ``increment`` [rad] apart) replaced by the median of the returns within ``arc`` [m]
+    of it along the beams (at most ``most`` beams either side; none beyond 2 r increment
+    >= arc): the levels the groups are cut at."""
+    n = len(ranges)
+    out = np.empty(n)
+    buf = np.empty(2 * most + 1)
+    for i in range(n):
+        h = min(most, int(arc / (2.0 * max(ranges[i], 1e-9) * increment)))
+        m = 0
+        for j in range(max(0, i - h), min(n, i + h + 1)):
+            if abs(beams[j] - beams[i]) <= h:
+                r = ranges[j]
+                k = m
+                while k > 0 and buf[k - 1] > r:          # insertion sort: a few values
+                    buf[k] = buf[k - 1]
+                    k -= 1
+                buf[k] = r
+                m += 1
+        out[i] = 0.5 * (buf[(m - 1) // 2] + buf[m // 2])
+    return out
+
+
 @dataclass(frozen=True)
 class Circles:
     """Circle measurements of one scan: centers (C, 2) [m], radii (C,) [m], for each
@@ -109,8 +148,10 @@ def circles(points, beams, scan, origin, cfg, static=None):
     bool, returns known to lie on static structure (their groups are never circles)."""
     k = len(points)
     ranges = scan.ranges[beams]
-    starts = breakpoints(points, scan.angles[beams], ranges, cfg)
-    starts, ends = _split(ranges, starts, np.append(starts[1:], k) - 1, cfg)
+    level = median_ranges(ranges, beams, scan.angle_increment, cfg.smooth_arc, SMOOTH_MOST)
+    cut = origin + (points - origin) * (level / np.maximum(ranges, 1e-9))[:, None]
+    starts = breakpoints(cut, scan.angles[beams], level, cfg)
+    starts, ends = _split(level, starts, np.append(starts[1:], k) - 1, cfg)
     count = ends - starts + 1
     chord = np.hypot(*(points[ends] - points[starts]).T) if k else np.zeros(0)
     compact = (chord <= cfg.max_diameter) & (count >= 2) & ~_flat(points, beams, starts,
