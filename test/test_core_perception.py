@@ -314,6 +314,20 @@ def test_a_centre_that_shifts_with_the_view_but_stays_put_settles_and_a_walker_d
     assert len(tr.tracks(5.9, still_for=0.0)) == 0
 
 
+def test_a_walker_seen_partly_hidden_for_a_second_keeps_moving():
+    """Partial views do not weigh in the evidence: counted as scans that told nothing,
+    five of them faded a walker's evidence below ``moving_evidence``."""
+    tr = KalmanTracker()
+    walk(tr, lambda t: np.array([[1.0 + 0.4 * t, 2.0]]), 50)
+    rng = np.random.default_rng(1)
+    for k in range(50, 60):
+        t = k * 0.1
+        centre = np.array([[1.0 + 0.4 * t, 2.0]]) + rng.normal(0.0, 0.02, (1, 2))
+        tr.update(t, centre, np.full(1, 0.25), partial=np.ones(1, bool))
+        tracks = tr.tracks(t)
+        assert tracks.observed[0] and np.hypot(*(tracks.velocities[0] - [0.4, 0.0])) < 0.1
+
+
 def test_new_tracks_have_no_velocity_until_they_move():
     tr = KalmanTracker()
     walk(tr, lambda t: np.array([[2.0, 0.0]]), 4, noise=0.03)

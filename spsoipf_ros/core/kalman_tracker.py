@@ -27,7 +27,10 @@ cells seen apart and then together, is no motion): each hit is weighed under the
 constant-velocity filter and under a standing model (a position drifting by
 ``standing_drift`` [m^2/s]); their log-likelihood ratio, summed with memory
 ``evidence_memory`` per scan (each scan's ratio clipped to [-1, 1], so one jump of a
-fitted centre is no proof of motion, only a run of them), above ``moving_evidence``
+fitted centre is no proof of motion, only a run of them; a partly hidden object's hit is
+not weighed: under ``partial_noise`` the two models explain it about equally, and such
+hits, counted, faded a walker's evidence, followed for 10 s, below moving within half a
+second, its velocity unknown again as it neared the robot), above ``moving_evidence``
 makes a confirmed track moving (its velocity is given), below minus
 ``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
 static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
@@ -310,15 +313,19 @@ class KalmanTracker:
         the constant-velocity filter (squared Mahalanobis distances ``m2`` (T, C), the log
         determinants ``logdet`` (A,) of the pairs' innovation covariances) against a
         standing model (the position alone, drifting by ``standing_drift`` [m^2/s]), and
-        update the standing model."""
+        update the standing model. The centres of partial views (noise above
+        ``measurement_noise``) leave the evidence as it was: both models explain a centre
+        trusted to ``partial_noise`` about as well."""
         cfg = self.cfg
         moving = -0.5 * m2[rows, cols] - 0.5 * logdet
         var = self.Ps[rows] + cfg.standing_drift * np.maximum(t - self.seen[rows], 0)
         ds = centers[cols] - self.xs[rows]
         ss = var + noise[cols]
         standing = -0.5 * np.einsum('ai,ai->a', ds, ds) / ss - np.log(ss)
-        self.evidence[rows] = cfg.evidence_memory * self.evidence[rows] + np.clip(
-            moving - standing, -1.0, 1.0)
+        ratio = np.clip(moving - standing, -1.0, 1.0)
+        whole = noise[cols] <= cfg.measurement_noise ** 2          # not a partial view
+        self.evidence[rows] = np.where(
+            whole, cfg.evidence_memory * self.evidence[rows] + ratio, self.evidence[rows])
         gain = var / ss
         self.xs[rows] += gain[:, None] * ds
         self.Ps[rows] = (1 - gain) * var
