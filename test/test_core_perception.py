@@ -335,6 +335,20 @@ def test_new_tracks_have_no_velocity_until_they_move():
     assert not t.observed[0] and np.all(t.velocities == 0)
 
 
+def test_the_braking_check_takes_an_undecided_walker_where_the_filter_sends_it():
+    """A confirmed track whose motion is not yet evident: the objective assumes it
+    standing (unknown speed), the braking check's best guess (Tracks.path) follows the
+    filter."""
+    tr = KalmanTracker()
+    walk(tr, lambda t: np.array([[2.0 + 0.8 * t, 0.0]]), 5, noise=0.005)
+    t = tr.tracks(0.4)
+    assert not t.observed[0] and np.all(t.velocities == 0)
+    assert np.allclose(t.predicted(np.array([1.0]), assumed=True)[0], t.centers)
+    guess = t.predicted(np.array([0.0, 1.0]))[:, 0]
+    assert np.hypot(*(guess[0] - [2.32, 0.0])) < 0.05         # where it is now
+    assert 0.4 < guess[1, 0] - guess[0, 0] < 1.2 and abs(guess[1, 1] - guess[0, 1]) < 0.2
+
+
 def test_pose_at_a_stamp_is_interpolated_on_a_rotating_robot():
     h = PoseHistory()
     w = 0.5

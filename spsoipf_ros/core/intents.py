@@ -147,8 +147,9 @@ class IntentBoard:
         """``tracks`` (core.types.Tracks, predicted to now [s]) with the matched peers'
         paths and, as their velocity, the one their path has now (d0 reads it), marked as
         ``peer``, and what the priority rule has the objective assume (:meth:`_yields`;
-        ``goal`` (2,) [m] and ``radius`` [m], this robot's) as ``assumed``; returns
-        (Tracks, {robot: track index})."""
+        ``goal`` (2,) [m] and ``radius`` [m], this robot's) as ``assumed``, beside what
+        ``tracks`` had it assume already (the laser's tracks whose motion is not yet
+        evident, core.kalman_tracker); returns (Tracks, {robot: track index})."""
         intents = self.fresh(now)
         if not intents or not len(tracks):
             return tracks, {}
@@ -164,6 +165,8 @@ class IntentBoard:
         if not matched:
             return tracks, {}
         path = tracks.constant_velocity_path(PATH_STEPS)
+        assumed = None if tracks.assumed is None else tracks.predicted(
+            np.arange(PATH_STEPS) * PATH_DT, assumed=True).transpose(1, 0, 2)
         velocities, observed = tracks.velocities.copy(), tracks.observed.copy()
         times = now + np.arange(PATH_STEPS) * PATH_DT
         by_robot = {i.robot: i for i in intents}
@@ -171,15 +174,16 @@ class IntentBoard:
         for robot, m in matched.items():
             points = by_robot[robot].at(times)
             path[m] = points - points[0] + tracks.centers[m]    # from where it is seen
+            if assumed is not None:
+                assumed[m] = path[m]
             velocities[m] = (points[1] - points[0]) / PATH_DT
             observed[m] = True
             clear = np.inf if goal is None else \
                 np.hypot(*(tracks.centers[m] - goal)) - tracks.radii[m] - radius
             if self._yields(robot, clear):
                 yielding.append(m)
-        assumed = None
         if yielding:                    # every peer's own path first, then the rule's rows
-            assumed = path.copy()
+            assumed = path.copy() if assumed is None else assumed
             assumed[yielding] = tracks.centers[yielding, None]
         peer = np.zeros(len(tracks), dtype=bool)
         peer[list(matched.values())] = True

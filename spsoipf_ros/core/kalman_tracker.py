@@ -37,7 +37,8 @@ static world as MarkerArray tracks do) until the ratio turns positive. A walker 
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
 jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
-command. A confirmed track whose filtered centre has kept within ``settle_radius`` [m]
+command; only the braking check takes the filter's guess (its mean, without the spread)
+as the track's path, so that a walker just out from behind another is not driven into. A confirmed track whose filtered centre has kept within ``settle_radius`` [m]
 of one point for ``settle_time`` [s] stands still too, whatever the ratio says, until it
 strays from there: a circle fitted to a block's corner slides to and fro as the robot's
 view of it turns, which the constant-velocity model explains about as well as standing,
@@ -57,7 +58,7 @@ from scipy.optimize import linear_sum_assignment
 
 from .compiled import jit
 from .kalman_filter import correct, innovations, mahalanobis, predict
-from .types import Tracks
+from .types import PATH_DT, Tracks
 
 CHI2_GATE = 13.8
 """Squared Mahalanobis distance of the gate: 99.9 % of a 2-D Gaussian."""
@@ -360,9 +361,10 @@ class KalmanTracker:
 
     def _tracks(self, now, rows):
         moving = self.moving()
-        if moving.any():
-            x, P = self._predicted(now)
-            x = np.where(moving[:, None], x, self.x_seen)[rows]   # the others stay as seen
+        undecided = self.confirmed & ~moving & np.isnan(self.since)
+        if moving.any() or undecided.any():
+            guess, P = self._predicted(now)
+            x = np.where(moving[:, None], guess, self.x_seen)[rows]   # the others as seen
             P = np.where(moving[:, None, None], P, self.P_seen)[rows]
         else:
             x, P = self.x_seen[rows], self.P_seen[rows]
@@ -370,10 +372,29 @@ class KalmanTracker:
         vel_std = np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
         moving = moving[rows]
         observed = moving | ~np.isnan(self.since[rows])
-        return Tracks.trusted(x[:, :2], self.radius[rows],
-                              np.where(moving[:, None], x[:, 2:], 0.0), observed, pos_std,
-                              np.where(moving, vel_std, 0.0),
-                              np.fmax(now - self.since[rows], 0.0))     # NaN: moving, 0
+        tracks = Tracks.trusted(x[:, :2], self.radius[rows],
+                                np.where(moving[:, None], x[:, 2:], 0.0), observed, pos_std,
+                                np.where(moving, vel_std, 0.0),
+                                np.fmax(now - self.since[rows], 0.0))   # NaN: moving, 0
+        undecided = undecided[rows]
+        return self._guessed(tracks, guess[rows], undecided) if undecided.any() else tracks
+
+    @staticmethod
+    def _guessed(tracks, state, undecided):
+        """``tracks`` (M of them) with the filter's constant-velocity guess, ``state``
+        (M, 4) predicted to now, for the ``undecided`` (M,) bool ones (confirmed, their
+        motion not yet evident) as the path the braking check takes (Tracks.path), while
+        the objective assumes them standing where they were seen (Tracks.assumed), with
+        eq. 8's unknown speed: a walker just come out from behind another, taken as
+        standing by the check too, was driven into."""
+        here = tracks.centers
+        ahead = here + tracks.velocities * PATH_DT
+        start = np.where(undecided[:, None], state[:, :2], here)
+        path = np.stack([start, np.where(undecided[:, None], start + state[:, 2:] * PATH_DT,
+                                         ahead)], axis=1)
+        return Tracks.trusted(here, tracks.radii, tracks.velocities, tracks.observed,
+                              tracks.position_std, tracks.velocity_std, tracks.still_for,
+                              path=path, assumed=np.stack([here, ahead], axis=1))
 
     def track_ids(self, confirmed_only=False):
         """(T,) ids in the order :meth:`tracks` gives them (without ``still_for``)."""
