@@ -38,7 +38,8 @@ within a few scans (the standing model lags ever more), a pillar whose fitted ce
 jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
 the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
 command; only the braking check takes the filter's guess (its mean, without the spread)
-as the track's path, so that a walker just out from behind another is not driven into. A confirmed track whose filtered centre has kept within ``settle_radius`` [m]
+as the track's path, so that a walker just out from behind another is not driven into.
+A confirmed track whose filtered centre has kept within ``settle_radius`` [m]
 of one point for ``settle_time`` [s] stands still too, whatever the ratio says, until it
 strays from there: a circle fitted to a block's corner slides to and fro as the robot's
 view of it turns, which the constant-velocity model explains about as well as standing,
