@@ -165,8 +165,8 @@ class IntentBoard:
         if not matched:
             return tracks, {}
         path = tracks.constant_velocity_path(PATH_STEPS)
-        assumed = None if tracks.assumed is None else tracks.predicted(
-            np.arange(PATH_STEPS) * PATH_DT, assumed=True).transpose(1, 0, 2)
+        assumed = None if tracks.assumed is None else tracks.constant_velocity_path(
+            PATH_STEPS, assumed=True)
         velocities, observed = tracks.velocities.copy(), tracks.observed.copy()
         times = now + np.arange(PATH_STEPS) * PATH_DT
         by_robot = {i.robot: i for i in intents}

@@ -388,14 +388,15 @@ class KalmanTracker:
         the objective assumes them standing where they were seen (Tracks.assumed), with
         eq. 8's unknown speed: a walker just come out from behind another, taken as
         standing by the check too, was driven into."""
-        here = tracks.centers
-        ahead = here + tracks.velocities * PATH_DT
-        start = np.where(undecided[:, None], state[:, :2], here)
-        path = np.stack([start, np.where(undecided[:, None], start + state[:, 2:] * PATH_DT,
-                                         ahead)], axis=1)
-        return Tracks.trusted(here, tracks.radii, tracks.velocities, tracks.observed,
-                              tracks.position_std, tracks.velocity_std, tracks.still_for,
-                              path=path, assumed=np.stack([here, ahead], axis=1))
+        assumed = np.stack([tracks.centers, tracks.centers + tracks.velocities * PATH_DT],
+                           axis=1)                                        # (M, 2, 2)
+        path = assumed.copy()
+        guess = state[undecided]
+        path[undecided] = np.stack([guess[:, :2], guess[:, :2] + guess[:, 2:] * PATH_DT],
+                                   axis=1)
+        return Tracks.trusted(tracks.centers, tracks.radii, tracks.velocities,
+                              tracks.observed, tracks.position_std, tracks.velocity_std,
+                              tracks.still_for, path=path, assumed=assumed)
 
     def track_ids(self, confirmed_only=False):
         """(T,) ids in the order :meth:`tracks` gives them (without ``still_for``)."""

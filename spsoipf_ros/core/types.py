@@ -159,9 +159,10 @@ class Tracks:
                               np.ones(m, dtype=bool), self.position_std[index],
                               self.velocity_std[index], np.zeros(m))
 
-    def constant_velocity_path(self, steps):
-        """(M, steps, 2) the constant-velocity centres at ``k * PATH_DT`` [s], k < steps."""
-        return self.predicted(np.arange(steps) * PATH_DT).transpose(1, 0, 2)
+    def constant_velocity_path(self, steps, assumed=False):
+        """(M, steps, 2) the centres at ``k * PATH_DT`` [s], k < steps, as
+        :meth:`predicted` gives them (at constant velocity without a ``path``)."""
+        return self.predicted(np.arange(steps) * PATH_DT, assumed).transpose(1, 0, 2)
 
     def inflated_radii(self, t, gain):
         """Radii grown by ``gain`` standard deviations of the predicted centre at times t
