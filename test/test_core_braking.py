@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 
 from spsoipf_ros.core.braking import passes
 from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.costs import Problem, evaluate
+from spsoipf_ros.core.costs import Problem, evaluate, struck_at_rest
 from spsoipf_ros.core.kinematics import braking_sequences
 from spsoipf_ros.core.planner import plan
 from spsoipf_ros.core.types import RobotState, Tracks
@@ -134,6 +134,25 @@ def test_a_robot_that_braking_leaves_in_a_walkers_way_drives_clear_instead():
             assert clearance.min() > max(0.0, brakes.min_clearance[0].min())
         else:
             assert np.allclose(step.command, stop[0])
+
+
+def test_a_command_is_not_replaced_by_one_that_brakes_into_a_walkers_way():
+    # a robot at 0.6 m/s; a walker 1 m to its left, 0.3 m ahead, coming down at 0.5 m/s,
+    # its velocity known to 0.29 m/s: the chosen command fails the check, and every slower
+    # one that passes stops the robot in the walker's way, to be walked into at rest
+    # (the robot in fig7_complex through a laser, seed 2); the robot drives on clear
+    cfg = PlannerConfig()
+    walker = Tracks([[0.3, 1.0]], [0.3], [[0.0, -0.5]], position_std=[0.04],
+                    velocity_std=[0.29])
+    step = plan(RobotState(0.0, 0.0, 0.0, 0.6, 0.0), [6.0, 0.0], walker, cfg,
+                np.random.default_rng(0))
+    assert step.info['braking'] in ('committed', 'evaded')
+    assert step.command[0] > 0.6
+    p = problem(cfg, [0, 0, 0], [0.6, 0.0], walker)
+    slower = np.array([[v, w] for v in (0.5, 0.55, 0.6) for w in (-0.15, 0.0, 0.15)])
+    ok, brakes = passes(p, slower)
+    struck = struck_at_rest(p, brakes.poses[:, -1, :2], np.full(len(slower), p.times[-1]))
+    assert ok.any() and np.all(~ok | (struck > 0))
 
 
 @settings(max_examples=40, deadline=None)

@@ -16,9 +16,9 @@ ground, so once v is 0 the check ends.
 Peers of a fleet are checked where their intents put them, whatever the priority rule has
 the objective assume of them (core.intents), and standing where they are. The check sits
 after the optimiser, as Nav2's collision monitor sits after its controller: when the
-chosen command fails, the best-scoring one that passes is taken, else the hardest
-braking, or, where braking cannot avoid what it foresees, the command whose rollout
-keeps the most clearance.
+chosen command fails, the best-scoring one whose braking passes and comes to rest out of
+every foreseen walker's way is taken, else the hardest braking, or, where braking cannot
+avoid what it foresees, the command whose rollout keeps the most clearance.
 """
 from dataclasses import replace
 
@@ -65,16 +65,18 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     (``plan_clearance`` (N,) [m], each rollout's least clearance; among the robots of a
     fleet, which may stop whatever their intents said, braking must pass) or braking
     from it passes, else the best-scoring of ``published`` (N, 2) (each candidate's
-    first command as it would be published) by ``scores`` (N,) that passes, else the
-    hardest braking from the command in force over ``period`` [s] -- unless braking
-    would not avoid a contact it can foresee (it touches while moving, or an obstacle
-    strikes the robot where it comes to rest, :func:`struck_at_rest`): then the chosen
-    is kept if its rollout keeps the safety margin (a fleet's; committed), as braking
-    would only choose who moves at contact, else the candidate whose rollout keeps the
-    most clearance if that rollout touches no grown disc and keeps more clearance than
-    braking does (evaded: a walker coming down on the robot's path is crossed ahead of
-    or turned from, not waited for in its way; a rollout that would touch is not taken
-    at speed).
+    first command as it would be published) by ``scores`` (N,) from which braking is
+    safe: it passes and leaves the robot where no obstacle it can foresee strikes it at
+    rest (:func:`struck_at_rest`; a slower command that only stops the robot in a
+    walker's way to be walked into is no way out), else the hardest braking from the
+    command in force over ``period`` [s] if that is safe -- unless no braking is: then
+    the chosen is kept if its rollout keeps the safety margin (a fleet's; committed),
+    as braking would only choose who moves at contact, else the candidate whose rollout
+    keeps the most clearance if that rollout touches no grown disc and keeps more
+    clearance than braking does (evaded: a walker coming down on the robot's path is
+    crossed ahead of or turned from, not waited for in its way; a rollout that would
+    touch is not taken at speed), else the best-scoring that passes, else the hardest
+    braking.
     Returns (command (2,), index into published or -1 for the braking, the braking's
     rollout poses (K, 3) when it is -1 else None, info)."""
     cfg = problem.cfg
@@ -90,14 +92,9 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     stop = cfg.limits.clamp(ramp(problem.command, np.zeros(2), cfg.limits,
                                  [period])[0])
     ok, batch = passes(check, np.vstack([published[picked], stop]))
-    hits = np.flatnonzero(ok[:-1])
-    if hits.size:
-        j = int(picked[hits[0]])
-        return published[j], j, None, dict(braking='replaced',
-                                           braking_rejected=int(hits[0]))
-    futile = not ok[-1] or struck_at_rest(problem, batch.poses[-1:, -1, :2],
-                                          problem.times[-1:])[0] > 0
-    if futile:
+    ends = batch.poses[:, -1, :2]                       # where each braking comes to rest
+    safe = ok & (struck_at_rest(problem, ends, np.full(len(ends), problem.times[-1])) == 0)
+    if not safe.any():                       # braking cannot avoid what it foresees
         if plan_clearance[chosen] >= cfg.safety_margin:
             return published[chosen], chosen, None, dict(braking='committed',
                                                          braking_rejected=len(picked))
@@ -105,4 +102,9 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
         if plan_clearance[widest] > max(0.0, batch.min_clearance[-1].min()):
             return published[widest], widest, None, dict(braking='evaded',
                                                          braking_rejected=len(picked))
+    hits = np.flatnonzero(safe[:-1] if safe.any() else ok[:-1])
+    if hits.size:
+        j = int(picked[hits[0]])
+        return published[j], j, None, dict(braking='replaced',
+                                           braking_rejected=int(hits[0]))
     return stop, -1, batch.poses[-1], dict(braking='brake', braking_rejected=len(picked))
