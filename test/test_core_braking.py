@@ -1,9 +1,11 @@
 """Passive safety: the braking check after the optimiser, and the evasion term."""
+from dataclasses import replace
+
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from spsoipf_ros.core.braking import passes
+from spsoipf_ros.core.braking import passes, safety_problem
 from spsoipf_ros.core.config import PlannerConfig
 from spsoipf_ros.core.costs import Problem, evaluate, struck_at_rest
 from spsoipf_ros.core.kinematics import braking_sequences
@@ -153,6 +155,39 @@ def test_a_command_is_not_replaced_by_one_that_brakes_into_a_walkers_way():
     ok, brakes = passes(p, slower)
     struck = struck_at_rest(p, brakes.poses[:, -1, :2], np.full(len(slower), p.times[-1]))
     assert ok.any() and np.all(~ok | (struck > 0))
+
+
+def guessed(centers, guesses):
+    """Tracks standing at ``centers`` (M, 2) to the objective (Tracks.assumed) that the
+    braking check takes moving at ``guesses`` (M, 2) [m/s] (Tracks.path), as the laser's
+    tracks whose motion is not yet evident."""
+    c, u = np.asarray(centers, float), np.asarray(guesses, float)
+    m = len(c)
+    return Tracks(c, np.full(m, 0.25), np.zeros((m, 2)), observed=np.zeros(m, bool),
+                  path=np.stack([c, c + 0.1 * u], axis=1), assumed=np.stack([c, c], axis=1))
+
+
+def test_the_check_takes_a_guess_only_within_braking_reach():
+    # a walker guessed coming down at 1 m/s: 1 m off it matters to braking, 4 m off not
+    cfg = PlannerConfig()
+    for y, near in ((1.0, True), (4.0, False)):
+        p = problem(cfg, [0, 0, 0], [0.8, 0.0], guessed([[0.5, y]], [[0.0, -1.0]]))
+        assert (safety_problem(p) is not p) == near
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2 ** 16), n=st.integers(1, 6))
+def test_a_guess_beyond_braking_reach_changes_nothing_the_check_decides(seed, n):
+    # guesses left out as beyond reach: braking from any command passes or fails alike
+    # with them and without them
+    rng = np.random.default_rng(seed)
+    cfg = PlannerConfig(max_linear_acceleration=1.0)
+    tracks = guessed(rng.uniform(-4, 4, (n, 2)), rng.uniform(-1.5, 1.5, (n, 2)))
+    p = problem(cfg, [0, 0, rng.uniform(-3, 3)], [0.5, 0.0], tracks)
+    commands = np.column_stack([rng.uniform(0, 0.8, 16), rng.uniform(-0.5, 0.5, 16)])
+    if safety_problem(p) is p:
+        forced = replace(p, safety=True)
+        assert passes(forced, commands)[0].tolist() == passes(p, commands)[0].tolist()
 
 
 @settings(max_examples=40, deadline=None)

@@ -40,9 +40,33 @@ def safety_problem(problem):
     tracks = problem.tracks
     if tracks.peer is not None and tracks.peer.any():
         tracks = concat_tracks([tracks, tracks.standing(tracks.peer)])
-    elif tracks.assumed is None:
+    elif tracks.assumed is None or not _guess_within_reach(problem):
         return problem
     return replace(problem, tracks=tracks, safety=True)
+
+
+def _guess_within_reach(problem):
+    """Whether any track guessed elsewhere than the objective assumes it (Tracks.path
+    against Tracks.assumed) could come, on either, within braking reach: within
+    ``braking_margin`` of the farthest the robot can get before any braking of the check
+    stops it (the fastest command held for the first step, then braked at ``acc_v``),
+    its disc grown as the check grows it by then. Beyond that reach the guess cannot
+    change what the check decides."""
+    cfg, tracks = problem.cfg, problem.tracks
+    differs = np.any(tracks.path != tracks.assumed, axis=(1, 2))
+    if not differs.any():
+        return False
+    lim = cfg.limits
+    speed = max(lim.v_max, -lim.v_min)
+    stop = problem.times[0] + speed / lim.acc_v          # [s]; unbounded: the first step
+    travel = speed * min(stop, problem.times[-1])
+    t = problem.times[problem.times <= stop + 1e-9]
+    t = np.concatenate([[0.0], t])                                           # (S,)
+    centres = np.concatenate([tracks.predicted(t), tracks.predicted(t, assumed=True)])
+    reach = np.hypot(*(centres - problem.pose[:2]).transpose(2, 0, 1)).min(axis=0)  # (M,)
+    grown = tracks.inflated_radii(t[-1:], cfg.track_uncertainty_gain)[0]           # (M,)
+    return bool(np.any(differs & (reach - grown <= travel + cfg.robot_radius
+                                  + cfg.braking_margin)))
 
 
 def passes(problem, commands):
