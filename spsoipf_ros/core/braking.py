@@ -51,7 +51,8 @@ def _guess_within_reach(problem):
     ``braking_margin`` of the farthest the robot can get before any braking of the check
     stops it (the fastest command held for the first step, then braked at ``acc_v``),
     its disc grown as the check grows it by then. Beyond that reach the guess cannot
-    change what the check decides."""
+    change whether any braking passes, and the check treats the tick as one without such
+    tracks (a chosen rollout that keeps its margin is followed unchecked)."""
     cfg, tracks = problem.cfg, problem.tracks
     differs = np.any(tracks.path != tracks.assumed, axis=(1, 2))
     if not differs.any():
