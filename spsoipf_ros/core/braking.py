@@ -73,9 +73,13 @@ def _guess_within_reach(problem):
 def passes(problem, commands):
     """(C,) True where braking from each of (C, 2) ``commands`` keeps the margin, with the
     braking rollouts' Batch (for their poses)."""
+    return _braking(problem if problem.safety else safety_problem(problem), commands)
+
+
+def _braking(problem, commands):
+    """:func:`passes` on ``problem`` as :func:`safety_problem` already gave it (safe_command
+    makes it once a tick: asking again whether a guess is within reach repeats the work)."""
     cfg = problem.cfg
-    if not problem.safety:                 # a no-op for one robot (or already done)
-        problem = safety_problem(problem)
     seq = braking_sequences(commands, cfg.limits, problem.times)
     batch = Batch(problem, np.zeros((0, 2)), seq)
     clear = batch.min_clearance                                          # (C, K)
@@ -108,7 +112,7 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     check = safety_problem(problem)                      # once for the checks below
     if check is problem and plan_clearance[chosen] >= cfg.safety_margin:
         return published[chosen], chosen, None, dict(braking='clear')
-    if passes(check, published[chosen][None])[0][0]:
+    if _braking(check, published[chosen][None])[0][0]:
         return published[chosen], chosen, None, dict(braking='kept')
     order = np.argsort(scores, kind='stable')
     order = order[order != chosen]
@@ -116,7 +120,7 @@ def safe_command(problem, published, scores, chosen, period, plan_clearance):
     picked = np.concatenate([[chosen], order[np.sort(first)][:CANDIDATES - 1]])
     stop = cfg.limits.clamp(ramp(problem.command, np.zeros(2), cfg.limits,
                                  [period])[0])
-    ok, batch = passes(check, np.vstack([published[picked], stop]))
+    ok, batch = _braking(check, np.vstack([published[picked], stop]))
     ends = batch.poses[:, -1, :2]                       # where each braking comes to rest
     safe = ok & (struck_at_rest(problem, ends, np.full(len(ends), problem.times[-1])) == 0)
     if not safe.any():                       # braking cannot avoid what it foresees
