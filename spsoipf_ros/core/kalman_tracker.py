@@ -388,8 +388,7 @@ class KalmanTracker:
         the objective assumes them standing where they were seen (Tracks.assumed), with
         eq. 8's unknown speed: a walker just come out from behind another, taken as
         standing by the check too, was driven into."""
-        assumed = np.stack([tracks.centers, tracks.centers + tracks.velocities * PATH_DT],
-                           axis=1)                                        # (M, 2, 2)
+        assumed = tracks.constant_velocity_path(2)                        # (M, 2, 2)
         path = assumed.copy()
         guess = state[undecided]
         path[undecided] = np.stack([guess[:, :2], guess[:, :2] + guess[:, 2:] * PATH_DT],
