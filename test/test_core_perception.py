@@ -190,6 +190,15 @@ def test_a_disc_partly_hidden_is_flagged_occluded():
     assert c.occluded.tolist() == [True]
 
 
+def test_a_far_disc_s_sliver_past_a_wall_s_end_is_flagged_occluded():
+    """The wall's returns (a wide group, no circle) lie beside the sliver in beam order:
+    the sliver's nearest return was once taken over them too, so the wall, nearer than
+    its neighbouring beam, hid nothing."""
+    c = measure(take(LASER, [[4.4, 1.3]], [0.4], boxes=np.array([[1.0, 0.45, 2.0, 1.5]])))
+    assert len(c.radii) == 1 and c.radii[0] < 0.1
+    assert c.occluded.tolist() == [True]
+
+
 def walk(tracker, truth, steps, noise=0.01, dt=0.1, seed=0, hidden=None):
     """Feed centres truth(t) -> (M, 2) with noise; hidden(t) -> (M,) bool leaves some out."""
     rng = np.random.default_rng(seed)

@@ -178,7 +178,7 @@ def circles(points, beams, scan, origin, cfg, static=None):
     near = np.hypot(*away.T)
     away /= np.maximum(near, 1e-9)[:, None]
     behind = np.einsum('ij,ij->i', center - mean, away) > 0
-    occluded = _occluded(scan, beams[starts], beams[ends], ranges, starts, count)
+    occluded = _occluded(scan, beams[starts], beams[ends], ranges[idx], first)
     with np.errstate(invalid='ignore'):
         seen = 2 * radius * np.sqrt(np.maximum(
             1 - (radius / np.hypot(*(center - origin).T)) ** 2, 0.0))
@@ -212,11 +212,12 @@ def _flat(points, beams, starts, ends, chord, cfg):
         & (rms <= cfg.flat_rms)
 
 
-def _occluded(scan, first, last, ranges, starts, count):
-    """(G,) bool: groups (first and last beam, their returns' ``ranges`` from
-    ``starts``/``count``) whose neighbouring beam on either side reads nearer than the
-    group (something in front hides part of it, so its circle is a part's), or that
-    reach the scan's first or last beam (the field of view may cut them)."""
+def _occluded(scan, first, last, ranges, starts):
+    """(G,) bool: groups (first and last beam, their returns' ``ranges`` (R,) [m], group
+    by group, each from its row in ``starts`` (G,)) whose neighbouring beam on either side
+    reads nearer than the group (something in front hides part of it, so its circle is a
+    part's), or that reach the scan's first or last beam (the field of view may cut
+    them)."""
     n = len(scan.ranges)
     near = np.minimum.reduceat(ranges, starts) - 0.1 if len(starts) else np.zeros(0)
     out = (first == 0) | (last == n - 1)
