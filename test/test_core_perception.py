@@ -274,7 +274,7 @@ def test_two_walkers_passing_in_line_with_the_laser_keep_ids_and_headings():
         scan, _ = LaserSpec(noise=0.01).read((0.0, 0.0, 0.0), truth(t), np.full(2, 0.25),
                                              NO_BOXES, rng, t)
         p.process(scan, (0.0, 0.0, 0.0))
-        tracks, ids = p.tracks(t), p.tracker.ids
+        tracks, ids = p.tracks(t), p.tracker.track_ids(t)
         near = np.hypot(*(tracks.centers[:, None] - truth(t)[None]).transpose(2, 0, 1))
         if k == 15:
             first = ids[near.argmin(axis=0)]
@@ -292,6 +292,29 @@ def test_a_walker_coasts_through_an_occlusion():
     assert len(set(seen.tolist())) == 1                # the same id after the gap
     tracks = tr.tracks(3.9)
     assert np.hypot(*(tracks.centers[0] - [1.95, 0.0])) < 0.1
+
+
+def test_a_walker_lost_behind_a_pillar_is_found_again_with_its_velocity():
+    """Hidden for 2 s, its predicted spread outgrows max_position_std within about one:
+    lost, it is given out no more, and it takes the walker's first measurement when the
+    walker comes out, moving at once (re-born, it was unknown for another second)."""
+    cfg = TrackerConfig(max_position_std=0.5, hidden_timeout=3.0)
+    tr, rng = KalmanTracker(cfg), np.random.default_rng(0)
+    hidden = lambda c, r: np.zeros(len(c), bool)               # noqa: E731
+    ids, given = [], []
+    for k in range(45):
+        t = 0.1 * k
+        z = np.array([[0.5 * t, 1.0]]) + rng.normal(0.0, 0.01, (1, 2))
+        z = z[:0] if 2.0 <= t < 4.0 else z
+        out = tr.update(t, z, np.full(len(z), 0.25), hidden)
+        ids += out.tolist()
+        given.append(len(tr.tracks(t, confirmed_only=True)))
+    assert len(set(ids)) == 1
+    assert given[25] == 1 and given[35] == 0                 # coasting, then lost
+    tracks = tr.tracks(4.0)
+    assert tracks.observed.tolist() == [True]
+    assert np.hypot(*(tracks.velocities[0] - [0.5, 0.0])) < 0.15
+    assert tr.track_ids(4.0).tolist() == ids[:1]
 
 
 def test_a_standing_disc_stands_still_and_a_hidden_track_outlives_the_timeout():

@@ -97,12 +97,10 @@ def track_real(scans, perception=None):
         t0 = time.perf_counter()
         p.process(s, (0.0, 0.0, 0.0))
         times.append(time.perf_counter() - t0)
-        tr = p.tracker
-        conf = tr.confirmed
-        shown = tr.tracks(s.stamp)
+        shown = p.tracker.tracks(s.stamp, confirmed_only=True)
         moving = shown.observed & (np.hypot(*shown.velocities.T) > 0)
-        for i, c, u, m in zip(tr.ids[conf], shown.centers[conf], shown.velocities[conf],
-                              moving[conf]):
+        for i, c, u, m in zip(p.tracker.track_ids(s.stamp, confirmed_only=True),
+                              shown.centers, shown.velocities, moving):
             tracks.setdefault(int(i), []).append((s.stamp, c, u, bool(m)))
     return p, np.array(times), tracks
 

@@ -17,8 +17,13 @@ in a row, confirmed ones coast
 ``hidden_timeout`` [s] while the scan could not have seen them (behind the robot, out of
 range or behind something nearer): a walker that passes behind a pillar or the robot's
 back is still there; a moving track whose predicted position spreads beyond
-``max_position_std`` [m] is lost (no longer placed usefully). Only moving tracks are
-predicted; the others stay where they were last seen, with the spread they had then.
+``max_position_std`` [m] is lost: no longer given out (a disc grown by that spread is
+placed nowhere useful), and it takes no measurement in the assignment, but it is kept
+until ``hidden_timeout`` after its last hit to take a measurement that the assignment
+left over, in its gate and not inside another track's disc, before that starts a new
+track (a walker that came out from behind a pillar after its spread outgrew the limit,
+re-born, had no velocity for another second). Only moving tracks are predicted; the
+others stay where they were last seen, with the spread they had then.
 
 Moving and standing still are told apart by evidence, not by the filter's velocity (whose
 spread, from the acceleration it allows, is 0.2-0.3 m/s at 10 Hz even for a pillar, and a
@@ -185,6 +190,7 @@ class KalmanTracker:
         radii = np.asarray(radii, dtype=float).reshape(-1)
         x, P = self._predicted(t)
         self.x, self.P, self.stamp = x, P, np.full(len(x), float(t))
+        lost = self._spread_out(P)
         seeable = np.ones(len(x), bool) if in_view is None else in_view(x[:, :2],
                                                                          self.radius)
         r2 = cfg.measurement_noise ** 2
@@ -194,6 +200,8 @@ class KalmanTracker:
         if len(x) and len(centers):
             d, dist, m2 = innovations(x, P, centers, noise)          # (T, C, 2), (T, C) x 2
             gated = (m2 <= CHI2_GATE) & (dist <= cfg.gate_distance)
+            memory = gated & lost[:, None]                    # lost tracks: re-identified
+            gated &= ~lost[:, None]
             merged = gated[self.moving()].sum(axis=0) >= 2        # (C,) two walkers as one
             if merged.any():
                 partial = partial | merged
@@ -203,11 +211,16 @@ class KalmanTracker:
             rows, cols = linear_sum_assignment(cost)
             ok = gated[rows, cols]
             rows, cols = rows[ok], cols[ok]
-            turned = self._manoeuvres(rows, cols, dist)
+            turned = self._pair_left(rows, cols, np.where(lost[:, None], np.inf, dist),
+                                     cfg.manoeuvre_gate)
             if len(turned[0]):                  # a fresh velocity for the turned ones
                 P[turned[0], 2:, 2:] += cfg.initial_speed ** 2 * np.eye(2)
                 m2 = mahalanobis(P, noise, d)
                 rows, cols = np.append(rows, turned[0]), np.append(cols, turned[1])
+            memory[:, self._inside(centers, ~lost)] = False     # pieces of tracked things
+            found = self._pair_left(rows, cols, np.where(memory, dist, np.inf),
+                                    cfg.gate_distance)
+            rows, cols = np.append(rows, found[0]), np.append(cols, found[1])
             assigned[cols] = rows
             self._weigh(rows, cols, centers, noise, m2, correct(x, P, rows, cols, d, noise), t)
             a = np.where(partial[cols], 0.0, np.where(
@@ -225,18 +238,16 @@ class KalmanTracker:
         standing = hit & self.confirmed & ((self.evidence < -cfg.standing_evidence) | settled)
         self.since = np.where(hit & (self.evidence > 0) & ~settled, np.nan, np.where(
             standing & np.isnan(self.since), t, self.since))
+        lost &= ~hit
         keep = np.where(self.confirmed, t - self.seen <= np.where(
-            seeable, cfg.timeout, cfg.hidden_timeout), self.misses < cfg.tentative_misses)
-        keep &= ~self._lost(t)
-        keep &= ~self._duplicates()
+            seeable & ~lost, cfg.timeout, cfg.hidden_timeout),
+            self.misses < cfg.tentative_misses)
+        keep &= ~self._duplicates(lost)
         index = np.append(np.cumsum(keep) - 1, -1)             # old row -> new row
         out = index[assigned]                                   # -1 stays -1
         self._keep(keep)
         left = np.flatnonzero(out < 0)
-        if len(left) and len(self.ids):    # a piece of something tracked is not a new thing
-            gap = np.hypot(*(centers[left, None] - self.x[None, :, :2]).transpose(2, 0, 1))
-            left = left[(gap >= self.radius[None]).all(axis=1)]
-        new = left
+        new = left[~self._inside(centers[left], ~lost[keep])]  # a piece is no new thing
         if len(new):
             n = len(new)
             ids = np.arange(self.next_id, self.next_id + n)
@@ -257,11 +268,21 @@ class KalmanTracker:
         return np.where(out >= 0, self.ids[np.maximum(out, 0)], -1) if len(self.ids) \
             else out
 
-    def _duplicates(self):
+    def _duplicates(self, lost):
         """(T,) bool: tracks whose centre lies inside another track's disc that has more
-        hits (ties: the younger id goes), but for two moving ones passing each other."""
-        return duplicates(self.x, self.radius, self.moving(), self.hits, self.ids,
-                          self.cfg.passing_speed)
+        hits (ties: the younger id goes), but for two moving ones passing each other; the
+        ``lost`` (T,) bool count no hits (one drifting onto a track drops none)."""
+        return duplicates(self.x, self.radius, self.moving(), np.where(lost, -1, self.hits),
+                          self.ids, self.cfg.passing_speed)
+
+    def _inside(self, centers, among):
+        """(C,) bool: which ``centers`` (C, 2) [m] lie inside the disc of one of the tracks
+        ``among`` (T,) bool."""
+        x, radius = self.x[among, :2], self.radius[among]
+        if not len(centers) or not len(x):
+            return np.zeros(len(centers), bool)
+        gap = np.hypot(*(centers[:, None] - x[None]).transpose(2, 0, 1))
+        return (gap < radius[None]).any(axis=1)
 
     def drop(self, which):
         """Drop the tracks where ``which`` (T,) bool holds."""
@@ -270,16 +291,15 @@ class KalmanTracker:
 
     def expire(self, now):
         """Drop tracks not seen within ``hidden_timeout`` of now [s] (scans drop those
-        they should have seen sooner), and moving ones whose predicted position spread
-        exceeds ``max_position_std``; returns how many."""
-        stale = (np.abs(now - self.seen) > self.cfg.hidden_timeout) | self._lost(now)
+        they should have seen sooner); returns how many."""
+        stale = np.abs(now - self.seen) > self.cfg.hidden_timeout
         self.drop(stale)
         return int(stale.sum())
 
     def standing(self, now, still_for):
-        """(T,) True for the tracks standing still at ``now`` [s] for ``still_for`` [s] or
+        """(T',) True for the tracks standing still at ``now`` [s] for ``still_for`` [s] or
         more, in the order of :meth:`tracks`."""
-        return now - self.since >= still_for
+        return (now - self.since >= still_for)[self._given(now)]
 
     def tracks(self, now, still_for=None, confirmed_only=False):
         """Tracks predicted to now [s] (core.types.Tracks): centres and velocities of the
@@ -288,26 +308,28 @@ class KalmanTracker:
         spread for a track standing still; unobserved (eq. 8's unknown speed) for one
         that has done neither yet. With
         ``still_for`` [s], only those standing still at least that long."""
-        rows = np.ones(len(self.ids), bool) if still_for is None \
-            else self.standing(now, still_for)
+        rows = self._given(now)
+        if still_for is not None:
+            rows &= now - self.since >= still_for
         if confirmed_only:
             rows &= self.confirmed
         return self._tracks(now, rows)
 
-    def _manoeuvres(self, rows, cols, distances):
-        """Second pass of the assignment: tracks and measurements the gated one left
-        unmatched (``rows``, ``cols`` matched; ``distances`` (T, C) [m] of the
-        innovations), paired by least distance within ``manoeuvre_gate`` [m] (a walker
-        turning round, which a constant-velocity prediction overshoots). -> (track rows,
-        measurement cols)."""
+    @staticmethod
+    def _pair_left(rows, cols, distances, gate):
+        """A later pass of the assignment: tracks and measurements left unmatched (``rows``,
+        ``cols`` matched; ``distances`` (T, C) [m] of the innovations, inf where not to
+        pair) paired by least distance within ``gate`` [m]: a walker turning round, which
+        a constant-velocity prediction overshoots (``manoeuvre_gate``), or a lost track
+        found again. -> (track rows, measurement cols)."""
         free_t, free_c = np.ones(distances.shape[0], bool), np.ones(distances.shape[1], bool)
         free_t[rows] = free_c[cols] = False
         free_t, free_c = np.flatnonzero(free_t), np.flatnonzero(free_c)
         dist = distances[free_t][:, free_c]
-        if not (dist <= self.cfg.manoeuvre_gate).any():
+        if not (dist <= gate).any():
             return np.zeros(0, int), np.zeros(0, int)
-        r, c = linear_sum_assignment(np.where(dist <= self.cfg.manoeuvre_gate, dist, BIG))
-        ok = dist[r, c] <= self.cfg.manoeuvre_gate
+        r, c = linear_sum_assignment(np.where(dist <= gate, dist, BIG))
+        ok = dist[r, c] <= gate
         return free_t[r[ok]], free_c[c[ok]]
 
     def _weigh(self, rows, cols, centers, noise, m2, logdet, t):
@@ -352,13 +374,17 @@ class KalmanTracker:
         """(T,) per-axis position standard deviation [m] of covariances (T, 4, 4)."""
         return np.sqrt(np.maximum((P[:, 0, 0] + P[:, 1, 1]) / 2, 0.0))
 
-    def _lost(self, now):
-        """(T,) bool: moving tracks predicted to now [s] with a position spread beyond
-        ``max_position_std`` (coasted too long to say where they are)."""
+    def _spread_out(self, P):
+        """(T,) bool: the lost tracks, moving ones whose predicted covariances ``P`` (T, 4,
+        4) spread beyond ``max_position_std`` (coasted too long to say where they are)."""
+        return self.moving() & (self._position_std(P) > self.cfg.max_position_std)
+
+    def _given(self, now):
+        """(T,) bool: the tracks given out at now [s], all but the lost."""
         moving = self.moving()
         if not moving.any():                          # none to predict (static scenes)
-            return moving
-        return moving & (self._position_std(self._predicted(now)[1]) > self.cfg.max_position_std)
+            return ~moving
+        return ~self._spread_out(self._predicted(now)[1])
 
     def _tracks(self, now, rows):
         moving = self.moving()
@@ -397,6 +423,7 @@ class KalmanTracker:
                               tracks.observed, tracks.position_std, tracks.velocity_std,
                               tracks.still_for, path=path, assumed=assumed)
 
-    def track_ids(self, confirmed_only=False):
-        """(T,) ids in the order :meth:`tracks` gives them (without ``still_for``)."""
-        return self.ids[self.confirmed] if confirmed_only else self.ids.copy()
+    def track_ids(self, now, confirmed_only=False):
+        """(T',) ids in the order :meth:`tracks` gives them at now [s] (without
+        ``still_for``)."""
+        return self.ids[self._given(now) & (self.confirmed if confirmed_only else True)]

@@ -268,7 +268,7 @@ class PlannerNode(Node):
             return
         tracks = self.perception.tracker.tracks(now, confirmed_only=True)
         self.tracks_pub.publish(convert.track_markers(
-            self.perception.tracker.track_ids(confirmed_only=True), tracks.centers,
+            self.perception.tracker.track_ids(now, confirmed_only=True), tracks.centers,
             tracks.radii, np.where(tracks.observed[:, None], tracks.velocities, np.nan),
             self.odom_frame, msg.header.stamp))
         grid = self.perception.map
