@@ -317,6 +317,24 @@ def test_a_walker_lost_behind_a_pillar_is_found_again_with_its_velocity():
     assert tr.track_ids(4.0).tolist() == ids[:1]
 
 
+def test_a_pillar_s_track_does_not_take_a_walker_coming_out_from_behind_it():
+    """Hidden for a second, the pillar's gate has grown to a metre; standing, its track
+    takes only a centre within its disc, and the walker 0.9 m off starts its own."""
+    tr, rng = KalmanTracker(), np.random.default_rng(1)
+    hidden = lambda c, r: np.zeros(len(c), bool)               # noqa: E731
+    for k in range(40):
+        t = 0.1 * k
+        z = np.array([[3.0, 0.0]]) + rng.normal(0.0, 0.01, (1, 2))
+        z = z[:0] if t >= 3.0 else z
+        tr.update(t, z, np.full(len(z), 0.5), hidden)
+    pillar = tr.ids[0]
+    assert tr.standing(3.9, 1.0).tolist() == [True]
+    walker = tr.update(4.0, np.array([[3.9, 0.2]]), np.array([0.25]), hidden)
+    assert walker[0] != pillar and pillar in tr.track_ids(4.0)
+    stand = tr.tracks(4.0).centers[tr.track_ids(4.0) == pillar][0]
+    assert np.hypot(*(stand - [3.0, 0.0])) < 0.05
+
+
 def test_a_standing_disc_stands_still_and_a_hidden_track_outlives_the_timeout():
     tr = KalmanTracker(TrackerConfig(timeout=0.5, hidden_timeout=3.0))
     walk(tr, lambda t: np.array([[3.0, 1.0]]), 20)

@@ -22,8 +22,11 @@ placed nowhere useful), and it takes no measurement in the assignment, but it is
 until ``hidden_timeout`` after its last hit to take a measurement that the assignment
 left over, in its gate and not inside another track's disc, before that starts a new
 track (a walker that came out from behind a pillar after its spread outgrew the limit,
-re-born, had no velocity for another second). Only moving tracks are predicted; the
-others stay where they were last seen, with the spread they had then.
+re-born, had no velocity for another second). A track standing still takes only a
+measurement centred within its disc (a pillar's track, its gate grown while the pillar
+was hidden, took a walker coming out from behind it 0.95 m away and, still standing,
+followed the walker for seconds, marking the grid along its way). Only moving tracks are
+predicted; the others stay where they were last seen, with the spread they had then.
 
 Moving and standing still are told apart by evidence, not by the filter's velocity (whose
 spread, from the acceleration it allows, is 0.2-0.3 m/s at 10 Hz even for a pillar, and a
@@ -201,7 +204,9 @@ class KalmanTracker:
             d, dist, m2 = innovations(x, P, centers, noise)          # (T, C, 2), (T, C) x 2
             gated = (m2 <= CHI2_GATE) & (dist <= cfg.gate_distance)
             memory = gated & lost[:, None]                    # lost tracks: re-identified
-            gated &= ~lost[:, None]
+            afar = ~np.isnan(self.since)[:, None] & (dist > self.radius[:, None]) \
+                | lost[:, None]                         # standing: only within its disc
+            gated &= ~afar
             merged = gated[self.moving()].sum(axis=0) >= 2        # (C,) two walkers as one
             if merged.any():
                 partial = partial | merged
@@ -211,7 +216,7 @@ class KalmanTracker:
             rows, cols = linear_sum_assignment(cost)
             ok = gated[rows, cols]
             rows, cols = rows[ok], cols[ok]
-            turned = self._pair_left(rows, cols, np.where(lost[:, None], np.inf, dist),
+            turned = self._pair_left(rows, cols, np.where(afar, np.inf, dist),
                                      cfg.manoeuvre_gate)
             if len(turned[0]):                  # a fresh velocity for the turned ones
                 P[turned[0], 2:, 2:] += cfg.initial_speed ** 2 * np.eye(2)
