@@ -335,6 +335,23 @@ def test_a_pillar_s_track_does_not_take_a_walker_coming_out_from_behind_it():
     assert np.hypot(*(stand - [3.0, 0.0])) < 0.05
 
 
+def test_a_walker_turning_back_keeps_a_known_velocity_through_the_turn():
+    """Neither model fits the turn for a few scans; released at the first of them, the
+    track's velocity went unknown for about half a second as it came back."""
+    def known(cfg):
+        tr, rng, out = KalmanTracker(cfg), np.random.default_rng(2), []
+        for k in range(50):
+            t = 0.1 * k
+            x = 0.5 * t if t < 3.0 else 1.5 - 0.5 * (t - 3.0)
+            tr.update(t, np.array([[x, 1.0]]) + rng.normal(0.0, 0.01, (1, 2)), [0.25])
+            out.append(bool(tr.tracks(t).observed[0]) if k >= 10 else True)
+        return np.array(out), tr.tracks(4.9).velocities[0]
+    held, u = known(TrackerConfig())
+    assert held.all() and u[0] < -0.3
+    released, _ = known(TrackerConfig(release_time=0.0))
+    assert not released[30:].all()
+
+
 def test_a_standing_disc_stands_still_and_a_hidden_track_outlives_the_timeout():
     tr = KalmanTracker(TrackerConfig(timeout=0.5, hidden_timeout=3.0))
     walk(tr, lambda t: np.array([[3.0, 1.0]]), 20)

@@ -39,7 +39,12 @@ fitted centre is no proof of motion, only a run of them; a partly hidden object'
 not weighed: under ``partial_noise`` the two models explain it about equally, and such
 hits, counted, faded a walker's evidence, followed for 10 s, below moving within half a
 second, its velocity unknown again as it neared the robot), above ``moving_evidence``
-makes a confirmed track moving (its velocity is given), below minus
+makes a confirmed track moving (its velocity is given), and it stays moving for
+``release_time`` [s] after its last scan above unless the ratio falls to
+``moving_release`` (a walker turning back fits neither model for a few scans: with the
+one threshold its velocity went unknown for 0.6 s just as it came back at the robot,
+which drove on into it; held for good, circles on blocks' corners that had passed the
+threshold once held a robot in a BARN-like field for good too), below minus
 ``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
 static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
@@ -91,6 +96,7 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype)
     'P_seen': ((4, 4), float),
     'anchor': ((2,), float),                # where it has kept within settle_radius [m]
     'anchored': ((), float),                # since [s]
+    'evident': ((), float),                 # last scan [s] with evidence of motion
 }
 
 
@@ -100,8 +106,8 @@ class TrackerConfig:
     [m]). initial_speed: standard deviation [m/s] of a new
     track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
     as it shrinks (partial views), radius_rise as it grows; standing_drift,
-    evidence_memory, moving_evidence, standing_evidence, passing_speed, settle_radius,
-    settle_time: see the module's docstring."""
+    evidence_memory, moving_evidence, moving_release, release_time, standing_evidence,
+    passing_speed, settle_radius, settle_time: see the module's docstring."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
@@ -119,6 +125,8 @@ class TrackerConfig:
     standing_drift: float = 0.001
     evidence_memory: float = 0.8
     moving_evidence: float = 3.0
+    moving_release: float = 0.0
+    release_time: float = 1.0
     standing_evidence: float = 2.5
     passing_speed: float = 0.3
     settle_radius: float = 0.2
@@ -248,6 +256,8 @@ class KalmanTracker:
             seeable & ~lost, cfg.timeout, cfg.hidden_timeout),
             self.misses < cfg.tentative_misses)
         keep &= ~self._duplicates(lost)
+        self.evident = np.where(self.confirmed & np.isnan(self.since)
+                                & (self.evidence > cfg.moving_evidence), t, self.evident)
         index = np.append(np.cumsum(keep) - 1, -1)             # old row -> new row
         out = index[assigned]                                   # -1 stays -1
         self._keep(keep)
@@ -266,7 +276,8 @@ class KalmanTracker:
                           hits=np.ones(n, int), misses=np.zeros(n, int),
                           since=np.full(n, np.nan), evidence=np.zeros(n))
             fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new],
-                          anchor=centers[new], anchored=np.full(n, float(t)))
+                          anchor=centers[new], anchored=np.full(n, float(t)),
+                          evident=np.full(n, -np.inf))
             for name, value in fields.items():
                 setattr(self, name, np.concatenate([getattr(self, name), value]))
             out[new] = np.arange(len(self.ids) - n, len(self.ids))
@@ -361,10 +372,15 @@ class KalmanTracker:
 
     def moving(self):
         """(T,) bool: confirmed tracks whose motion the constant-velocity model explains
-        better than standing (log-likelihood ratio above ``moving_evidence``) and that do
-        not stand still now."""
-        return self.confirmed & (self.evidence > self.cfg.moving_evidence) & \
-            np.isnan(self.since)
+        better than standing (log-likelihood ratio above ``moving_evidence``, or above
+        ``moving_release`` within ``release_time`` of the last scan it was above) and that
+        do not stand still now."""
+        cfg = self.cfg
+        recent = (self.last_scan if self.last_scan is not None else 0.0) - self.evident \
+            <= cfg.release_time
+        return self.confirmed & np.isnan(self.since) & (
+            (self.evidence > cfg.moving_evidence)
+            | recent & (self.evidence > cfg.moving_release))
 
     def moving_ids(self, ids):
         """(N,) bool: which of ``ids`` (N,) int are tracks that move (:meth:`moving`); ids
