@@ -324,7 +324,7 @@ class KalmanTracker:
         spread for a track standing still; unobserved (eq. 8's unknown speed) for one
         that has done neither yet. With
         ``still_for`` [s], only those standing still at least that long."""
-        rows = self._given(now)
+        rows = np.ones(len(self.ids), bool)
         if still_for is not None:
             rows &= now - self.since >= still_for
         if confirmed_only:
@@ -401,7 +401,8 @@ class KalmanTracker:
         return self.moving() & (self._position_std(P) > self.cfg.max_position_std)
 
     def _given(self, now):
-        """(T,) bool: the tracks given out at now [s], all but the lost."""
+        """(T,) bool: the tracks given out at now [s], all but the lost (as :meth:`tracks`
+        leaves them out, from the prediction it makes anyway)."""
         moving = self.moving()
         if not moving.any():                          # none to predict (static scenes)
             return ~moving
@@ -412,6 +413,7 @@ class KalmanTracker:
         undecided = self.confirmed & ~moving & np.isnan(self.since)
         if moving.any() or undecided.any():
             guess, P = self._predicted(now)
+            rows = rows & ~self._spread_out(P)                          # the lost left out
             x = np.where(moving[:, None], guess, self.x_seen)[rows]   # the others as seen
             P = np.where(moving[:, None, None], P, self.P_seen)[rows]
         else:
