@@ -352,6 +352,20 @@ def test_a_walker_turning_back_keeps_a_known_velocity_through_the_turn():
     assert not released[30:].all()
 
 
+def test_a_circle_sliding_to_and_fro_is_not_held_moving_between_its_runs_of_evidence():
+    """A circle fitted to a block's corner slides to and fro as the view turns: a run of
+    a few scans passes for motion, and held for release_time after each such run, as a
+    walker's long run is, it stayed moving (its disc swept ahead of the robot) through
+    nearly all of 8 s."""
+    tr, rng, moving = KalmanTracker(TrackerConfig()), np.random.default_rng(1), []
+    for k in range(80):
+        t = 0.1 * k
+        x = 1.0 + 0.2 * np.sin(2 * np.pi * t / 1.5)
+        tr.update(t, np.array([[x, 1.0]]) + rng.normal(0.0, 0.02, (1, 2)), [0.2])
+        moving.append(bool(tr.moving()[0]))
+    assert any(moving) and np.mean(moving[12:]) < 0.4
+
+
 def test_a_standing_disc_stands_still_and_a_hidden_track_outlives_the_timeout():
     tr = KalmanTracker(TrackerConfig(timeout=0.5, hidden_timeout=3.0))
     walk(tr, lambda t: np.array([[3.0, 1.0]]), 20)

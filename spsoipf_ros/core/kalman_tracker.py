@@ -39,12 +39,15 @@ fitted centre is no proof of motion, only a run of them; a partly hidden object'
 not weighed: under ``partial_noise`` the two models explain it about equally, and such
 hits, counted, faded a walker's evidence, followed for 10 s, below moving within half a
 second, its velocity unknown again as it neared the robot), above ``moving_evidence``
-makes a confirmed track moving (its velocity is given), and it stays moving for
-``release_time`` [s] after its last scan above unless the ratio falls to
-``moving_release`` (a walker turning back fits neither model for a few scans: with the
-one threshold its velocity went unknown for 0.6 s just as it came back at the robot,
-which drove on into it; held for good, circles on blocks' corners that had passed the
-threshold once held a robot in a BARN-like field for good too), below minus
+makes a confirmed track moving (its velocity is given), and it stays moving after its
+last scan above, for as long as its run of scans above lasted and ``release_time`` [s]
+at most, unless the ratio falls to ``moving_release`` (a walker turning back fits
+neither model for a few scans: with the one threshold its velocity went unknown for
+0.6 s just as it came back at the robot, which drove on into it; held for good, circles
+on blocks' corners that had passed the threshold once held a robot in a BARN-like field
+for good too, and held a whole ``release_time`` after each run of a few scans, such a
+circle sliding to and fro stayed moving nearly throughout, and drove a robot against a
+block in avoiding it), below minus
 ``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
 static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
 within a few scans (the standing model lags ever more), a pillar whose fitted centre
@@ -97,6 +100,7 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype)
     'anchor': ((2,), float),                # where it has kept within settle_radius [m]
     'anchored': ((), float),                # since [s]
     'evident': ((), float),                 # last scan [s] with evidence of motion
+    'evident_from': ((), float),            # first scan [s] of that run (inf: none yet)
 }
 
 
@@ -196,7 +200,7 @@ class KalmanTracker:
         cfg = self.cfg
         if self.last_scan is not None and t < self.last_scan:
             self.clear()
-        self.last_scan = t
+        previous, self.last_scan = self.last_scan, t
         centers = np.asarray(centers, dtype=float).reshape(-1, 2)
         radii = np.asarray(radii, dtype=float).reshape(-1)
         x, P = self._predicted(t)
@@ -256,8 +260,10 @@ class KalmanTracker:
             seeable & ~lost, cfg.timeout, cfg.hidden_timeout),
             self.misses < cfg.tentative_misses)
         keep &= ~self._duplicates(lost)
-        self.evident = np.where(self.confirmed & np.isnan(self.since)
-                                & (self.evidence > cfg.moving_evidence), t, self.evident)
+        evident = self.confirmed & np.isnan(self.since) & (self.evidence > cfg.moving_evidence)
+        self.evident_from = np.where(evident & ~(self.evident == previous), t,
+                                     self.evident_from)
+        self.evident = np.where(evident, t, self.evident)
         index = np.append(np.cumsum(keep) - 1, -1)             # old row -> new row
         out = index[assigned]                                   # -1 stays -1
         self._keep(keep)
@@ -277,7 +283,7 @@ class KalmanTracker:
                           since=np.full(n, np.nan), evidence=np.zeros(n))
             fields.update(x_seen=fields['x'], P_seen=P0, xs=centers[new], Ps=noise[new],
                           anchor=centers[new], anchored=np.full(n, float(t)),
-                          evident=np.full(n, -np.inf))
+                          evident=np.full(n, -np.inf), evident_from=np.full(n, np.inf))
             for name, value in fields.items():
                 setattr(self, name, np.concatenate([getattr(self, name), value]))
             out[new] = np.arange(len(self.ids) - n, len(self.ids))
@@ -373,11 +379,11 @@ class KalmanTracker:
     def moving(self):
         """(T,) bool: confirmed tracks whose motion the constant-velocity model explains
         better than standing (log-likelihood ratio above ``moving_evidence``, or above
-        ``moving_release`` within ``release_time`` of the last scan it was above) and that
-        do not stand still now."""
+        ``moving_release`` since the last scan it was above for no longer than its run of
+        scans above lasted, nor than ``release_time``) and that do not stand still now."""
         cfg = self.cfg
         recent = (self.last_scan if self.last_scan is not None else 0.0) - self.evident \
-            <= cfg.release_time
+            <= np.minimum(cfg.release_time, self.evident - self.evident_from)
         return self.confirmed & np.isnan(self.since) & (
             (self.evidence > cfg.moving_evidence)
             | recent & (self.evidence > cfg.moving_release))
