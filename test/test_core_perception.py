@@ -317,31 +317,6 @@ def test_a_walker_lost_behind_a_pillar_is_found_again_with_its_velocity():
     assert tr.track_ids(4.0).tolist() == ids[:1]
 
 
-@pytest.mark.parametrize('start, laser_x', [(11.8, 4.0), (12.0, 5.0)])
-def test_a_walker_hidden_by_one_crossing_its_way_keeps_its_id_and_velocity(start, laser_x):
-    """A walker heading at the laser is hidden by another crossing its way, then seen as
-    one group with it, then comes out in front: its lost track was dropped as a duplicate
-    of the other's, which had taken the group and its motion (first case), or the
-    walker's first whole view, inside the other's disc as predicted but not as updated,
-    was given to neither (second case); re-born, its velocity was unknown for half a
-    second as it came at the robot (fig7_complex through a laser)."""
-    p, rng, pose = Perception(), np.random.default_rng(0), (laser_x, 0.0, 0.0)
-    truth = lambda t: np.array([[start - 0.5 * t, 0.3], [8.5, -2.0 + 0.4 * t]])  # noqa
-    ids = []
-    for k in range(100):
-        t = 0.1 * k
-        scan, _ = LaserSpec(noise=0.01).read(pose, truth(t), np.full(2, 0.3), NO_BOXES,
-                                             rng, t)
-        p.process(scan, pose)
-        gap = np.hypot(*(p.tracker.x[:, :2] - truth(t)[0]).T)
-        if gap.min() < 0.15:                            # a track on the walker
-            ids.append(int(p.tracker.ids[gap.argmin()]))
-    tracks = p.tracks(9.9)
-    last = np.hypot(*(tracks.centers - truth(9.9)[0]).T).argmin()
-    assert len(set(ids)) == 1 and len(ids) > 60
-    assert tracks.observed[last] and tracks.velocities[last, 0] < -0.4
-
-
 def test_a_pillar_s_track_does_not_take_a_walker_coming_out_from_behind_it():
     """Hidden for a second, the pillar's gate has grown to a metre; standing, its track
     takes only a centre within its disc, and the walker 0.9 m off starts its own."""

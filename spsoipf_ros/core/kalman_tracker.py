@@ -20,14 +20,10 @@ back is still there; a moving track whose predicted position spreads beyond
 ``max_position_std`` [m] is lost: no longer given out (a disc grown by that spread is
 placed nowhere useful), and it takes no measurement in the assignment, but it is kept
 until ``hidden_timeout`` after its last hit to take a measurement that the assignment
-left over, in its gate and not inside another track's disc as this scan updated it,
-before that starts a new track (a walker that came out from behind a pillar after its
-spread outgrew the limit, re-born, had no velocity for another second); nor is it
-dropped as a duplicate of a track whose disc it lies in (a walker hidden by another that
-crossed its way was so dropped while the other's track took the two as one group, its
-motion with them; and when the walker came out in front, its first view lay inside the
-other's disc as predicted, not as updated, and went to neither). A track standing still
-takes only a measurement centred within its disc (a pillar's track, its gate grown while the pillar
+left over, in its gate and not inside another track's disc, before that starts a new
+track (a walker that came out from behind a pillar after its spread outgrew the limit,
+re-born, had no velocity for another second). A track standing still takes only a
+measurement centred within its disc (a pillar's track, its gate grown while the pillar
 was hidden, took a walker coming out from behind it 0.95 m away and, still standing,
 followed the walker for seconds, marking the grid along its way). Only moving tracks are
 predicted; the others stay where they were last seen, with the spread they had then.
@@ -238,12 +234,18 @@ class KalmanTracker:
                 P[turned[0], 2:, 2:] += cfg.initial_speed ** 2 * np.eye(2)
                 m2 = mahalanobis(P, noise, d)
                 rows, cols = np.append(rows, turned[0]), np.append(cols, turned[1])
-            self._take(rows, cols, t, centers, radii, partial, noise, d, m2)
-            memory[:, self._inside(centers, ~lost)] = False     # pieces of tracked things,
-            found = self._pair_left(rows, cols, np.where(memory, dist, np.inf),  # as updated
+            memory[:, self._inside(centers, ~lost)] = False     # pieces of tracked things
+            found = self._pair_left(rows, cols, np.where(memory, dist, np.inf),
                                     cfg.gate_distance)
-            self._take(*found, t, centers, radii, partial, noise, d, m2)
-            assigned[np.append(cols, found[1])] = np.append(rows, found[0])
+            rows, cols = np.append(rows, found[0]), np.append(cols, found[1])
+            assigned[cols] = rows
+            self._weigh(rows, cols, centers, noise, m2, correct(x, P, rows, cols, d, noise), t)
+            a = np.where(partial[cols], 0.0, np.where(
+                radii[cols] > self.radius[rows], cfg.radius_rise, cfg.radius_smoothing))
+            self.radius[rows] = a * radii[cols] + (1 - a) * self.radius[rows]
+            self.hits[rows] += 1
+            self.seen[rows] = t
+            self.x_seen[rows], self.P_seen[rows] = x[rows], self.P[rows]
         hit = np.zeros(len(x), bool)
         hit[assigned[assigned >= 0]] = True
         self.misses = np.where(hit, 0, self.misses + 1)
@@ -257,7 +259,7 @@ class KalmanTracker:
         keep = np.where(self.confirmed, t - self.seen <= np.where(
             seeable & ~lost, cfg.timeout, cfg.hidden_timeout),
             self.misses < cfg.tentative_misses)
-        keep &= ~self._duplicates(lost) | lost
+        keep &= ~self._duplicates(lost)
         evident = self.confirmed & np.isnan(self.since) & (self.evidence > cfg.moving_evidence)
         self.evident_from = np.where(evident & ~(self.evident == previous), t,
                                      self.evident_from)
@@ -288,26 +290,10 @@ class KalmanTracker:
         return np.where(out >= 0, self.ids[np.maximum(out, 0)], -1) if len(self.ids) \
             else out
 
-    def _take(self, rows, cols, t, centers, radii, partial, noise, d, m2):
-        """Update tracks ``rows`` with measurements ``cols`` at time t [s] (the scan's
-        ``centers`` (C, 2), ``radii`` (C,), ``partial`` (C,) bool, ``noise`` (C,) [m^2];
-        the innovations ``d`` (T, C, 2) and squared Mahalanobis distances ``m2`` (T, C) of
-        the predicted tracks): filter, evidence, radius, hits."""
-        cfg = self.cfg
-        logdet = correct(self.x, self.P, rows, cols, d, noise)
-        self._weigh(rows, cols, centers, noise, m2, logdet, t)
-        a = np.where(partial[cols], 0.0, np.where(
-            radii[cols] > self.radius[rows], cfg.radius_rise, cfg.radius_smoothing))
-        self.radius[rows] = a * radii[cols] + (1 - a) * self.radius[rows]
-        self.hits[rows] += 1
-        self.seen[rows] = t
-        self.x_seen[rows], self.P_seen[rows] = self.x[rows], self.P[rows]
-
     def _duplicates(self, lost):
         """(T,) bool: tracks whose centre lies inside another track's disc that has more
         hits (ties: the younger id goes), but for two moving ones passing each other; the
-        ``lost`` (T,) bool count no hits (one drifting onto a track drops none; the caller
-        keeps them)."""
+        ``lost`` (T,) bool count no hits (one drifting onto a track drops none)."""
         return duplicates(self.x, self.radius, self.moving(), np.where(lost, -1, self.hits),
                           self.ids, self.cfg.passing_speed)
 
