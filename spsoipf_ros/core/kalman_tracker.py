@@ -260,7 +260,7 @@ class KalmanTracker:
             seeable & ~lost, cfg.timeout, cfg.hidden_timeout),
             self.misses < cfg.tentative_misses)
         keep &= ~self._duplicates(lost)
-        evident = self.confirmed & np.isnan(self.since) & (self.evidence > cfg.moving_evidence)
+        evident = self._evident()
         self.evident_from = np.where(evident & ~(self.evident == previous), t,
                                      self.evident_from)
         self.evident = np.where(evident, t, self.evident)
@@ -384,9 +384,14 @@ class KalmanTracker:
         cfg = self.cfg
         recent = (self.last_scan if self.last_scan is not None else 0.0) - self.evident \
             <= np.minimum(cfg.release_time, self.evident - self.evident_from)
-        return self.confirmed & np.isnan(self.since) & (
-            (self.evidence > cfg.moving_evidence)
-            | recent & (self.evidence > cfg.moving_release))
+        held = self.confirmed & np.isnan(self.since) & recent \
+            & (self.evidence > cfg.moving_release)
+        return self._evident() | held
+
+    def _evident(self):
+        """(T,) bool: confirmed tracks, not standing still, whose log-likelihood ratio is
+        above ``moving_evidence`` at this scan."""
+        return self.confirmed & np.isnan(self.since) & (self.evidence > self.cfg.moving_evidence)
 
     def moving_ids(self, ids):
         """(N,) bool: which of ``ids`` (N,) int are tracks that move (:meth:`moving`); ids
