@@ -16,6 +16,7 @@ from spsoipf_ros.core.segmentation import (
     circles,
     median_ranges,
     split_at_peaks,
+    visible_chord,
 )
 
 NO_BOXES = np.zeros((0, 4))
@@ -81,6 +82,51 @@ def test_noisy_discs_are_measured_within_centimetres():
     errors = [np.hypot(*(measure(take(spec, [[d, 0.3]], [0.25], seed=s)).centers[0]
                          - [d, 0.3])) for d in (1.5, 3.0, 6.0) for s in range(10)]
     assert np.mean(errors) < 0.02 and np.max(errors) < 0.05
+
+
+@pytest.mark.parametrize('distance', [0.9, 1.1, 1.5, 2.5, 4.0])
+def test_a_disc_as_large_as_the_largest_circle_is_measured_where_it_is(distance):
+    """Half its fits came out above max_radius by noise and were refused, and near the
+    laser its group was narrower than its tangents' chord (the beams meeting its edges at
+    under the grazing angle break off): either way the spanning circle replaced the fit,
+    its centre 0.2-0.3 m off, so that a pillar's track jumped and never stood still."""
+    cfg = SegmentationConfig()
+    spec = LaserSpec(noise=0.01)
+    truth = distance * np.array([np.cos(0.3), np.sin(0.3)])
+    for s in range(20):
+        c = measure(take(spec, [truth], [cfg.max_radius], seed=s), cfg=cfg)
+        assert len(c.radii) == 1, s
+        assert np.hypot(*(c.centers[0] - truth)) < 0.03, (s, c.centers[0])
+        assert c.radii[0] == pytest.approx(cfg.max_radius, abs=0.03)
+
+
+def test_a_pillar_as_large_as_the_largest_circle_stands_still_as_the_robot_drives_by():
+    """Its fits jumping between the fit and the spanning circle, such a pillar (in
+    fig7_complex) never stood still as the robot passed it, its motion unknown, and the
+    braking check took the filter's guess of it for a charge and stopped the robot."""
+    cfg = SegmentationConfig()
+    pillar, spec, p = np.array([[3.5, -1.2]]), LaserSpec(noise=0.01), Perception()
+    standing = []
+    for k in range(40):
+        t, pose = k * 0.1, (0.8 * k * 0.1, 0.0, 0.0)
+        p.process(take(spec, pillar, [cfg.max_radius], pose=pose, stamp=t, seed=k), pose)
+        tracks = p.tracks(t)
+        near = np.hypot(*(tracks.centers - pillar).T) < 0.5
+        assert near.sum() == 1 and not np.any(tracks.velocities[near]), k
+        standing.append(bool(tracks.still_for[near][0] > 0))
+    assert np.mean(standing[10:]) > 0.9
+
+
+def test_the_visible_chord_ends_where_the_beams_meet_the_disc_at_the_grazing_angle():
+    r, d = np.array([0.3, 0.6, 0.6]), np.array([1.0, 0.8, 5.0])
+    assert np.allclose(visible_chord(r, d, 0.0), 2 * r * np.sqrt(1 - (r / d) ** 2))
+    lam = np.radians(10.0)
+    half = visible_chord(r, d, lam) / 2
+    beta = np.arcsin(half / r)                     # central angle of the chord's end
+    end = np.column_stack([d - r * np.cos(beta), r * np.sin(beta)])   # laser at 0
+    normal = np.column_stack([-np.cos(beta), np.sin(beta)])   # centre at (d, 0)
+    incidence = np.arcsin(np.einsum('ij,ij->i', -end, normal) / np.hypot(*end.T))
+    assert np.allclose(incidence, lam)
 
 
 def test_a_near_walker_at_three_centimetres_of_noise_is_one_circle():

@@ -29,9 +29,11 @@ Circles: any other group no wider than ``max_diameter`` is fitted with Kasa's al
 alone puts the centre of a noisy short arc several cm towards the laser and its radius
 short: more than the 5 cm safety margin at 3 cm of range noise). The fit is accepted
 where it is plausible for a solid seen from the laser: radius within [0.45 chord,
-max_radius], the centre beyond the points, five returns at least, and, unless something
+max_radius + 2 range_noise] (one above max_radius shrunk to it, :func:`_clipped`), the
+centre beyond the points, five returns at least, and, unless something
 hides part of it, no wider in the view than the group: a disc of radius r at distance D
-shows a chord of 2 r sqrt(1 - (r / D)^2) between its tangents, of which the group's end
+shows a chord of 2 r sqrt(1 - (r / D)^2) between its tangents, less the ends the beams
+meet at under the grazing angle (:func:`visible_chord`), of which the group's end
 returns miss at most a beam's spacing each, plus twice the range noise (a small square's
 face and corner, fitted as a circle, came out with up to 2.5 times its half-diagonal as
 radius). Otherwise (short or flat arcs, where any fit is unstable, and a person's two
@@ -179,16 +181,44 @@ def circles(points, beams, scan, origin, cfg, static=None):
     away /= np.maximum(near, 1e-9)[:, None]
     behind = np.einsum('ij,ij->i', center - mean, away) > 0
     occluded = _occluded(scan, beams[starts], beams[ends], ranges[idx], first)
-    with np.errstate(invalid='ignore'):
-        seen = 2 * radius * np.sqrt(np.maximum(
-            1 - (radius / np.hypot(*(center - origin).T)) ** 2, 0.0))
+    seen = visible_chord(radius, np.hypot(*(center - origin).T), cfg.grazing_angle)
     whole = seen <= chord + 2 * near * scan.angle_increment + 2 * cfg.range_noise
-    fits = np.isfinite(radius) & (radius >= 0.45 * chord) & (radius <= cfg.max_radius) \
-        & behind & (count >= 5) & (whole | occluded)
+    fits = np.isfinite(radius) & (radius >= 0.45 * chord) \
+        & (radius <= cfg.max_radius + 2 * cfg.range_noise) & behind & (count >= 5) \
+        & (whole | occluded)
+    center, radius = _clipped(center, radius, origin, cfg.max_radius)
     span = np.clip(chord / 2, cfg.min_radius, cfg.max_radius)
     radius = np.where(fits, radius, span)
     center = np.where(fits[:, None], center, mean + 0.5 * span[:, None] * away)
     return Circles(center, np.maximum(radius, cfg.min_radius), member, wide, occluded)
+
+
+def visible_chord(radius, distance, grazing):
+    """(G,) chord [m] of the arc of discs of ``radius`` (G,) [m], centres ``distance``
+    (G,) [m] from the laser, that the laser's beams meet at ``grazing`` [rad] or more (the
+    groups break where they meet it at less): between the points at central angle
+    +-beta from the laser's direction, cos beta = (r cos^2 lambda + sin lambda
+    sqrt(D^2 - r^2 cos^2 lambda)) / D (at lambda = 0, the tangents: cos beta = r / D).
+    Taken up to the tangents, a 0.6 m pillar half a metre from the laser was wider than
+    its group by 0.1 m, its fit refused and its centre jumped."""
+    c2, s = np.cos(grazing) ** 2, np.sin(grazing)
+    with np.errstate(invalid='ignore', divide='ignore'):
+        u = (radius * c2 + s * np.sqrt(np.maximum(distance ** 2 - radius ** 2 * c2, 0.0))) \
+            / distance
+        return 2 * radius * np.sqrt(np.maximum(1 - u ** 2, 0.0))
+
+
+def _clipped(center, radius, origin, most):
+    """Fitted circles (``center`` (G, 2), ``radius`` (G,) [m]) no larger than ``most``
+    [m]: a larger one shrunk to it about the point nearest the laser at ``origin`` (2,),
+    its centre moved that much towards the laser. -> (centers, radii). A disc as large as
+    the largest circle fits half its scans above it by noise: refused there, its centre
+    jumped 0.2-0.3 m between the fit and the spanning circle, scan after scan, and its
+    track never stood still."""
+    over = np.fmax(radius - most, 0.0)                        # NaN radius: none
+    toward = center - origin
+    toward /= np.maximum(np.hypot(*toward.T), 1e-9)[:, None]
+    return center - over[:, None] * toward, radius - over
 
 
 def _flat(points, beams, starts, ends, chord, cfg):
