@@ -4,6 +4,7 @@ import os
 import signal
 import threading
 import time
+from dataclasses import replace
 
 import guidance_doubles
 import numpy as np
@@ -19,13 +20,16 @@ from spsoipf_ros.core.types import RobotState, Tracks
 from spsoipf_ros.core.world import World
 
 CFG = PlannerConfig()
+WAIT = 30.0
+"""Longest wait [s] of wall time for the worker (its process starts slowly on a loaded
+machine); the loops end as soon as it answers."""
 
 
 def request(stamp, goal, world=None):
     return Request(stamp, np.zeros(2), np.array(goal, float), world, CFG)
 
 
-def wait_for(worker, seconds=10.0, now=None):
+def wait_for(worker, seconds=WAIT, now=None):
     t0 = time.monotonic()
     while time.monotonic() - t0 < seconds:
         done = worker.take(now, wait=0.05)
@@ -148,7 +152,7 @@ def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
         state = RobotState(0.0, 0.0, 0.0)
         t, adopted, unguided = 0.0, None, 0
         t0 = time.monotonic()
-        while time.monotonic() - t0 < 5.0 and adopted is None:
+        while time.monotonic() - t0 < WAIT and adopted is None:
             d = nav.tick(t, state, Tracks(), rock, period=0.1)
             assert d.mode == 'plan'
             if d.info['guided']:
@@ -166,18 +170,21 @@ def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
 
 def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
     # plan_ahead hands the search over with the goal; the ticks meanwhile ask for no other
-    # (none runs twice for one world) and take it up when it is done
+    # (none runs twice for one world) and take it up when it is done. The ticks' clock
+    # runs ahead of the wall's: on a loaded machine the search came back older than
+    # guidance_replan_period, rightly asked for again at once, so that is long here
     worker = GuidanceWorker(guidance_doubles.slow_search)
     asked, submit = [], worker.submit
     worker.submit = lambda r: (asked.append(r.stamp), submit(r))
-    nav = Navigator(CFG, np.random.default_rng(0), worker)
+    nav = Navigator(replace(CFG, guidance_replan_period=600.0), np.random.default_rng(0),
+                    worker)
     nav.set_goal([6.0, 0.0])
     rock = Tracks([[3.0, 0.0]], [0.5])
     try:
         nav.plan_ahead(0.0, np.zeros(2), rock)
         assert asked == [0.0] and not worker.idle
         t, t0 = 0.1, time.monotonic()
-        while time.monotonic() - t0 < 5.0 and nav.guidance.path is None:
+        while time.monotonic() - t0 < WAIT and nav.guidance.path is None:
             nav.tick(t, RobotState(0.0, 0.0, 0.0), Tracks(), rock, period=0.1)
             t += 0.1
             time.sleep(0.05)
