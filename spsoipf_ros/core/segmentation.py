@@ -181,12 +181,13 @@ def circles(points, beams, scan, origin, cfg, static=None):
     away /= np.maximum(near, 1e-9)[:, None]
     behind = np.einsum('ij,ij->i', center - mean, away) > 0
     occluded = _occluded(scan, beams[starts], beams[ends], ranges[idx], first)
-    seen = visible_chord(radius, np.hypot(*(center - origin).T), cfg.grazing_angle)
+    distance = np.hypot(*(center - origin).T)
+    seen = visible_chord(radius, distance, cfg.grazing_angle)
     whole = seen <= chord + 2 * near * scan.angle_increment + 2 * cfg.range_noise
     fits = np.isfinite(radius) & (radius >= 0.45 * chord) \
         & (radius <= cfg.max_radius + 2 * cfg.range_noise) & behind & (count >= 5) \
         & (whole | occluded)
-    center, radius = _clipped(center, radius, origin, cfg.max_radius)
+    center, radius = _clipped(center, radius, origin, distance, cfg.max_radius)
     span = np.clip(chord / 2, cfg.min_radius, cfg.max_radius)
     radius = np.where(fits, radius, span)
     center = np.where(fits[:, None], center, mean + 0.5 * span[:, None] * away)
@@ -208,16 +209,16 @@ def visible_chord(radius, distance, grazing):
         return 2 * radius * np.sqrt(np.maximum(1 - u ** 2, 0.0))
 
 
-def _clipped(center, radius, origin, most):
-    """Fitted circles (``center`` (G, 2), ``radius`` (G,) [m]) no larger than ``most``
-    [m]: a larger one shrunk to it about the point nearest the laser at ``origin`` (2,),
-    its centre moved that much towards the laser. -> (centers, radii). A disc as large as
+def _clipped(center, radius, origin, distance, most):
+    """Fitted circles (``center`` (G, 2), ``radius`` (G,) [m], centres ``distance`` (G,)
+    [m] from the laser at ``origin`` (2,)) no larger than ``most`` [m]: a larger one shrunk
+    to it about its point nearest the laser, its centre moved that much towards the
+    laser. -> (centers, radii). A disc as large as
     the largest circle fits half its scans above it by noise: refused there, its centre
     jumped 0.2-0.3 m between the fit and the spanning circle, scan after scan, and its
     track never stood still."""
     over = np.fmax(radius - most, 0.0)                        # NaN radius: none
-    toward = center - origin
-    toward /= np.maximum(np.hypot(*toward.T), 1e-9)[:, None]
+    toward = (center - origin) / np.maximum(distance, 1e-9)[:, None]
     return center - over[:, None] * toward, radius - over
 
 
