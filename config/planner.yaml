@@ -41,6 +41,7 @@
     people_distance: 0.5
     keep_right_distance: 2.0
     evasion_horizon: 3.0
+    evasion_restart_time: 2.0
     line_of_sight_epsilon: 0.01
     guidance: true
     guidance_lookahead: 1.5

@@ -101,6 +101,24 @@ def test_evasion_prefers_driving_out_of_the_way_of_a_walker_heading_at_a_standin
     assert stand8 == 0.0                   # beyond horizon + evasion_horizon
 
 
+def test_a_rollout_that_ends_at_rest_looks_further_for_a_walker_than_one_at_top_speed():
+    # a head-on walker that reaches the robot standing where it is 4.25 s after the
+    # rollout ends, beyond the 3 s of evasion_horizon: a stop costs only with the restart
+    # time (the 2 s a stopped robot needs to turn and get going); a rollout that ends at
+    # top speed is scored as before, whatever the restart time
+    walker = Tracks([[5.5, 0.0]], [0.25], [[-0.8, 0.0]])
+    stop, drive = np.array([[0.0, 0.0]]), np.array([[0.8, 0.0]])
+    scores = {}
+    for restart in (0.0, 2.0):
+        cfg = PlannerConfig(evasion_restart_time=restart)
+        p = problem(cfg, [0, 0, 0], [0.0, 0.0], walker)
+        scores[restart] = [evaluate(p, c)[1]['evasion'][0] / cfg.evasion_weight
+                           for c in (stop, drive)]
+    assert scores[0.0][0] == 0.0
+    assert np.isclose(scores[2.0][0], (1.0 - 4.25 / 5.0) ** 2)
+    assert 0.0 < scores[0.0][1] == scores[2.0][1]
+
+
 def test_a_robot_of_the_fleet_heading_at_a_standing_one_is_not_waited_out_as_a_walker_is():
     # the same disc coming at a standing robot: a walker may walk into it, so standing
     # costs; a robot of the fleet runs this check with the robot standing where it is, so

@@ -99,6 +99,11 @@ PARAMETERS = {
                             'looks for an obstacle reaching the robot standing where the '
                             'rollout ends [s]',
                             0.1, 30.0),
+    'evasion_restart_time': Spec(2.0, 'How much longer the evasion term looks for an '
+                                 'obstacle reaching the robot for a rollout that ends at '
+                                 'rest than for one that ends at top speed (in proportion '
+                                 'between): the time a stopped robot needs to turn and get '
+                                 'going out of the way [s]', 0.0, 30.0),
     'line_of_sight_epsilon': Spec(0.01, 'eps0 of eq. 10 [m^2]', 1e-9, 10.0),
     # global guidance, progress and recovery
     'guidance': Spec(True, 'Attract along a shortest path through the static world instead '

@@ -388,7 +388,7 @@ def people(p, b):
     return (1.0 - np.clip(c, 0.0, d) / d) ** 2
 
 
-def struck_at_rest(p, points, t):
+def struck_at_rest(p, points, t, end_speed=None):
     """(N,) (1 - s / T)^2 for the soonest s in [0, T] after times t (N,) [s] at which a
     moving obstacle's predicted disc (constant velocity, grown as at t, plus the safety
     margin) would touch the robot standing at points (N, 2) [m] from then on (robots of
@@ -396,7 +396,11 @@ def struck_at_rest(p, points, t):
     standing where it is, core.braking, so they stop short of it); the window
     T = the rollout's last time + ``evasion_horizon`` - t ends at the same instant for
     every point (a rollout that ends early, at the goal, looks as far ahead as one that
-    does not); 0 where none would."""
+    does not); 0 where none would. With ``end_speed`` (N,) [m/s], the robot's speed as it
+    gets there, the window is longer by ``evasion_restart_time`` times the fraction of
+    top speed it lacks: a robot that has come to rest needs that long more to turn and
+    get going out of a walker's way (it would stop in a head-on walker's lane seconds
+    before the walker came within the window, and be unable to leave it)."""
     cfg, tracks = p.cfg, p.tracks
     velocities = tracks.velocities if tracks.peer is None else np.where(
         tracks.peer[:, None], 0.0, tracks.velocities)
@@ -405,15 +409,19 @@ def struck_at_rest(p, points, t):
     s = soonest_contact(*(np.ascontiguousarray(a, dtype=float) for a in columns),
                         cfg.track_uncertainty_gain, cfg.robot_radius + cfg.safety_margin)
     window = p.times[-1] + cfg.evasion_horizon - t
+    if end_speed is not None:
+        top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
+        window = window + cfg.evasion_restart_time * (
+            1.0 - np.minimum(np.abs(end_speed) / top, 1.0))
     return (1.0 - np.minimum(s, window) / window) ** 2
 
 
 def evasion(p, b):
     """Time to collision with the robot at rest where the rollout ends
-    (:func:`struck_at_rest`). When standing is not enough (a walker heading at a
-    standing robot, at its goal or not) a command that ends out of its way wins over
-    waiting."""
-    return struck_at_rest(p, b.end[:, :2], p.times[b.end_index])
+    (:func:`struck_at_rest`, the window longer the slower the rollout ends). When standing
+    is not enough (a walker heading at a standing robot, at its goal or not) a command
+    that ends out of its way wins over waiting."""
+    return struck_at_rest(p, b.end[:, :2], p.times[b.end_index], b.end_speed)
 
 
 ONCOMING = -0.5
