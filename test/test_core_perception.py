@@ -330,6 +330,22 @@ def test_two_walkers_passing_in_line_with_the_laser_keep_ids_and_headings():
             assert tracks.velocities[got[0], 1] > 0.3 and tracks.velocities[got[1], 1] < -0.2
 
 
+def test_a_measurement_whose_track_is_dropped_in_the_same_scan_is_given_no_other_s_id():
+    # a track that comes inside a better one's disc is dropped as a duplicate in the very
+    # update that gave it its measurement; that measurement was returned with the id of
+    # the track before it in the table (here the pillar's), as if the pillar had taken it
+    tr = KalmanTracker()
+    for k in range(5):                                      # a pillar, seen alone first
+        tr.update(0.1 * k, [[0.0, 0.0]], [0.5])
+    pillar = tr.ids[0]
+    given = []
+    for k in range(5, 15):                                  # a small thing coming at it
+        got = tr.update(0.1 * k, [[0.0, 0.0], [1.3 - 0.1 * (k - 5), 0.0]], [0.5, 0.2])
+        given.append((got[1], tr.ids.tolist()))
+    assert any(g not in ids for g, ids in given)          # dropped at some scan ...
+    assert all(g != pillar for g, _ in given)               # ... never given as the pillar
+
+
 def test_a_walker_coasts_through_an_occlusion():
     tr = KalmanTracker(TrackerConfig(timeout=1.0))
     ids = walk(tr, lambda t: np.array([[0.5 * t, 0.0]]), 40,

@@ -264,10 +264,10 @@ class KalmanTracker:
         self.evident_from = np.where(evident & ~(self.evident == previous), t,
                                      self.evident_from)
         self.evident = np.where(evident, t, self.evident)
-        index = np.append(np.cumsum(keep) - 1, -1)             # old row -> new row
-        out = index[assigned]                                   # -1 stays -1
+        index = np.append(np.where(keep, np.cumsum(keep) - 1, -2), -1)   # old -> new row
+        out = index[assigned]       # -1: unassigned; -2: its track dropped (a duplicate)
         self._keep(keep)
-        left = np.flatnonzero(out < 0)
+        left = np.flatnonzero(out == -1)
         new = left[~self._inside(centers[left], ~lost[keep])]  # a piece is no new thing
         if len(new):
             n = len(new)
@@ -288,7 +288,7 @@ class KalmanTracker:
                 setattr(self, name, np.concatenate([getattr(self, name), value]))
             out[new] = np.arange(len(self.ids) - n, len(self.ids))
         return np.where(out >= 0, self.ids[np.maximum(out, 0)], -1) if len(self.ids) \
-            else out
+            else np.full(len(out), -1)
 
     def _duplicates(self, lost):
         """(T,) bool: tracks whose centre lies inside another track's disc that has more
@@ -384,14 +384,17 @@ class KalmanTracker:
         cfg = self.cfg
         recent = (self.last_scan if self.last_scan is not None else 0.0) - self.evident \
             <= np.minimum(cfg.release_time, self.evident - self.evident_from)
-        held = self.confirmed & np.isnan(self.since) & recent \
-            & (self.evidence > cfg.moving_release)
+        held = self._astir() & recent & (self.evidence > cfg.moving_release)
         return self._evident() | held
+
+    def _astir(self):
+        """(T,) bool: confirmed tracks not standing still: moving, or not yet known to."""
+        return self.confirmed & np.isnan(self.since)
 
     def _evident(self):
         """(T,) bool: confirmed tracks, not standing still, whose log-likelihood ratio is
         above ``moving_evidence`` at this scan."""
-        return self.confirmed & np.isnan(self.since) & (self.evidence > self.cfg.moving_evidence)
+        return self._astir() & (self.evidence > self.cfg.moving_evidence)
 
     def moving_ids(self, ids):
         """(N,) bool: which of ``ids`` (N,) int are tracks that move (:meth:`moving`); ids
