@@ -144,6 +144,11 @@ class Problem:
         return self.tracks.predicted(self.times, assumed=not self.safety)
 
     @lazy
+    def top_speed(self):
+        """The largest linear speed either way, max(|v_min|, v_max) [m/s]."""
+        return max(abs(self.cfg.min_linear_velocity), self.cfg.max_linear_velocity)
+
+    @lazy
     def reach(self):
         """(M,) the clearance [m] beyond which an obstacle costs nothing: the barrier's
         margin, the proximity distance, its largest d0 (eq. 8 at the top speed), for the
@@ -158,8 +163,7 @@ class Problem:
             reach = np.maximum(reach, np.where(self.moving, cfg.keep_right_distance, 0.0))
         if 'repulsion' in cfg.cost_terms:
             base, slope = self.influence
-            top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
-            reach = np.maximum(reach, base + slope * top)
+            reach = np.maximum(reach, base + slope * self.top_speed)
         return reach
 
 
@@ -410,9 +414,8 @@ def struck_at_rest(p, points, t, end_speed=None):
                         cfg.track_uncertainty_gain, cfg.robot_radius + cfg.safety_margin)
     window = p.times[-1] + cfg.evasion_horizon - t
     if end_speed is not None:
-        top = max(abs(cfg.min_linear_velocity), cfg.max_linear_velocity)
         window = window + cfg.evasion_restart_time * (
-            1.0 - np.minimum(np.abs(end_speed) / top, 1.0))
+            1.0 - np.minimum(np.abs(end_speed) / p.top_speed, 1.0))
     return (1.0 - np.minimum(s, window) / window) ** 2
 
 
