@@ -282,23 +282,56 @@ def test_moving_ids_name_the_tracks_that_move():
 def test_a_track_inside_a_better_one_is_a_duplicate_unless_both_pass_each_other():
     """core.kalman_tracker.duplicates (compiled, and uncompiled) against the rule written
     out with numpy over all pairs, on random tracks crowded in a 2 m square."""
-    rng, found = np.random.default_rng(4), 0
-    for _ in range(100):
+    rng, found, passed = np.random.default_rng(4), 0, 0
+    for _ in range(200):
         n = int(rng.integers(0, 12))
         x = np.column_stack([rng.uniform(0, 2, (n, 2)), rng.uniform(-1, 1, (n, 2))])
-        radius, moving = rng.uniform(0.05, 0.4, n), rng.uniform(size=n) < 0.5
+        radius, spread = rng.uniform(0.05, 0.4, n), rng.uniform(0.0, 0.6, n)
+        astir = rng.uniform(size=n) < 0.8
+        moving = astir & (rng.uniform(size=n) < 0.5)
         hits, ids = rng.integers(1, 4, n), rng.permutation(n)
         inside = np.hypot(*(x[:, None, :2] - x[None, :, :2]).transpose(2, 0, 1)) \
             < np.maximum(radius[:, None], radius[None])
-        passing = moving[:, None] & moving[None] & (np.hypot(
-            *(x[:, None, 2:] - x[None, :, 2:]).transpose(2, 0, 1)) > 0.3)
+        apart = np.hypot(*(x[:, None, 2:] - x[None, :, 2:]).transpose(2, 0, 1))
+        both = moving[:, None] & moving[None]
+        known = both | (apart ** 2 > spread[:, None] ** 2 + spread[None] ** 2)
+        passing = (moving[:, None] | moving[None]) & astir[:, None] & astir[None] \
+            & (apart > 0.3) & known
         better = (hits[None] > hits[:, None]) | ((hits[None] == hits[:, None])
                                                  & (ids[None] < ids[:, None]))
         expect = (inside & ~passing & better).any(axis=1)
         found += expect.sum()
+        passed += (inside & passing & better & ~both).any(axis=1).sum()
         for run in (duplicates, getattr(duplicates, 'py_func', duplicates)):
-            assert run(x, radius, moving, hits, ids, 0.3).tolist() == expect.tolist()
-    assert found > 50
+            assert run(x, radius, moving, astir, spread, hits, ids,
+                       0.3).tolist() == expect.tolist()
+    assert found > 50 and passed > 10
+
+
+def test_a_walker_not_yet_known_to_move_is_kept_as_a_moving_one_passes_it():
+    """A walker heading north, seen partly hidden for its first scans (so its motion is
+    not yet evident when the two meet), is passed 0.15 m off by a walker tracked heading
+    west for 2 s: its track is no duplicate of the other's, and keeps its id through the
+    pass."""
+    tr, rng = KalmanTracker(), np.random.default_rng(1)
+    west = lambda t: np.array([1.5 - 0.5 * t, 0.0])                    # noqa: E731
+    north = lambda t: np.array([0.15, -1.5 + 0.5 * t])                 # noqa: E731
+    given, met = [], []
+    for k in range(45):
+        t = 0.1 * k
+        centers = np.array([west(t), north(t)]) if t >= 2.0 else west(t)[None]
+        partial = np.array([False, t < 2.6])[:len(centers)]
+        ids = tr.update(t, centers + rng.normal(0.0, 0.01, centers.shape),
+                        np.full(len(centers), 0.3), partial=partial)
+        if t >= 2.2:
+            given.append(ids)
+        if t >= 2.0 and np.hypot(*(north(t) - west(t))) < 0.3 and not met:
+            met = tr.moving_ids(ids).tolist()          # as the two discs first overlap
+    assert met == [True, False]
+    given = np.array(given)
+    assert np.all(given[:, 1] == given[0, 1]) and np.all(given[:, 0] == given[0, 0])
+    north_track = tr.tracks(4.4).velocities[tr.track_ids(4.4) == given[0, 1]]
+    assert np.hypot(*(north_track[0] - [0.0, 0.5])) < 0.15
 
 
 def test_two_crossing_walkers_keep_their_ids():

@@ -63,10 +63,16 @@ and its unknown motion held the robot before a gap for the rest of a run.
 Two tracks whose centres lie inside each other's discs are one object seen twice: the
 one with fewer hits is dropped, unless both move and their velocities differ by more than
 ``passing_speed`` [m/s] (two walkers passing each other, seen as one group while they
-overlap). A measurement that falls in the gates of two or more moving tracks may be
-such a merged pair: its centre is trusted as a partly hidden one's is, so that the tracks
-coast through the pass on their velocities instead of one of them being pulled onto the
-other's path.
+overlap), or one moves and the other, confirmed and not standing, has a velocity that
+differs from it by that much and by more than their spreads (a walker seen for a second
+only, its motion not yet evident by the likelihood ratio, was dropped as a duplicate of
+a walker passing behind it, whose track then followed its circle; the walker behind was
+re-born 2 s later, its velocity unknown, 1.3 m from the robot; without the spreads, a
+circle on a block's corner, its velocity a guess, was kept beside a false moving one and
+held a robot among blocks). A measurement that falls in the gates of two or more moving
+tracks may be such a merged pair: its centre is trusted as a partly hidden one's is, so
+that the tracks coast through the pass on their velocities instead of one of them being
+pulled onto the other's path.
 """
 from dataclasses import dataclass
 
@@ -138,11 +144,13 @@ class TrackerConfig:
 
 
 @jit
-def duplicates(x, radius, moving, hits, ids, passing_speed):
-    """(T,) bool: the tracks (states ``x`` (T, 4), ``radius`` (T,) [m], ``moving`` (T,)
-    bool, ``hits`` and ``ids`` (T,) int) whose centre lies inside the disc of another with
-    more hits (or as many and an older id), unless both move with velocities more than
-    ``passing_speed`` [m/s] apart."""
+def duplicates(x, radius, moving, astir, velocity_std, hits, ids, passing_speed):
+    """(T,) bool: the tracks (states ``x`` (T, 4), ``radius`` (T,) [m], ``moving`` and
+    ``astir`` (T,) bool, ``velocity_std`` (T,) [m/s] per axis, ``hits`` and ``ids`` (T,)
+    int) whose centre lies inside the disc of another with more hits (or as many and an
+    older id), unless the two pass each other: both astir, one moving at least, with
+    velocities more than ``passing_speed`` [m/s] apart and, unless both move, apart by
+    more than their spreads (the squared difference above the sum of the variances)."""
     n = len(ids)
     out = np.zeros(n, np.bool_)
     for i in range(n):
@@ -153,7 +161,11 @@ def duplicates(x, radius, moving, hits, ids, passing_speed):
             if not np.sqrt(dx * dx + dy * dy) < max(radius[i], radius[j]):
                 continue
             du, dv = x[i, 2] - x[j, 2], x[i, 3] - x[j, 3]
-            if moving[i] and moving[j] and np.sqrt(du * du + dv * dv) > passing_speed:
+            apart = du * du + dv * dv
+            known = moving[i] and moving[j] or (
+                apart > velocity_std[i] ** 2 + velocity_std[j] ** 2)
+            if (moving[i] or moving[j]) and astir[i] and astir[j] \
+                    and np.sqrt(apart) > passing_speed and known:
                 continue
             out[i] = True
             break
@@ -292,9 +304,11 @@ class KalmanTracker:
 
     def _duplicates(self, lost):
         """(T,) bool: tracks whose centre lies inside another track's disc that has more
-        hits (ties: the younger id goes), but for two moving ones passing each other; the
-        ``lost`` (T,) bool count no hits (one drifting onto a track drops none)."""
-        return duplicates(self.x, self.radius, self.moving(), np.where(lost, -1, self.hits),
+        hits (ties: the younger id goes), but for two passing each other (see
+        :func:`duplicates`); the ``lost`` (T,) bool count no hits (one drifting onto a
+        track drops none)."""
+        return duplicates(self.x, self.radius, self.moving(), self._astir(),
+                          self._velocity_std(self.P), np.where(lost, -1, self.hits),
                           self.ids, self.cfg.passing_speed)
 
     def _inside(self, centers, among):
@@ -409,6 +423,10 @@ class KalmanTracker:
         """(T,) per-axis position standard deviation [m] of covariances (T, 4, 4)."""
         return np.sqrt(np.maximum((P[:, 0, 0] + P[:, 1, 1]) / 2, 0.0))
 
+    def _velocity_std(self, P):
+        """(T,) per-axis velocity standard deviation [m/s] of covariances (T, 4, 4)."""
+        return np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
+
     def _spread_out(self, P):
         """(T,) bool: the lost tracks, moving ones whose predicted covariances ``P`` (T, 4,
         4) spread beyond ``max_position_std`` (coasted too long to say where they are)."""
@@ -433,7 +451,7 @@ class KalmanTracker:
         else:
             x, P = self.x_seen[rows], self.P_seen[rows]
         pos_std = self._position_std(P)
-        vel_std = np.sqrt(np.maximum((P[:, 2, 2] + P[:, 3, 3]) / 2, 0.0))
+        vel_std = self._velocity_std(P)
         moving = moving[rows]
         observed = moving | ~np.isnan(self.since[rows])
         tracks = Tracks.trusted(x[:, :2], self.radius[rows],
