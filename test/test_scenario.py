@@ -9,6 +9,7 @@ from spsoipf_ros.core.scenario import (
     obstacle_positions,
     parse_scenario,
 )
+from spsoipf_ros.core.scenario_lint import walkers_through
 from spsoipf_ros.core.world import World
 
 BASE = {'name': 't', 'robot': {'start': [0, 0, 0], 'radius': 0.2}, 'goal': [5, 0]}
@@ -102,3 +103,20 @@ def test_world_success_and_timeout():
     for _ in range(100):
         world.advance(0.8, 0.0, 0.1)
     assert world.status == 'success' and world.x == pytest.approx(4.8, abs=0.02)
+
+
+def test_walkers_that_run_into_a_pillar_or_a_wall_are_named_with_depth_and_time():
+    grid = {'resolution': 1.0, 'origin': [9.0, -5.0], 'rows': ['#']}        # cell (9-10, -5..-4)
+    scn = parse_scenario(with_(time_limit=20.0, map=grid, obstacles=[
+        {'id': 'pillar', 'center': [4.0, 1.0], 'radius': 0.5},
+        {'id': 'into', 'center': [-2.0, 1.6], 'radius': 0.3, 'velocity': [0.5, 0.0]},
+        {'id': 'touching', 'center': [-2.0, 0.205], 'radius': 0.3, 'velocity': [0.5, 0.0]},
+        {'id': 'clear', 'center': [-2.0, -1.0], 'radius': 0.3, 'velocity': [0.5, 0.0]},
+        {'id': 'pacer', 'radius': 0.25, 'speed': 1.0,
+         'waypoints': [[9.5, -1.0], [9.5, -4.5]]}]))
+    found = {(o.walker, o.into): o for o in walkers_through(scn)}
+    assert set(found) == {('into', 'pillar'), ('pacer', 'map')}
+    into = found['into', 'pillar']                     # 0.6 apart at best, 0.8 of radii
+    assert into.depth == pytest.approx(0.2, abs=1e-6) and into.time == pytest.approx(12.0)
+    assert found['pacer', 'map'].depth == pytest.approx(0.25, abs=1e-6)    # its radius in
+    assert 'into' in str(into) and "'pillar'" in str(into) and '0.20 m' in str(into)

@@ -36,6 +36,7 @@ from spsoipf_ros.core.closed_loop import robot_seed
 from spsoipf_ros.core.faults import Faults
 from spsoipf_ros.core.laser import PRESETS, LaserPose, LaserSpec
 from spsoipf_ros.core.scenario import load_scenario
+from spsoipf_ros.core.scenario_lint import walkers_through
 from spsoipf_ros.core.world import World
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
@@ -97,6 +98,10 @@ class FakeWorldNode(Node):
         self.rng = np.random.default_rng(v['fault_seed'] + 1)        # laser noise
         self.tracks_out = v['perception'] != 'scan'
         self.scan_out = v['perception'] != 'tracks'
+        if self.scan_out:
+            for overlap in walkers_through(self.scenario):
+                self.get_logger().warn(f'{self.scenario.name}: {overlap}; the simulated '
+                                       'laser sees the two as one')
         self.ports = [Port(self, i, r, Faults(
             np.random.default_rng(robot_seed(v['fault_seed'], i)), v['odom_noise'],
             v['track_noise'], v['track_dropout'], v['message_delay'], v['cmd_loss']))
