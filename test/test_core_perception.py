@@ -655,3 +655,25 @@ def test_a_standing_pillar_leaves_the_obstacles_to_the_grid_that_holds_it(grid):
     if grid:                                            # the pillar's near side, as seen
         near = np.array([2.0, 1.5]) * (1 - 0.2 / np.hypot(2.0, 1.5))
         assert p.walls().clearance(near) < 0.05
+
+
+def test_a_walker_brushing_past_a_pillar_leaves_the_pillar_s_track_where_it_is():
+    """A walker passing so close that its disc touches a pillar's (one group in the scan,
+    no gap between them): the pillar's track stays within 5 cm of the pillar throughout,
+    and the walker keeps one id from when it is first known to move."""
+    p, rng = Perception(), np.random.default_rng(0)
+    pillar = np.array([3.0, 0.0])
+    walker = lambda t: np.array([1.0 + 0.5 * t, 0.7])                # noqa: E731
+    drift, ids = [], set()
+    for k in range(100):
+        t = 0.1 * k
+        scan, _ = LaserSpec(noise=0.01).read((0.0, 0.0, 0.0), np.array([pillar, walker(t)]),
+                                             np.array([0.4, 0.3]), NO_BOXES, rng, t)
+        p.process(scan, (0.0, 0.0, 0.0))
+        if t >= 2.0:
+            tr = p.tracker
+            drift.append(np.hypot(*(tr.x[:, :2] - pillar).T).min())
+            near = np.hypot(*(tr.x[:, :2] - walker(t)).T) < 0.2
+            ids |= set(tr.ids[near & tr.moving()].tolist())
+    assert max(drift) < 0.05
+    assert len(ids) == 1
