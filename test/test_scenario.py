@@ -9,7 +9,7 @@ from spsoipf_ros.core.scenario import (
     obstacle_positions,
     parse_scenario,
 )
-from spsoipf_ros.core.scenario_lint import walkers_through
+from spsoipf_ros.core.scenario_lint import _wall_clearance, walkers_through
 from spsoipf_ros.core.world import World
 
 BASE = {'name': 't', 'robot': {'start': [0, 0, 0], 'radius': 0.2}, 'goal': [5, 0]}
@@ -120,3 +120,8 @@ def test_walkers_that_run_into_a_pillar_or_a_wall_are_named_with_depth_and_time(
     assert into.depth == pytest.approx(0.2, abs=1e-6) and into.time == pytest.approx(12.0)
     assert found['pacer', 'map'].depth == pytest.approx(0.25, abs=1e-6)    # its radius in
     assert 'into' in str(into) and "'pillar'" in str(into) and '0.20 m' in str(into)
+    path, boxes = np.array([[0.0, 0.0], [1.0, 0.5], [2.0, 2.0]]), scn.map.cell_boxes()
+    assert _wall_clearance(path, 0.3, boxes) is None            # never near the map
+    path = np.column_stack([np.full(7, 9.5), np.linspace(-1.0, -4.5, 7)])
+    np.testing.assert_allclose(_wall_clearance(path, 0.25, boxes, chunk=2),
+                               _wall_clearance(path, 0.25, boxes))  # measured in pieces

@@ -17,6 +17,8 @@ STEP = 0.05
 """Time step [s] the walkers' paths are sampled at (0.025 m at 0.5 m/s)."""
 DEPTH = 0.01
 """Overlaps [m] up to this are discs touching (a laser tells two touching discs apart)."""
+CHUNK = 1_000_000
+"""Point-box pairs measured at once against the map (a long run beside a large map)."""
 
 
 @dataclass(frozen=True)
@@ -52,8 +54,8 @@ def walkers_through(scn, step=STEP):
         gaps = np.hypot(*(centres[:, i, None] - centres[:, ~moving]).transpose(2, 0, 1)) \
             - radius[i] - radius[~moving]                                  # (T, S)
         named = [o.id for o, m in zip(scn.obstacles, moving) if not m]
-        if len(boxes):
-            walls = box_clearance(centres[:, i, None, :], boxes[None]).min(axis=1)
+        walls = _wall_clearance(centres[:, i], radius[i], boxes)
+        if walls is not None:
             gaps = np.column_stack([gaps, walls - radius[i]])
             named.append('map')
         for k in np.flatnonzero(gaps.min(axis=0) < -DEPTH):
@@ -61,3 +63,17 @@ def walkers_through(scn, step=STEP):
             out.append(Overlap(scn.obstacles[i].id, named[k], float(-gaps[t, k]),
                                float(times[t])))
     return out
+
+
+def _wall_clearance(path, radius, boxes, chunk=CHUNK):
+    """(T,) distance [m] from each point of ``path`` (T, 2) to the nearest of the map's
+    ``boxes`` (N, 4) that lie within ``radius`` [m] of the path's bounding box (None if
+    none do: the path never comes near the map), ``chunk`` point-box pairs at a time."""
+    low, high = path.min(axis=0) - radius, path.max(axis=0) + radius
+    near = boxes[(boxes[:, 2] >= low[0]) & (boxes[:, 0] <= high[0])
+                 & (boxes[:, 3] >= low[1]) & (boxes[:, 1] <= high[1])]
+    if not len(near):
+        return None
+    per = max(1, chunk // len(near))
+    return np.concatenate([box_clearance(path[k:k + per, None], near[None]).min(axis=1)
+                           for k in range(0, len(path), per)])
