@@ -49,15 +49,17 @@ def walkers_through(scn, step=STEP):
     times = np.arange(0.0, scn.time_limit + 1e-9, step)
     centres = np.array([motion.at(t) for t in times])                  # (T, M, 2)
     boxes = scn.map.cell_boxes() if scn.map is not None else np.zeros((0, 4))
+    static, static_radius = centres[:, ~moving], radius[~moving]          # (T, S, 2), (S,)
+    static_ids = [o.id for o, m in zip(scn.obstacles, moving) if not m]
     out = []
     for i in np.flatnonzero(moving):
-        gaps = np.hypot(*(centres[:, i, None] - centres[:, ~moving]).transpose(2, 0, 1)) \
-            - radius[i] - radius[~moving]                                  # (T, S)
-        named = [o.id for o, m in zip(scn.obstacles, moving) if not m]
+        gaps = np.hypot(*(centres[:, i, None] - static).transpose(2, 0, 1)) \
+            - radius[i] - static_radius                                    # (T, S)
+        named = static_ids
         walls = _wall_clearance(centres[:, i], radius[i], boxes)
         if walls is not None:
             gaps = np.column_stack([gaps, walls - radius[i]])
-            named.append('map')
+            named = static_ids + ['map']
         for k in np.flatnonzero(gaps.min(axis=0) < -DEPTH):
             t = gaps[:, k].argmin()
             out.append(Overlap(scn.obstacles[i].id, named[k], float(-gaps[t, k]),
