@@ -26,6 +26,8 @@
     track_uncertainty_gain: 1.0
     braking_check: true
     braking_margin: 0.02
+    hold_at_rest: true
+    hold_at_rest_overlap: 0.02
     max_obstacles: 0
     attraction_gain: 1.0
     attraction_switch_distance: 2.0

@@ -5,7 +5,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from spsoipf_ros.core.braking import passes, safety_problem
+from spsoipf_ros.core.braking import holds_at_rest, passes, safe_command, safety_problem
 from spsoipf_ros.core.config import PlannerConfig
 from spsoipf_ros.core.costs import Problem, evaluate, struck_at_rest
 from spsoipf_ros.core.kinematics import braking_sequences
@@ -229,3 +229,36 @@ def test_checked_command_always_finite_and_within_bounds(v, w, n, seed, acc):
         assert abs(step.command[0] - prev[0]) <= acc * cfg.rollout_dt + 1e-9
     assert step.info['braking'] in ('clear', 'kept', 'replaced', 'committed', 'evaded',
                                      'brake')
+
+
+def test_a_robot_at_rest_stays_while_a_walker_passes_close_by_its_best_guessed_path():
+    # a robot at rest; a walker coming head-on along a lane 2 cm clear of it, its disc
+    # grown by its uncertainty over every way out: the chosen command, setting off on a
+    # rollout that does not keep the margin, is replaced by the best-scoring one that keeps
+    # the robot at rest (turning in place); not when the walker's best-guessed path
+    # overlaps the robot by more than hold_at_rest_overlap, nor passes beyond the margin,
+    # nor when the robot is moving, its rollout keeps the margin, or the rule is off
+    cfg = PlannerConfig()
+    r = cfg.robot_radius
+
+    def walker(gap):
+        return Tracks([[1.5, r + 0.3 + gap]], [0.3], [[-0.5, 0.0]], position_std=[0.03],
+                      velocity_std=[0.1])
+
+    published = np.array([[0.1, -0.04], [0.0, 0.0], [0.0, -0.5]])
+    scores, clearance = np.array([1.0, 3.0, 2.0]), np.array([-0.3, -0.5, -0.5])
+    at_rest = problem(cfg, [0, 0, 0.28], [0.0, 0.1], walker(0.02))
+    command, j, _, info = safe_command(at_rest, published, scores, 0, 0.1, clearance)
+    assert info['braking'] == 'held' and j == 2 and np.allclose(command, [0.0, -0.5])
+    assert holds_at_rest(at_rest, published[0], clearance[0])
+    for gap in (-0.01, 0.0, 0.04):
+        assert holds_at_rest(problem(cfg, [0, 0, 0.28], [0, 0], walker(gap)), published[0],
+                             -0.3)
+    for case, (pose_command, gap, kept, c) in {
+            'overlapping by 3 cm': ([0.0, 0.0], -0.03, -0.3, cfg),
+            'beyond the margin': ([0.0, 0.0], cfg.safety_margin + 0.01, -0.3, cfg),
+            'moving': ([0.3, 0.0], 0.02, -0.3, cfg),
+            'a rollout keeping the margin': ([0.0, 0.0], 0.02, cfg.safety_margin, cfg),
+            'off': ([0.0, 0.0], 0.02, -0.3, cfg.with_values(hold_at_rest=False))}.items():
+        p = problem(c, [0, 0, 0.28], pose_command, walker(gap))
+        assert not holds_at_rest(p, published[0], kept), case

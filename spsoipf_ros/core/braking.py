@@ -18,18 +18,22 @@ the objective assume of them (core.intents), and standing where they are. The ch
 after the optimiser, as Nav2's collision monitor sits after its controller: when the
 chosen command fails, the best-scoring one whose braking passes and comes to rest out of
 every foreseen walker's way is taken, else the hardest braking, or, where braking cannot
-avoid what it foresees, the command whose rollout keeps the most clearance.
+avoid what it foresees, the command whose rollout keeps the most clearance. A robot at
+rest beside which a walker is to pass close, but by its best-guessed path clear, stays at
+rest rather than set off on a rollout that does not keep the safety margin.
 """
 from dataclasses import replace
 
 import numpy as np
 
-from .costs import Batch, struck_at_rest
+from .costs import Batch, soonest_strike, struck_at_rest
 from .kinematics import braking_sequences, ramp
 from .types import concat_tracks
 
 CANDIDATES = 32
 """Best-scoring distinct commands checked when the chosen one fails."""
+AT_REST = 1e-6
+"""Linear speed [m/s] below which a command keeps the robot at rest."""
 
 
 def safety_problem(problem):
@@ -89,26 +93,58 @@ def _braking(problem, commands):
     return ~bad.any(axis=1), batch
 
 
+def holds_at_rest(problem, command, clearance):
+    """Whether the robot, at rest (the command in force, ``problem.command``, has no linear
+    speed), is to stay so rather than set off with ``command`` (2,) on a rollout whose least
+    clearance ``clearance`` [m] is below ``safety_margin`` (``hold_at_rest``): a moving
+    obstacle's predicted path (its mean: constant velocity, its disc not grown by its
+    uncertainty) passes within ``safety_margin`` of the robot standing where it is, within
+    the evasion window of a rollout that ends at rest (the horizon, ``evasion_horizon``
+    and ``evasion_restart_time``), yet overlaps it by no more than
+    ``hold_at_rest_overlap`` [m]. A walker passing a stopped robot 2 cm clear, its disc
+    grown over the window covering the robot and every way out, scored standing as
+    struck; the robot set off on a rollout into the grown disc that the next ticks could
+    not follow through (a pillar beyond), braked, and came to rest 1 cm inside the
+    walker's lane, to be walked into (``fig7_complex`` through a laser)."""
+    cfg = problem.cfg
+    if not cfg.hold_at_rest or abs(problem.command[0]) >= AT_REST \
+            or abs(command[0]) < AT_REST or clearance >= cfg.safety_margin \
+            or not len(problem.tracks):
+        return False
+    here, now = problem.pose[None, :2], np.zeros(1)
+    window = problem.times[-1] + cfg.evasion_horizon + cfg.evasion_restart_time
+    near = soonest_strike(problem, here, now, 0.0, cfg.robot_radius + cfg.safety_margin)
+    into = soonest_strike(problem, here, now, 0.0,
+                          cfg.robot_radius - cfg.hold_at_rest_overlap)
+    return bool(near[0] < window <= into[0])
+
+
 def safe_command(problem, published, scores, chosen, period, plan_clearance):
     """The command to publish: the chosen one if its rollout keeps the safety margin
     (``plan_clearance`` (N,) [m], each rollout's least clearance; among the robots of a
-    fleet, which may stop whatever their intents said, braking must pass) or braking
-    from it passes, else the best-scoring of ``published`` (N, 2) (each candidate's
-    first command as it would be published) by ``scores`` (N,) from which braking is
-    safe: it passes and leaves the robot where no obstacle it can foresee strikes it at
-    rest (:func:`struck_at_rest`; a slower command that only stops the robot in a
-    walker's way to be walked into is no way out), else the hardest braking from the
-    command in force over ``period`` [s] if that is safe -- unless no braking is: then
-    the chosen is kept if its rollout keeps the safety margin (a fleet's; committed),
-    as braking would only choose who moves at contact, else the candidate whose rollout
-    keeps the most clearance if that rollout touches no grown disc and keeps more
-    clearance than braking does (evaded: a walker coming down on the robot's path is
-    crossed ahead of or turned from, not waited for in its way; a rollout that would
-    touch is not taken at speed), else the best-scoring that passes, else the hardest
+    fleet, which may stop whatever their intents said, braking must pass) or braking from
+    it passes -- unless the robot is to stay at rest (:func:`holds_at_rest`): then the
+    best-scoring of the candidates that keep it at rest -- else the best-scoring of
+    ``published`` (N, 2) (each candidate's first command as it would be published) by
+    ``scores`` (N,) from which braking is safe: it passes and leaves the robot where no
+    obstacle it can foresee strikes it at rest (:func:`struck_at_rest`; a slower command
+    that only stops the robot in a walker's way to be walked into is no way out), else the
+    hardest braking from the command in force over ``period`` [s] if that is safe -- unless
+    no braking is: then the chosen is kept if its rollout keeps the safety margin (a
+    fleet's; committed), as braking would only choose who moves at contact, else the
+    candidate whose rollout keeps the most clearance if that rollout touches no grown disc
+    and keeps more clearance than braking does (evaded: a walker coming down on the robot's
+    path is crossed ahead of or turned from, not waited for in its way; a rollout that
+    would touch is not taken at speed), else the best-scoring that passes, else the hardest
     braking.
     Returns (command (2,), index into published or -1 for the braking, the braking's
     rollout poses (K, 3) when it is -1 else None, info)."""
     cfg = problem.cfg
+    if holds_at_rest(problem, published[chosen], plan_clearance[chosen]):
+        rest = np.flatnonzero(np.abs(published[:, 0]) < AT_REST)
+        if rest.size:
+            j = int(rest[np.argmin(scores[rest])])
+            return published[j], j, None, dict(braking='held')
     check = safety_problem(problem)                      # once for the checks below
     if check is problem and plan_clearance[chosen] >= cfg.safety_margin:
         return published[chosen], chosen, None, dict(braking='clear')

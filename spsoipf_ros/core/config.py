@@ -73,6 +73,15 @@ PARAMETERS = {
                           'uncertainty, and the walls; else the best-scoring one that can, '
                           'else the hardest braking (passive safety)'),
     'braking_margin': Spec(0.02, 'Clearance the braking check keeps [m]', 0.0, 1.0),
+    'hold_at_rest': Spec(True, 'A robot at rest stays at rest (turning in place at most) '
+                         'while a moving obstacle passes close by, rather than set off on a '
+                         'rollout that does not keep safety_margin: when that obstacle\'s '
+                         'predicted path (its mean, not grown) comes within safety_margin '
+                         'of the robot standing where it is, and overlaps it by no more '
+                         'than hold_at_rest_overlap, within the evasion window'),
+    'hold_at_rest_overlap': Spec(0.02, 'How far a passing obstacle\'s mean predicted disc '
+                                 'may overlap the robot at rest for hold_at_rest to keep it '
+                                 'there: about the tracks\' position error [m]', 0.0, 0.5),
     'max_obstacles': Spec(0, 'Nearest tracks considered per tick; 0 = all', 0, 100000),
     # potentials
     'attraction_gain': Spec(1.0, 'eps of eq. 2 [1/m^2]', 1e-6, 1e6),

@@ -392,12 +392,27 @@ def people(p, b):
     return (1.0 - np.clip(c, 0.0, d) / d) ** 2
 
 
+def soonest_strike(p, points, t, gain, reach):
+    """(N,) the soonest time s >= 0 [s] after times t (N,) [s] at which a moving obstacle
+    of ``p``'s tracks (constant velocity; its disc grown by ``gain`` standard deviations of
+    its predicted centre as at t, and by ``reach`` [m]) would touch points (N, 2) [m]
+    standing from then on; inf where none would. Robots of the fleet (Tracks.peer) are
+    left out: each checks its commands against this robot standing where it is
+    (core.braking), so they stop short of it."""
+    tracks = p.tracks
+    velocities = tracks.velocities if tracks.peer is None else np.where(
+        tracks.peer[:, None], 0.0, tracks.velocities)
+    columns = (points[:, 0], points[:, 1], np.asarray(t, dtype=float), *tracks.centers.T,
+               *velocities.T, tracks.radii, tracks.position_std, tracks.velocity_std)
+    return soonest_contact(*(np.ascontiguousarray(a, dtype=float) for a in columns), gain,
+                           reach)
+
+
 def struck_at_rest(p, points, t, end_speed=None):
     """(N,) (1 - s / T)^2 for the soonest s in [0, T] after times t (N,) [s] at which a
     moving obstacle's predicted disc (constant velocity, grown as at t, plus the safety
-    margin) would touch the robot standing at points (N, 2) [m] from then on (robots of
-    the fleet, Tracks.peer, left out: each checks its commands against this robot
-    standing where it is, core.braking, so they stop short of it); the window
+    margin) would touch the robot standing at points (N, 2) [m] from then on
+    (:func:`soonest_strike`, robots of the fleet left out); the window
     T = the rollout's last time + ``evasion_horizon`` - t ends at the same instant for
     every point (a rollout that ends early, at the goal, looks as far ahead as one that
     does not); 0 where none would. With ``end_speed`` (N,) [m/s], the robot's speed as it
@@ -405,13 +420,9 @@ def struck_at_rest(p, points, t, end_speed=None):
     top speed it lacks: a robot that has come to rest needs that long more to turn and
     get going out of a walker's way (it would stop in a head-on walker's lane seconds
     before the walker came within the window, and be unable to leave it)."""
-    cfg, tracks = p.cfg, p.tracks
-    velocities = tracks.velocities if tracks.peer is None else np.where(
-        tracks.peer[:, None], 0.0, tracks.velocities)
-    columns = (points[:, 0], points[:, 1], np.asarray(t, dtype=float), *tracks.centers.T,
-               *velocities.T, tracks.radii, tracks.position_std, tracks.velocity_std)
-    s = soonest_contact(*(np.ascontiguousarray(a, dtype=float) for a in columns),
-                        cfg.track_uncertainty_gain, cfg.robot_radius + cfg.safety_margin)
+    cfg = p.cfg
+    s = soonest_strike(p, points, t, cfg.track_uncertainty_gain,
+                       cfg.robot_radius + cfg.safety_margin)
     window = p.times[-1] + cfg.evasion_horizon - t
     if end_speed is not None:
         window = window + cfg.evasion_restart_time * (
