@@ -113,9 +113,15 @@ def test_walkers_that_run_into_a_pillar_or_a_wall_are_named_with_depth_and_time(
         {'id': 'touching', 'center': [-2.0, 0.205], 'radius': 0.3, 'velocity': [0.5, 0.0]},
         {'id': 'clear', 'center': [-2.0, -1.0], 'radius': 0.3, 'velocity': [0.5, 0.0]},
         {'id': 'pacer', 'radius': 0.25, 'speed': 1.0,
-         'waypoints': [[9.5, -1.0], [9.5, -4.5]]}]))
+         'waypoints': [[9.5, -1.0], [9.5, -4.5]]},
+        {'id': 'north', 'center': [0.0, -6.0], 'radius': 0.3, 'velocity': [0.0, 0.5]},
+        {'id': 'west', 'center': [4.0, -2.0], 'radius': 0.3, 'velocity': [-0.5, 0.0]}]))
     found = {(o.walker, o.into): o for o in walkers_through(scn)}
-    assert set(found) == {('into', 'pillar'), ('pacer', 'map')}
+    assert set(found) == {('into', 'pillar'), ('pacer', 'map'), ('north', 'west')}
+    passing = found['north', 'west']                  # through each other: at (0, -2) at 8 s
+    assert passing.kind == 'walker' and passing.time == pytest.approx(8.0)
+    assert passing.depth == pytest.approx(0.6, abs=1e-6)
+    assert "walker 'north' runs 0.60 m into walker 'west'" in str(passing)
     into = found['into', 'pillar']                     # 0.6 apart at best, 0.8 of radii
     assert into.depth == pytest.approx(0.2, abs=1e-6) and into.time == pytest.approx(12.0)
     assert found['pacer', 'map'].depth == pytest.approx(0.25, abs=1e-6)    # its radius in

@@ -43,6 +43,9 @@ from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator
 from spsoipf_ros.ros.qos import LATCHED
 
+OVERLAPS_LOGGED = 3
+"""Overlaps of walkers (core.scenario_lint) named one by one at start; the rest counted."""
+
 
 def topic(robot, name):
     """A robot's topic: ``name`` for a one-robot scenario, ``<robot>/<name>`` in a fleet."""
@@ -99,9 +102,14 @@ class FakeWorldNode(Node):
         self.tracks_out = v['perception'] != 'scan'
         self.scan_out = v['perception'] != 'tracks'
         if self.scan_out:
-            for overlap in walkers_through(self.scenario):
+            overlaps = walkers_through(self.scenario)
+            for overlap in overlaps[:OVERLAPS_LOGGED]:
                 self.get_logger().warn(f'{self.scenario.name}: {overlap}; the simulated '
                                        'laser sees the two as one')
+            if len(overlaps) > OVERLAPS_LOGGED:
+                more = len(overlaps) - OVERLAPS_LOGGED
+                self.get_logger().warn(f'{self.scenario.name}: and {more} more such '
+                                       'overlaps (core.scenario_lint)')
         self.ports = [Port(self, i, r, Faults(
             np.random.default_rng(robot_seed(v['fault_seed'], i)), v['odom_noise'],
             v['track_noise'], v['track_dropout'], v['message_delay'], v['cmd_loss']))
