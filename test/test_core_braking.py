@@ -227,8 +227,8 @@ def test_checked_command_always_finite_and_within_bounds(v, w, n, seed, acc):
     if acc:
         prev = lim.clamp(np.array([v, w]))
         assert abs(step.command[0] - prev[0]) <= acc * cfg.rollout_dt + 1e-9
-    assert step.info['braking'] in ('clear', 'kept', 'replaced', 'committed', 'evaded',
-                                     'brake')
+    assert step.info['braking'] in ('clear', 'kept', 'replaced', 'held', 'committed',
+                                     'evaded', 'brake')
 
 
 def test_a_robot_at_rest_stays_while_a_walker_passes_close_by_its_best_guessed_path():
