@@ -131,8 +131,9 @@ def test_the_recovery_turns_towards_the_path_in_sight_not_the_target_behind_a_bl
         scenario_dir):
     """A robot of a BARN-like field stopped 0.1 m before a block, its lookahead target
     straight ahead beyond the block and its path bending up past the block's corner (as
-    ``barn_scattered_20`` left one, which then stood until it gave up): the recovery
-    rotation turns it left, to the point of the path it can drive to."""
+    ``barn_scattered_20`` left one, which then stood until it gave up): the plan itself
+    turns it left, the heading term facing the point of the path it can drive to (facing
+    the target, it stood), and so does the recovery rotation."""
     from spsoipf_ros.core.map_field import MapField
     scn = load_scenario(scenario_dir / 'barn_scattered' / 'barn_scattered_20.yaml')
     walls = MapField.from_grid_map(scn.map)
@@ -140,7 +141,7 @@ def test_the_recovery_turns_towards_the_path_in_sight_not_the_target_behind_a_bl
     nav.set_goal(scn.goal)
     stuck = RobotState(2.11, 0.33, -0.18)
     first = nav.tick(0.0, stuck, Tracks(), Tracks(), walls)
-    assert first.mode == 'plan' and not np.any(first.command)     # nothing drives on
+    assert first.mode == 'plan' and first.command[0] == 0 and first.command[1] > 0
     nav.progress[1] = -(2 * CFG.blocked_timeout / 3 + 0.5)
     d = nav.tick(0.1, stuck, Tracks(), Tracks(), walls)
     assert d.mode == 'rotate' and d.command[0] == 0 and d.command[1] > 0

@@ -294,3 +294,24 @@ def test_the_plan_parks_where_it_reaches_the_goal():
     np.testing.assert_array_equal(step.path[arrived:], step.path[arrived][None].repeat(
         len(gap) - arrived, axis=0))
     assert np.all(np.hypot(*np.diff(step.path[:arrived + 1, :2], axis=0).T) > 0)
+
+
+def test_a_robot_facing_a_block_turns_to_the_path_in_sight_not_to_a_target_behind_it():
+    # a block 0.1 m ahead of the robot's edge, the guidance target beyond it and the path
+    # turning back round it (its farthest point in sight behind the robot, to the left):
+    # facing the target, every way forward meets the block and turning away costs heading,
+    # so the robot stood; facing the point in sight, it turns towards it
+    from spsoipf_ros.core.map_field import MapField
+    from spsoipf_ros.core.scenario import GridMap
+    occupied = np.zeros((40, 40), bool)
+    occupied[:, 23:27] = True                              # x in [0.3, 0.7] m
+    walls = MapField.from_grid_map(GridMap(occupied, 0.1, np.array([-2.0, -2.0])))
+    state = RobotState(0.0, 0.0, 0.0, 0.0, 0.0)
+    for seed in range(3):
+        def command(pursue):
+            return plan(state, np.array([3.0, 0.0]), Tracks(), CFG,
+                        np.random.default_rng(seed), target=np.array([1.0, 0.0]),
+                        target_offset=2.0, map_field=walls, pursue=pursue).command
+        assert np.allclose(command(None), 0.0)                 # the target alone: stands
+        v, w = command(np.array([-0.4, 0.3]))
+        assert v == 0.0 and w > 0.1                            # turns left, towards it

@@ -80,6 +80,13 @@ def test_heading_is_half_one_minus_cos_of_the_error_fading_at_the_target():
     assert term('heading', here, [[0.0, 0.0]])[0] == 0.0
 
 
+def test_heading_faces_the_point_given_to_face_instead_of_the_target():
+    from dataclasses import replace
+    p = replace(problem([10.0, 0.0]), facing=np.array([-10.0, 0.0]))
+    assert term('heading', p, [[0.0, 0.0]])[0] == pytest.approx(10 / 10.2)
+    assert term('heading', replace(p, facing=None), [[0.0, 0.0]])[0] == pytest.approx(0.0)
+
+
 def test_barrier_is_zero_clear_of_the_margin_and_grows_with_an_earlier_contact():
     # a disc of radius 0.3 at (1.5, 0): the robot (0.2) touches it when x > 1.0
     tracks = Tracks([[1.5, 0.0]], [0.3])

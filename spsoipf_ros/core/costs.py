@@ -45,7 +45,10 @@ class Problem:
     obstacles are where they are best guessed to go (the braking check), not where a
     fleet's rule has the objective assume them (Tracks.assumed); elapsed: the time [s]
     since the command in force was sent, over which the first step's command may change
-    from it at the acceleration limits (None: the first step's duration).
+    from it at the acceleration limits (None: the first step's duration); facing: (2,) the
+    point the heading term faces [m] (None: the target): the farthest point of the
+    guidance path in sight, which the robot can drive to, where the target lies out of
+    sight round a bend.
     """
 
     cfg: object
@@ -62,6 +65,7 @@ class Problem:
     static_reach: float = np.inf
     safety: bool = False
     elapsed: float = None
+    facing: np.ndarray = None
 
     @lazy
     def durations(self):
@@ -336,9 +340,13 @@ def smoothness(p, b):
 
 
 def heading(p, b):
-    """(1 - cos e) / 2 of the heading error e at the rollout end, towards the target; fades
-    out within the goal tolerance, where facing no longer matters."""
-    return heading_error_cost(b.end, p.target[0], p.target[1], p.cfg.goal_tolerance)
+    """(1 - cos e) / 2 of the heading error e at the rollout end, towards ``facing`` (the
+    target if None); fades out within the goal tolerance, where facing no longer matters.
+    Facing a target out of sight behind a block, with the path to it turning back round
+    the block, a robot beside the block turned to face it and stood (forward into the
+    block, or turning away from the target, each cost more), 13 s in a BARN-like field."""
+    x, y = p.target if p.facing is None else p.facing
+    return heading_error_cost(b.end, x, y, p.cfg.goal_tolerance)
 
 
 def barrier(p, b):

@@ -171,8 +171,10 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     cost_to_go: distance to the goal through the static world
     (core.static_world.CostToGo) for the attraction, or None; static_reach: the largest
     influence distance d0 of walls and still obstacles [m]; pursue: (2,) the point the
-    pursuit manoeuvres drive to [m] (defaults to the target); follow: (P, 2) the guidance
-    path ahead of the robot [m] for the path-following manoeuvre, or None; period: how long
+    pursuit manoeuvres drive to and the heading term faces [m] (defaults to the target;
+    the navigator gives the farthest point of the guidance path in sight); follow: (P, 2)
+    the guidance path ahead of the robot [m] for the path-following manoeuvre, or None;
+    period: how long
     [s] since the command in force was sent (the published command changes from it by at
     most the acceleration limits times this; default ``rollout_dt``); hold: how long [s]
     the published command will be in force, until the next tick (the rollout's first
@@ -181,6 +183,7 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     """
     goal = _validate(state, goal, tracks, cfg)
     target = goal if target is None else finite_array('target', target, (2,))
+    pursue = target if pursue is None else finite_array('pursue', pursue, (2,))
     target_offset = float(finite_array('target_offset', target_offset, ()))
     if target_offset < 0:
         raise ValueError(f'target_offset: must be >= 0, got {target_offset}')
@@ -199,9 +202,9 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
                       times=hold + cfg.rollout_dt * np.arange(steps), elapsed=dt,
                       preferred_speed=preferred_speed(state, target, cfg, target_offset),
                       target_offset=target_offset, map_field=map_field,
-                      cost_to_go=cost_to_go, static_reach=float(static_reach))
+                      cost_to_go=cost_to_go, static_reach=float(static_reach),
+                      facing=pursue)
     fixed = candidates(state, target, prev, cfg, problem.preferred_speed)
-    pursue = target if pursue is None else finite_array('pursue', pursue, (2,))
     follow = None if follow is None else finite_array('follow', follow, (None, 2))
     moves = manoeuvres(state, pursue, prev, cfg, problem.preferred_speed, problem, follow) \
         if cfg.manoeuvres else None
