@@ -344,7 +344,8 @@ def heading(p, b):
     target if None); fades out within the goal tolerance, where facing no longer matters.
     Facing a target out of sight behind a block, with the path to it turning back round
     the block, a robot beside the block turned to face it and stood (forward into the
-    block, or turning away from the target, each cost more), 13 s in a BARN-like field."""
+    block, or turning away from the target, each cost more): 14 s without getting going,
+    5 of them at rest, in a BARN-like field."""
     x, y = p.target if p.facing is None else p.facing
     return heading_error_cost(b.end, x, y, p.cfg.goal_tolerance)
 
