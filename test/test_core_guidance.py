@@ -147,6 +147,31 @@ def test_the_recovery_turns_towards_the_path_in_sight_not_the_target_behind_a_bl
     assert d.mode == 'rotate' and d.command[0] == 0 and d.command[1] > 0
 
 
+def test_a_stalled_robot_within_the_margin_of_a_wall_turns_away_from_it_first():
+    # the robot's edge 4 cm from a wall along y = 0.24 (within the 5 cm safety margin),
+    # facing north-east along the wall towards its goal: every rollout meets the barrier.
+    # Stalled for a third of blocked_timeout it turns to the way its clearance grows
+    # (south, to its right), not later to the path it already faces
+    from spsoipf_ros.core.map_field import MapField
+    from spsoipf_ros.core.scenario import GridMap
+    occupied = np.zeros((80, 160), bool)
+    occupied[45:, :] = True                                       # y >= 0.25 m
+    walls = MapField.from_grid_map(GridMap(occupied, 0.05, np.array([-2.0, -2.0])))
+    nav = Navigator(CFG, np.random.default_rng(0))
+    nav.set_goal([3.0, 0.0])
+    wedged = RobotState(0.0, 0.0, 0.3)
+    nav.tick(0.0, wedged, Tracks(), Tracks(), walls)
+    nav.progress[1] = -(CFG.blocked_timeout / 3 + 0.5)
+    d = nav.tick(0.1, wedged, Tracks(), Tracks(), walls)
+    assert d.mode == 'rotate' and d.command[0] == 0 and d.command[1] < 0
+    clear = RobotState(0.0, -0.3, 0.3)                            # 0.35 m from the wall
+    nav = Navigator(CFG, np.random.default_rng(0))
+    nav.set_goal([3.0, -0.3])
+    nav.tick(0.0, clear, Tracks(), Tracks(), walls)
+    nav.progress[1] = -(CFG.blocked_timeout / 3 + 0.5)
+    assert nav.tick(0.1, clear, Tracks(), Tracks(), walls).mode == 'plan'
+
+
 def test_navigator_measures_progress_along_the_path():
     nav = Navigator(CFG, np.random.default_rng(0))
     nav.set_goal([5.0, 0.0])

@@ -68,6 +68,29 @@ def _anything_moves(tracks, cfg, position=None, within=math.inf):
     return bool(np.any(moving))
 
 
+ESCAPE_STEP = 0.05
+"""Spacing [m] of the central differences that give the static world's clearance gradient
+(a fraction of a grid cell's or a map cell's size)."""
+
+
+def _escape(state, world, cfg):
+    """The bearing [rad] of the way the clearance of a robot standing within
+    ``safety_margin`` of the static world ``world`` (core.static_world.StaticWorld) grows
+    fastest, or None where it keeps the margin (or the world gives no gradient). Every
+    rollout of such a robot meets the barrier, and turning in place scores the same as
+    standing: one wedged against a corner of the laser's grid (its cells grown onto the
+    robot as it turned), facing its path, stood there until it gave up (``barn_33``)."""
+    here = np.asarray(state.position, dtype=float)
+    if not world.clearance(here[None])[0] - cfg.robot_radius < cfg.safety_margin:
+        return None
+    h = ESCAPE_STEP
+    c = world.clearance(here + np.array([[h, 0.0], [-h, 0.0], [0.0, h], [0.0, -h]]))
+    grad = np.array([c[0] - c[1], c[2] - c[3]])
+    if not np.all(np.isfinite(grad)) or not np.any(grad):
+        return None
+    return bearing_to(state, here + grad)
+
+
 class Navigator:
     """worker: a core.guidance_worker.GuidanceWorker to run the guidance searches in (the
     tick then never waits for one: the first search for a goal is handed to it as the goal
@@ -200,7 +223,10 @@ class Navigator:
             field = self.guidance.field
             info['replanned'] = True
         bearing = bearing_to(state, sighted)          # where the path can be driven to
-        if stalled > 2 * cfg.blocked_timeout / 3 and not self.progress[3]:
+        escape = _escape(state, world, cfg) if stalled > cfg.blocked_timeout / 3 else None
+        if (escape is not None or stalled > 2 * cfg.blocked_timeout / 3) \
+                and not self.progress[3]:
+            bearing = bearing if escape is None else escape
             if abs(bearing) > ALIGNED:
                 turn = np.array([0.0, math.copysign(cfg.max_angular_velocity, bearing)])
                 self.command = cfg.limits.clamp(
