@@ -81,11 +81,12 @@ def _escape(state, world, cfg):
     standing: one wedged against a corner of the laser's grid (its cells grown onto the
     robot as it turned), facing its path, stood there until it gave up (``barn_33``)."""
     here = np.asarray(state.position, dtype=float)
-    if not world.clearance(here[None])[0] - cfg.robot_radius < cfg.safety_margin:
-        return None
     h = ESCAPE_STEP
-    c = world.clearance(here + np.array([[h, 0.0], [-h, 0.0], [0.0, h], [0.0, -h]]))
-    grad = np.array([c[0] - c[1], c[2] - c[3]])
+    c = world.clearance(here + np.array([[0.0, 0.0], [h, 0.0], [-h, 0.0], [0.0, h],
+                                         [0.0, -h]]))
+    if not c[0] - cfg.robot_radius < cfg.safety_margin:
+        return None
+    grad = np.array([c[1] - c[2], c[3] - c[4]])
     if not np.all(np.isfinite(grad)) or not np.any(grad):
         return None
     return bearing_to(state, here + grad)
@@ -223,8 +224,9 @@ class Navigator:
             field = self.guidance.field
             info['replanned'] = True
         bearing = bearing_to(state, sighted)          # where the path can be driven to
-        escape = _escape(state, world, cfg) if stalled > cfg.blocked_timeout / 3 else None
-        if (escape is not None or stalled > 2 * cfg.blocked_timeout / 3) \
+        escape = _escape(state, world, cfg) \
+            if stalled > cfg.blocked_timeout / 3 and not self.progress[3] else None
+        if escape is not None or stalled > 2 * cfg.blocked_timeout / 3 \
                 and not self.progress[3]:
             bearing = bearing if escape is None else escape
             if abs(bearing) > ALIGNED:

@@ -174,11 +174,10 @@ def plan(state, goal, tracks, cfg, rng, swarm=None, previous_command=None, targe
     pursuit manoeuvres drive to and the heading term faces [m] (defaults to the target;
     the navigator gives the farthest point of the guidance path in sight); follow: (P, 2)
     the guidance path ahead of the robot [m] for the path-following manoeuvre, or None;
-    period: how long
-    [s] since the command in force was sent (the published command changes from it by at
-    most the acceleration limits times this; default ``rollout_dt``); hold: how long [s]
-    the published command will be in force, until the next tick (the rollout's first
-    step; default ``period``).
+    period: how long [s] since the command in force was sent (the published command
+    changes from it by at most the acceleration limits times this; default
+    ``rollout_dt``); hold: how long [s] the published command will be in force, until
+    the next tick (the rollout's first step; default ``period``).
     Raises ValueError naming the field on bad input.
     """
     goal = _validate(state, goal, tracks, cfg)
