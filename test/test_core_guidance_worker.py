@@ -59,10 +59,9 @@ def test_a_result_counts_no_sooner_than_its_search_took_on_the_callers_clock():
     worker = GuidanceWorker(guidance_doubles.slow_search)
     try:
         worker.submit(request(10.0, [5.0, 0.0]))
-        t0 = time.monotonic()
-        while not worker.idle and time.monotonic() - t0 < 30.0:   # the search is done
-            time.sleep(0.05)
+        assert worker.wait_finished(WAIT)                 # the search is done
         assert worker.take(now=10.3) is None          # a run faster than real time
+        assert not worker.idle                        # its answer is work in hand
         done = worker.take(now=10.7)
         assert done is not None and done.request.stamp == 10.0
     finally:
@@ -82,8 +81,7 @@ def test_failed_search_is_logged_and_a_dead_worker_is_restarted(tmp_path):
     logged = []
     worker = GuidanceWorker(guidance_doubles.dying_search, log=logged.append)
     try:
-        worker.submit(request(0.0, [1.0, 0.0], str(tmp_path)))
-        time.sleep(1.0)                               # it died on this one
+        worker.submit(request(0.0, [1.0, 0.0], str(tmp_path)))   # it dies on this one
         done = wait_for(worker)                       # restarted, handed it again
         assert done is not None and done.path[-1].tolist() == [1.0, 0.0]
         assert worker.restarts == 1 and any('exit code 3' in m for m in logged)
@@ -192,6 +190,44 @@ def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
         assert asked == [0.0]
     finally:
         worker.close()
+
+
+def test_a_search_done_but_not_yet_due_on_the_navigators_clock_is_not_asked_again():
+    # the search finished in wall time, but its answer counts only from stamp + the time
+    # it took on the navigator's clock: a tick before then finds the worker with nothing
+    # to run, yet the answer is in hand; it was asked for a second time
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    asked, submit = [], worker.submit
+    worker.submit = lambda r: (asked.append(r.stamp), submit(r))
+    nav = Navigator(CFG, np.random.default_rng(0), worker)
+    nav.set_goal([6.0, 0.0])
+    rock = Tracks([[3.0, 0.0]], [0.5])
+    try:
+        nav.plan_ahead(0.0, np.zeros(2), rock)
+        assert worker.wait_finished(WAIT)
+        nav.tick(0.1, RobotState(0.0, 0.0, 0.0), Tracks(), rock, period=0.1)
+        assert asked == [0.0] and nav.guidance.path is None
+        nav.tick(5.0, RobotState(0.0, 0.0, 0.0), Tracks(), rock, period=0.1)
+        assert nav.guidance.path is not None and nav.guidance.planned_at == 0.0
+        assert asked == [0.0]
+    finally:
+        worker.close()
+
+
+def test_a_worker_process_ignores_ctrl_c_and_ends_when_closed():
+    # Ctrl-C in a terminal reaches the whole process group: the worker leaves it to its
+    # node (it printed a KeyboardInterrupt traceback and died); close() still ends it
+    worker = GuidanceWorker(guidance_doubles.slow_search)
+    try:
+        assert worker.wait_ready(WAIT)
+        os.kill(worker._proc.pid, signal.SIGINT)
+        worker.submit(request(0.0, [1.0, 2.0]))
+        done = wait_for(worker)
+        assert done is not None and done.path[-1].tolist() == [1.0, 2.0]
+        assert worker.restarts == 0 and worker._proc.is_alive()
+    finally:
+        worker.close()
+    assert not worker._proc.is_alive() and worker._proc.exitcode == 0
 
 
 def test_plan_ahead_does_nothing_without_a_goal_or_a_worker():

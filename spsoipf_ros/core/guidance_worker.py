@@ -13,6 +13,7 @@ again on the next request and logged; :meth:`GuidanceWorker.close` stops and joi
 import multiprocessing
 import os
 import queue
+import signal
 import threading
 import time
 from dataclasses import dataclass, replace
@@ -56,6 +57,8 @@ SAME_WALLS = 'the walls of the request before'
 """What a request's world carries to the process instead of a map (core.map_field.MapField)
 it was sent the last time (a map's clearance field is half a megabyte or more: pickled and
 pushed through the pipe on every replan, it slowed the ticks around it)."""
+REAP_TIMEOUT = 5.0
+"""Longest wait [s], in the reader thread, for a process whose pipe closed to be reaped."""
 _QUIT = object()
 """What ends a writer thread without a word to its process (which died)."""
 NICENESS = 10
@@ -64,8 +67,11 @@ where busy processes outnumber the cores, the control tick runs before the searc
 
 
 def _serve(conn, search):
-    """The worker process: lower its priority, warm up, say READY, then search each
-    request received until None or the pipe closes."""
+    """The worker process: ignore Ctrl-C (a terminal sends it to the whole process group:
+    the node ends the worker through :meth:`GuidanceWorker.close`), lower its priority,
+    warm up, say READY, then search each request received until None or the pipe
+    closes."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         os.nice(NICENESS)
     except (AttributeError, OSError):    # pragma: no cover - no nice here: as it is
@@ -138,7 +144,7 @@ class GuidanceWorker:
             return
         child.close()
         outbox = queue.SimpleQueue()
-        threading.Thread(target=self._read, args=(conn,), daemon=True).start()
+        threading.Thread(target=self._read, args=(conn, proc), daemon=True).start()
         threading.Thread(target=self._write, args=(conn, outbox), daemon=True).start()
         with self._cond:
             self._proc, self._conn, self._outbox, self._launching = proc, conn, outbox, False
@@ -149,11 +155,14 @@ class GuidanceWorker:
                 self._send(self._queued)
             self._cond.notify_all()
 
-    def _read(self, conn):
+    def _read(self, conn, proc):
+        """The reader thread of one process: takes its results; when its pipe closes (the
+        process ended or died), reaps it, so that its exit code is known (see _alive)."""
         while True:
             try:
                 result = conn.recv()
             except (EOFError, OSError):    # closed, or the process died: see _alive
+                proc.join(REAP_TIMEOUT)
                 with self._cond:
                     self._ended = conn
                 return
@@ -221,9 +230,17 @@ class GuidanceWorker:
 
     @property
     def idle(self):
-        """True when no search runs or waits."""
+        """True when no search runs, none waits to run and no finished one waits to be
+        taken (a result not yet visible on the caller's clock, see :meth:`take`, is work
+        in hand: asking again for the same would search twice)."""
         with self._cond:
-            return self._busy is None and self._queued is None
+            return self._busy is None and self._queued is None and self._done is None
+
+    def wait_finished(self, timeout):
+        """Wait up to ``timeout`` [s] of wall time until a finished Result waits to be
+        taken, without taking it; True if one does."""
+        with self._cond:
+            return self._cond.wait_for(lambda: self._done is not None, timeout)
 
     def submit(self, request):
         """Search ``request`` (a Request) as soon as the process is free; a request still
