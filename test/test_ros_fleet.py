@@ -15,12 +15,15 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from referee import referee
 from ros_fixtures import next_domain, ros_context, spin_until
+from std_msgs.msg import String
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
+from spsoipf_ros.ros.goals import goal_id, status_text, subscribe_goals
 from spsoipf_ros.ros.planner_node import PlannerNode
+from spsoipf_ros.ros.qos import STATUS
 from spsoipf_ros.ros.run_fleet import run
 
 
@@ -160,7 +163,12 @@ def test_send_goal_takes_a_namespace():
         probe = Node('probe', context=context)
         executor.add_node(probe)
         got = []
-        probe.create_subscription(PoseStamped, '/r3/goal_pose', got.append, 10)
+        answer = probe.create_publisher(String, '/r3/spsoipf_planner/status', STATUS)
+
+        def take(msg):                   # the planner's part: take it, say so
+            got.append(msg)
+            answer.publish(String(data=status_text('navigating', goal_id(msg.header.stamp))))
+        subscribe_goals(probe, '/r3/goal_pose', take)
         env = dict(os.environ, ROS_DOMAIN_ID=str(domain))
         proc = subprocess.Popen([sys.executable, '-m', 'spsoipf_ros.ros.send_goal', '1.5',
                                  '-2', '--ns', 'r3'], env=env, stdout=subprocess.PIPE,

@@ -23,6 +23,7 @@ from visualization_msgs.msg import MarkerArray
 from spsoipf_ros.core.config import PARAMETERS
 from spsoipf_ros.ros import cdr_writer, convert
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
+from spsoipf_ros.ros.goals import parse_status
 from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, PLANNER_NODE, default_params_file
 from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.send_goal import goal_message
@@ -42,7 +43,8 @@ class Probe:
         self.node.create_subscription(TwistStamped if stamped else Twist, 'cmd_vel',
                                       self.on_cmd, 10)
         self.node.create_subscription(
-            String, 'spsoipf_planner/status', lambda m: self.statuses.append(m.data),
+            String, 'spsoipf_planner/status',
+            lambda m: self.statuses.append(parse_status(m.data)[0]),
             QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
 
     def on_cmd(self, m):
@@ -330,13 +332,14 @@ def test_stopping_the_planner_leaves_the_robot_standing(sig):
         env = dict(os.environ, ROS_DOMAIN_ID=str(domain))
         proc = subprocess.Popen([sys.executable, '-c', 'import sys; from spsoipf_ros.ros.'
                                  'planner_node import main; sys.exit(main())'], env=env,
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                start_new_session=True)
         try:
             assert spin_until(executor, lambda: probe.goal.get_subscription_count() > 0, 20)
             probe.send_odom()
             probe.send_goal(5.0, 0.0)
             assert drive(executor, probe, lambda: probe.cmds and probe.cmds[-1][0] > 0.1, 10)
-            proc.send_signal(sig)
+            os.killpg(proc.pid, sig)        # to the process group, as a terminal's Ctrl-C
             assert drive(executor, probe, lambda: probe.cmds[-1] == (0.0, 0.0)
                          and proc.poll() is not None, 10)
         finally:
@@ -344,6 +347,7 @@ def test_stopping_the_planner_leaves_the_robot_standing(sig):
             out = proc.communicate(timeout=10)
         assert proc.returncode == 0, out
         assert probe.cmds[-1] == (0.0, 0.0)
+        assert 'Traceback' not in out[1] and 'KeyboardInterrupt' not in out[1], out[1]
 
 
 def test_a_slow_guidance_search_does_not_hold_the_control_loop():

@@ -22,7 +22,7 @@ import time
 from dataclasses import replace
 
 import numpy as np
-from geometry_msgs.msg import PoseStamped, Twist
+from geometry_msgs.msg import Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -40,6 +40,7 @@ from spsoipf_ros.core.scenario_lint import walkers_through
 from spsoipf_ros.core.world import World
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
+from spsoipf_ros.ros.goals import subscribe_goals
 from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator
 from spsoipf_ros.ros.qos import LATCHED
 
@@ -67,8 +68,7 @@ class Port:
         node.create_subscription(Twist, topic(spec.name, 'cmd_vel'),
                                  lambda m: node.on_cmd_vel(self, m), 10)
         if node.per_goal:
-            node.create_subscription(PoseStamped, topic(spec.name, 'goal_pose'),
-                                     lambda m: node.on_goal(self, m), 10)
+            subscribe_goals(node, topic(spec.name, 'goal_pose'), lambda m: node.on_goal(self, m))
         self.clear()
         self.run, self.judged = 0, None
 

@@ -8,7 +8,7 @@ from collections import deque
 import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.duration import Duration
 from rclpy.node import Node
@@ -32,6 +32,7 @@ from spsoipf_ros.core.tracking import TrackTable
 from spsoipf_ros.core.types import RobotState
 from spsoipf_ros.ros import cdr_writer, convert
 from spsoipf_ros.ros.entry import spin_node
+from spsoipf_ros.ros.goals import goal_id, status_text, subscribe_goals
 from spsoipf_ros.ros.parameters import PLANNER_NODE, declare, validator
 from spsoipf_ros.ros.qos import LATCHED, STATUS
 
@@ -75,7 +76,9 @@ class PlannerNode(Node):
         self.odom_frame = None
         self.odom_received = None    # node-clock time [s] of that odometry
         self.goal_frame = None
+        self.goal_id = None          # the stamp of the goal taken last (ros.goals.goal_id)
         self.status = None
+        self.status_sent = None      # the ~/status text published last
         self.stopped = False         # a zero command has been sent since the last motion
         self.last_tick = None
         self.poses = PoseHistory()   # odometry by its stamps, to place scans
@@ -99,7 +102,7 @@ class PlannerNode(Node):
         self.local_map_pub = self.create_publisher(OccupancyGrid, '~/local_map', 1)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.create_subscription(Odometry, 'odom', self.on_odometry, qos_profile_sensor_data)
-        self.create_subscription(PoseStamped, 'goal_pose', self.on_goal, 10)
+        subscribe_goals(self, 'goal_pose', self.on_goal)
         self.create_subscription(MarkerArray, 'obstacles', self.on_obstacles,
                                  qos_profile_sensor_data, raw=True)   # read as CDR
         self.create_subscription(OccupancyGrid, 'map', self.on_map, LATCHED)
@@ -181,17 +184,18 @@ class PlannerNode(Node):
         self.poses.add(stamp, state.x, state.y, state.yaw, state.v, state.w)
 
     def on_goal(self, msg):
+        asked = goal_id(msg.header.stamp)
         try:
             goal, _, frame = convert.goal_from_pose(msg)
         except ValueError as exc:
-            return self.refuse(str(exc))
+            return self.refuse(str(exc), asked)
         if not frame:
-            return self.refuse('it has no header.frame_id')
+            return self.refuse('it has no header.frame_id', asked)
         if self.odom_frame is not None and frame != self.odom_frame:
             return self.refuse(f'its frame "{frame}" is not the odometry frame '
-                               f'"{self.odom_frame}" (no tf here)')
+                               f'"{self.odom_frame}" (no tf here)', asked)
         self.nav.set_goal(goal)
-        self.goal_frame = frame
+        self.goal_frame, self.goal_id = frame, asked
         now = self.now()
         if self.state is not None and now - self.odom_received <= self.values['odom_timeout']:
             _, still, walls = self.perceived(now)
@@ -200,13 +204,12 @@ class PlannerNode(Node):
         self.get_logger().info(f'new goal ({goal[0]:.2f}, {goal[1]:.2f}) in {frame}')
         self.set_status('navigating', force=True)       # the answer to this goal
 
-    def refuse(self, reason):
-        """A goal refused: say why, answer ``refused`` on ~/status, then the status in
-        force again (the current goal, if any, stands)."""
+    def refuse(self, reason, asked):
+        """The goal ``asked`` (its id) refused: say why, answer ``refused`` for it on
+        ~/status, then the status in force again (the current goal, if any, stands)."""
         self.get_logger().error(f'goal refused: {reason}; the current goal stands')
-        current = self.status
-        self.set_status('refused', force=True)
-        self.set_status(current, force=True)
+        self.status_pub.publish(String(data=status_text('refused', asked)))
+        self.set_status(self.status, force=True)
 
     def on_obstacles(self, raw):
         now = self.now()
@@ -292,6 +295,7 @@ class PlannerNode(Node):
         self.goal_frame = frame
         self.stopped = False
         if new_goal:
+            self.goal_id = goal_id(msg.header.stamp)
             self.get_logger().info(f'following an external plan of {len(points)} poses to '
                                    f'({points[-1][0]:.2f}, {points[-1][1]:.2f}) in {frame}')
 
@@ -447,11 +451,13 @@ class PlannerNode(Node):
         self.commanded = time.perf_counter()             # a tick's time runs to here
 
     def set_status(self, status, force=False):
-        """Publish ``status`` on ~/status when it changes (or when ``force``d: the answer
-        to a goal)."""
-        if force or status != self.status:
-            self.status = status
-            self.status_pub.publish(String(data=status))
+        """Publish ``status``, for the goal taken last, on ~/status (ros.goals) when it
+        changes (or when ``force``d: the answer to a goal)."""
+        self.status = status
+        text = status_text(status, self.goal_id)
+        if force or text != self.status_sent:
+            self.status_sent = text
+            self.status_pub.publish(String(data=text))
 
     def publish_views(self, decision, now):
         """The plan and the swarm at most every VIEWS_PERIOD, the guidance path when it

@@ -142,8 +142,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
             if dead:
                 raise RuntimeError(f'the planner of {dead[0]} stopped during the run: '
                                    f'{_tail(folder.name, dead[0])}')
-            done = [s.statuses[-1] in ('reached', 'blocked') if s.statuses else False
-                    for s in senders.values()]
+            done = [s.status in ('reached', 'blocked') for s in senders.values()]
             running = [b.status == 'running' for b in world.world.bodies]
             for r, d, on in zip(scn.robots, done, running):
                 if d and on:
