@@ -195,11 +195,13 @@ def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
 def test_a_search_done_but_not_yet_due_on_the_navigators_clock_is_not_asked_again():
     # the search finished in wall time, but its answer counts only from stamp + the time
     # it took on the navigator's clock: a tick before then finds the worker with nothing
-    # to run, yet the answer is in hand; it was asked for a second time
+    # to run, yet the answer is in hand; it was asked for a second time. (A replan period
+    # long enough that the answer, once taken, is not due for a replan of its own.)
     worker = GuidanceWorker(guidance_doubles.slow_search)
     asked, submit = [], worker.submit
     worker.submit = lambda r: (asked.append(r.stamp), submit(r))
-    nav = Navigator(CFG, np.random.default_rng(0), worker)
+    nav = Navigator(replace(CFG, guidance_replan_period=600.0), np.random.default_rng(0),
+                    worker)
     nav.set_goal([6.0, 0.0])
     rock = Tracks([[3.0, 0.0]], [0.5])
     try:
@@ -207,7 +209,7 @@ def test_a_search_done_but_not_yet_due_on_the_navigators_clock_is_not_asked_agai
         assert worker.wait_finished(WAIT)
         nav.tick(0.1, RobotState(0.0, 0.0, 0.0), Tracks(), rock, period=0.1)
         assert asked == [0.0] and nav.guidance.path is None
-        nav.tick(5.0, RobotState(0.0, 0.0, 0.0), Tracks(), rock, period=0.1)
+        nav.tick(30.0, RobotState(0.0, 0.0, 0.0), Tracks(), rock, period=0.1)
         assert nav.guidance.path is not None and nav.guidance.planned_at == 0.0
         assert asked == [0.0]
     finally:

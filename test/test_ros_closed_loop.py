@@ -20,6 +20,7 @@ def test_closed_loop_reaches_goal(scenario_dir, tmp_path, name):
     assert out['ticks'] > 10
     assert out['speed'] > 1.0          # simulated over wall time: lockstep outruns the clock
     rows = [line.split(',') for line in csv.read_text().splitlines()[1:]]
+    assert len(rows) > 10
     v = [float(r[4]) for r in rows]
     w = [float(r[5]) for r in rows]
     rounding = 5e-7                                   # the CSV keeps 6 decimals
@@ -42,6 +43,7 @@ def test_faults_injected_by_the_fake_world_leave_commands_safe(scenario_dir, tmp
               domain_id=next_domain(), wall_timeout=240, world_params=faults)
     assert out['status'] == 'success', out
     rows = [list(map(float, line.split(','))) for line in csv.read_text().splitlines()[1:]]
+    assert len(rows) > 10
     rounding = 5e-7                                   # the CSV keeps 6 decimals
     assert all(0.0 <= r[4] <= 0.8 + rounding and abs(r[5]) <= math.pi / 6 + rounding
                for r in rows)

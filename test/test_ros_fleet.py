@@ -187,10 +187,13 @@ def test_spsoipf_run_drives_a_fleet_with_a_planner_process_per_robot(
     from spsoipf_ros.ros.run_scenario import main
     monkeypatch.setenv('ROS_DOMAIN_ID', str(next_domain()))
     assert main([str(scenario_dir / 'fleet' / 'swap_2.yaml'), '--out', str(tmp_path)]) == 0
-    out = json.loads(capsys.readouterr().out)
+    said = capsys.readouterr().out.splitlines()        # a summary for a person
+    assert said[0].startswith('swap_2: success after') and len(said) < 12
+    assert any(line.strip().startswith('r1: success, path') for line in said)
+    out = json.loads((tmp_path / 'swap_2.json').read_text())      # the whole record
     assert out['status'] == 'success' and out['tick_ms_p50'] > 0
     assert sorted(p.name for p in tmp_path.iterdir()) == [
-        'swap_2.png', 'swap_2__r0.csv', 'swap_2__r1.csv']
+        'swap_2.json', 'swap_2.png', 'swap_2__r0.csv', 'swap_2__r1.csv']
 
 
 def test_lockstep_waits_for_every_running_robot_but_not_a_released_one(scenario_dir):

@@ -103,9 +103,14 @@ def test_corrupt_bytes_raise_value_error(where, junk, cut):
     raw[at:at + len(junk)] = junk
     raw = raw[:len(raw) - cut]
     try:
-        read_markers(bytes(raw))
-    except ValueError:
-        pass
+        fields = read_markers(bytes(raw))
+    except ValueError as exc:                    # refused, naming the topic
+        assert str(exc).startswith('obstacles: ')
+        return
+    n = len(fields)                              # or read whole: a table of equal columns
+    assert all(len(getattr(fields, k)) == n
+               for k in ('action', 'ns', 'id', 'stamp', 'x', 'y', 'scale_x'))
+    assert n <= len(raw) // 200                  # no more markers than the bytes can hold
 
 
 @pytest.mark.parametrize('raw', [b'\x00\x07\x00\x00' + bytes(8), b'\x01\x00\x00\x00' + bytes(8),

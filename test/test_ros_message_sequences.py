@@ -81,9 +81,11 @@ def test_any_message_sequence_gives_safe_commands(node, sequence):
             msg = odometry_message(*args, stamp)
             planner.on_odometry(msg)
             try:
-                convert.odometry_to_state(msg)
+                taken = convert.odometry_to_state(msg)[0]
             except ValueError:
                 assert planner.state is before               # the last good state stays
+            else:
+                assert planner.state == taken                # a good one is the state
         elif action == 'goal':
             x, y, frame = args
             planner.on_goal(goal_message(x, y, 0.0, frame, stamp))

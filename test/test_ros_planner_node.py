@@ -13,6 +13,7 @@ import yaml
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile
@@ -26,6 +27,7 @@ from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.goals import parse_status
 from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, PLANNER_NODE, default_params_file
 from spsoipf_ros.ros.planner_node import PlannerNode
+from spsoipf_ros.ros.qos import STATUS
 from spsoipf_ros.ros.send_goal import goal_message
 
 
@@ -44,8 +46,7 @@ class Probe:
                                       self.on_cmd, 10)
         self.node.create_subscription(
             String, 'spsoipf_planner/status',
-            lambda m: self.statuses.append(parse_status(m.data)[0]),
-            QoSProfile(depth=1, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL))
+            lambda m: self.statuses.append(parse_status(m.data)[0]), STATUS)
 
     def on_cmd(self, m):
         if isinstance(m, TwistStamped):
@@ -166,6 +167,7 @@ def test_goal_in_another_frame_is_refused(rig):
     planner, probe, executor = rig
     probe.send_odom()
     probe.send_goal(5.0, 0.0, frame='map')
+    assert drive(executor, probe, lambda: 'refused' in probe.statuses)
     drive(executor, probe, lambda: False, 1.0)
     assert planner.nav.goal is None and planner.status == 'idle'
     assert all(c == (0.0, 0.0) for c in probe.cmds)
@@ -207,11 +209,11 @@ def test_parameters_change_at_runtime_and_bad_ones_are_refused(rig):
 
 def test_invalid_startup_parameters_are_refused():
     with ros_context() as (context, executor, domain):
-        with pytest.raises(Exception, match='min_linear_velocity'):
+        with pytest.raises(ValueError, match='min_linear_velocity'):
             PlannerNode(context=context, parameter_overrides=[
                 Parameter('min_linear_velocity', value=0.5),
                 Parameter('max_linear_velocity', value=0.3)])
-        with pytest.raises(Exception, match='particles'):
+        with pytest.raises(ParameterException, match='particles'):
             PlannerNode(context=context, parameter_overrides=[Parameter('particles', value=0)])
 
 

@@ -14,7 +14,9 @@ import sys
 import time
 
 import numpy as np
-import yaml
+
+from spsoipf_ros.cli import console, number, overrides
+from spsoipf_ros.ros.parameters import checked_planner_values
 
 
 def _publisher(domain, tracks, rate, odom_rate, duration, seed, parent):
@@ -137,20 +139,20 @@ def run(tracks=2000, rate=20.0, odom_rate=100.0, duration=60.0, params=None, dom
                 rss_mib_each_minute=[round(float(m), 1) for _, m in memory[::60]])
 
 
+@console('spsoipf-load-bench')
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='spsoipf-load-bench', description=__doc__.splitlines()[0])
-    ap.add_argument('--tracks', type=int, default=2000)
-    ap.add_argument('--rate', type=float, default=20.0, help='track publication rate [Hz]')
-    ap.add_argument('--odom-rate', type=float, default=100.0)
-    ap.add_argument('--duration', type=float, default=60.0, help='[s] of wall time')
-    ap.add_argument('--domain', type=int, default=140)
+    ap.add_argument('--tracks', type=number(int, 0), default=2000)
+    ap.add_argument('--rate', type=number(float, 0.1, 1000.0), default=20.0,
+                    help='track publication rate [Hz]')
+    ap.add_argument('--odom-rate', type=number(float, 0.1, 1000.0), default=100.0)
+    ap.add_argument('--duration', type=number(float, 1.0), default=60.0,
+                    help='[s] of wall time')
+    ap.add_argument('--domain', type=number(int, 0, 232), default=140)
     ap.add_argument('-p', dest='params', action='append', default=[], metavar='NAME:=VALUE',
                     help='planner parameter override')
     a = ap.parse_args(argv)
-    try:
-        params = {k: yaml.safe_load(v) for k, v in (p.split(':=', 1) for p in a.params)}
-    except ValueError:
-        ap.error('-p takes NAME:=VALUE')
+    params = checked_planner_values(overrides(a.params), '-p ')
     print(json.dumps(run(a.tracks, a.rate, a.odom_rate, a.duration, params, a.domain),
                      indent=2))
     return 0

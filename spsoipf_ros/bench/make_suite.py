@@ -16,6 +16,7 @@ import yaml
 from scipy.ndimage import gaussian_filter
 
 from spsoipf_ros.bench import fleet_families
+from spsoipf_ros.cli import console, number
 from spsoipf_ros.core.scenario import cell_boxes
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
 
@@ -134,27 +135,33 @@ FAMILIES = {'static_clutter': static_clutter, 'crossing_crowd': crossing_crowd, 
 DEFAULT_FAMILIES = ('static_clutter', 'crossing_crowd')
 
 
+@console('spsoipf-make-suite')
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='spsoipf-make-suite', description=__doc__.splitlines()[0])
     ap.add_argument('--out', required=True, help='folder to write the scenario files into')
-    ap.add_argument('--count', type=int, default=10, help='scenarios per family')
-    ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument('--count', type=number(int, 1), default=10, help='scenarios per family')
+    ap.add_argument('--seed', type=number(int, 0), default=0)
     ap.add_argument('--family', action='append', choices=sorted(FAMILIES),
                     help='family to write (repeatable; default: ' + ', '.join(DEFAULT_FAMILIES)
                     + ')')
     a = ap.parse_args(argv)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    for family in a.family or DEFAULT_FAMILIES:
+    families = a.family or DEFAULT_FAMILIES
+    total, done = len(families) * a.count, 0
+    for family in families:
         k, make = list(FAMILIES).index(family), FAMILIES[family]
         rng = np.random.default_rng([a.seed, k])
         for i in range(a.count):
             name = f'{family}_{i:02d}'
             text = yaml.safe_dump(make(rng, name, i, a.count), sort_keys=False,
                                   default_flow_style=None)
-            (out / f'{name}.yaml').write_text(
-                f'# generated: spsoipf-make-suite --family {family} --seed {a.seed}\n{text}')
-            print(out / f'{name}.yaml')
+            path, part = out / f'{name}.yaml', out / f'.{name}.yaml.part'
+            part.write_text(f'# generated: spsoipf-make-suite --family {family} --seed '
+                            f'{a.seed}\n{text}')
+            part.replace(path)               # whole or not at all, whenever Ctrl-C comes
+            done += 1
+            print(f'[{done}/{total}] {path}', flush=True)
     return 0
 
 

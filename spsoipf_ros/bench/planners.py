@@ -5,10 +5,9 @@ import pathlib
 
 import yaml
 
-from spsoipf_ros.core.config import PARAMETERS, check_values
 from spsoipf_ros.ros.parameters import (
     PLANNER_NODE,
-    check_node_value,
+    checked_planner_values,
     default_params_file,
     node_section,
 )
@@ -35,26 +34,12 @@ def planner_overrides(name):
     base, _, variant = name.partition(':')
     data = yaml.safe_load(pathlib.Path(planner_file(base)).read_text())
     values = dict(node_section(data, 'spsoipf_planner'))
-    problems = {}
     for item in filter(None, variant.split(',')):
         key, eq, text = (part.strip() for part in item.partition('='))
         if not eq or not key or not text:
             raise ValueError(f'planner {name!r}: {item!r} is not param=value')
-        spec = PARAMETERS.get(key) or PLANNER_NODE.get(key)
-        if spec is None:
-            raise ValueError(f'planner {name!r}: no planner parameter {key!r}')
-        value = yaml.safe_load(text)
-        if isinstance(spec.default, float) and type(value) is int:
-            value = float(value)                      # 20 for a rate in Hz is 20.0
-        values[key] = value
-        if key in PLANNER_NODE:
-            problems[key] = check_node_value(PLANNER_NODE, key, value)
-    problems.update(check_values({k: v for k, v in values.items() if k in PARAMETERS}))
-    problems = {k: v for k, v in problems.items() if v}
-    if problems:
-        raise ValueError(f'planner {name!r}: ' + '; '.join(
-            f'{k}: {v}' for k, v in sorted(problems.items())))
-    return values
+        values[key] = yaml.safe_load(text)
+    return checked_planner_values(values, f'planner {name!r}: ')
 
 
 @functools.lru_cache(maxsize=None)

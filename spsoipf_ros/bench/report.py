@@ -12,6 +12,7 @@ from spsoipf_ros.bench.fleet_report import fleet_table
 from spsoipf_ros.bench.metrics import people_metrics, trajectory_metrics
 from spsoipf_ros.bench.planners import control_period
 from spsoipf_ros.bench.plot import plot_runs, read_trajectory
+from spsoipf_ros.cli import console
 from spsoipf_ros.core.config import PARAMETERS
 from spsoipf_ros.core.scenario import ObstacleMotion
 from spsoipf_ros.core.static_world import StaticWorld, shortest_path
@@ -309,8 +310,9 @@ def write_figures(results, out):
         plot_runs(scn, trajs, pathlib.Path(out) / f'{name}.png')
 
 
-def write_report(results, skipped, out, wall_s, jobs, perception='tracks'):
-    """Write results.csv, summary.md and the figures into ``out``; returns the summary."""
+def write_report(results, skipped, out, wall_s, jobs, perception='tracks', note=''):
+    """Write results.csv, summary.md and the figures into ``out``; returns the summary
+    (``note``, if any, after its first paragraph)."""
     out = pathlib.Path(out)
     rows = result_rows(results, out / 'trajectories', perception)
     write_csv(rows, out / 'results.csv')
@@ -321,7 +323,7 @@ def write_report(results, skipped, out, wall_s, jobs, perception='tracks'):
     text = [f'# Benchmark summary\n\n{len(rows)} runs in {wall_s:.0f} s wall with {jobs} '
             f'jobs, perception `{perception}`. Length / optimal and time are medians over '
             'the successful runs; optimal is the shortest path among the static obstacles '
-            'to the goal tolerance.\n', summary_table(rows)]
+            'to the goal tolerance.\n', *([note + '\n'] if note else []), summary_table(rows)]
     timing = timing_table(rows)
     if timing:
         text.append('\n## Control tick\n' + timing)
@@ -390,6 +392,7 @@ def oracle_table(rows, scenarios, oracle_dir):
     return '\n'.join(lines)
 
 
+@console('spsoipf-bench-vs-oracle')
 def main(argv=None):
     """``spsoipf-bench-vs-oracle SCENARIO_DIR RESULTS_DIR ORACLE_DIR``: print the oracle
     comparison of a benchmark's results.csv."""

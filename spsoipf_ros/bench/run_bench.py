@@ -15,11 +15,13 @@ import multiprocessing
 import os
 import pathlib
 import shutil
+import signal
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from spsoipf_ros.bench.planners import PLANNERS, control_period, planner_overrides
+from spsoipf_ros.cli import INTERRUPTED, console, number
 from spsoipf_ros.core.closed_loop import PERCEPTIONS
 from spsoipf_ros.core.scenario import load_scenario
 
@@ -50,6 +52,7 @@ def collect(paths):
 
 
 def _init_worker(domains):
+    signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is run_all's to handle
     _DOMAIN['id'] = domains.get()
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
@@ -126,7 +129,8 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
     run as a rosbag2 (MCAP) into out/bags/<scenario>__<planner>__s<seed>; animate:
     scenario names whose runs are also written as GIFs, out/<scenario>__<planner>__s<seed>.gif;
     the trajectories go to out/trajectories/. A run that raises is recorded with status
-    'error' and the reason."""
+    'error' and the reason. Ctrl-C runs no more: the runs under way end (a second Ctrl-C
+    stops them at once) and those done are returned. Returns (results, runs not done)."""
     traj_dir, bag_dir = pathlib.Path(out) / 'trajectories', pathlib.Path(out) / 'bags'
     traj_dir.mkdir(parents=True, exist_ok=True)
     if bags:
@@ -152,21 +156,49 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
                                 str(traj_dir / f'{name}.csv'), wall_timeout, fault,
                                 perception, realtime, bag, gif)] = (scn, label(planner, fault),
                                                                       seed)
-        for n, fut in enumerate(as_completed(futures), 1):
-            scn, planner, seed = futures[fut]
+        pending, interrupts = set(futures), 0
+        while pending:
             try:
-                outcome = fut.result()
-            except Exception as exc:          # a crashed run is a result, not the end
-                outcome = {'status': 'error', 'reason': f'{type(exc).__name__}: {exc}'}
-            results.append((scn, planner, seed, outcome))
-            if bar:
-                bar.update(n, f'{scn.name} {planner} s{seed}: {outcome["status"]}')
+                for fut in as_completed(pending):
+                    pending.discard(fut)
+                    if fut.cancelled():
+                        continue
+                    scn, planner, seed = futures[fut]
+                    try:
+                        outcome = fut.result()
+                    except Exception as exc:      # a crashed run is a result, not the end
+                        outcome = {'status': 'error',
+                                   'reason': f'{type(exc).__name__}: {exc}'}
+                    results.append((scn, planner, seed, outcome))
+                    if bar:
+                        bar.update(len(results), f'{scn.name} {planner} s{seed}: '
+                                   f'{outcome["status"]}')
+            except KeyboardInterrupt:
+                interrupts += 1
+                pending = stop(pool, pending, interrupts)
     if bar:
         bar.close()
     order = {(s.name, label(p, f), k): i for i, (_, s, p, f, k) in enumerate(tasks)}
-    return sorted(results, key=lambda r: order[(r[0].name, r[1], r[2])])
+    done = sorted(results, key=lambda r: order[(r[0].name, r[1], r[2])])
+    return done, len(tasks) - len(done)
 
 
+def stop(pool, pending, interrupts):
+    """Ctrl-C number ``interrupts`` during the runs: the first cancels those not started
+    and lets those under way end; the second ends those at once. Returns what is still to
+    wait for."""
+    if interrupts > 1:
+        for proc in multiprocessing.active_children():
+            proc.terminate()
+        pool.shutdown(wait=False, cancel_futures=True)
+        return set()
+    waiting = {f for f in pending if not f.cancel()}
+    print(f'\ninterrupted: {len(pending) - len(waiting)} runs not started; waiting for the '
+          f'{len(waiting)} under way (Ctrl-C again to stop them)', file=sys.stderr)
+    return waiting
+
+
+@console('spsoipf-bench')
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='spsoipf-bench', description=__doc__.splitlines()[0])
     ap.add_argument('scenarios', nargs='+', metavar='SCENARIO_OR_DIR')
@@ -174,8 +206,8 @@ def main(argv=None):
                     help=f'planner to run (repeatable; default all: {", ".join(PLANNERS)}); '
                     'NAME:param=value,... runs a variant (spsoipf:control_frequency=20; in '
                     'lockstep the world then steps the variant\'s control period)')
-    ap.add_argument('--seeds', type=int, default=1, help='seeds 0..N-1 (default 1)')
-    ap.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
+    ap.add_argument('--seeds', type=number(int, 1), default=1, help='seeds 0..N-1 (default 1)')
+    ap.add_argument('--jobs', type=number(int, 1), default=os.cpu_count() or 1)
     ap.add_argument('--out', required=True, help='output folder')
     ap.add_argument('--domain-base', type=int, default=int(os.environ.get(
         'SPSOIPF_BENCH_DOMAIN', '210')), help='ROS domain of the first job; job i uses base+i')
@@ -212,25 +244,24 @@ def main(argv=None):
             planner_overrides(p)
     except ValueError as exc:
         ap.error(str(exc))
-    if a.seeds < 1 or a.jobs < 1:
-        ap.error('--seeds and --jobs must be at least 1')
     if not (0 <= a.domain_base and a.domain_base + a.jobs - 1 <= 232):
         ap.error('--domain-base: domains must lie in 0..232')
     scenarios, skipped = collect(a.scenarios)
     for path, reason in skipped.items():
         print(f'skipped {path}: {reason}', file=sys.stderr)
     if not scenarios:
-        print('error: no scenario to run', file=sys.stderr)
-        return 2
+        raise ValueError('no scenario to run' + (' (each skipped, above)' if skipped else ''))
     from spsoipf_ros.bench.report import write_report
     t0 = time.monotonic()
-    results = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
-                      progress=not a.no_progress, faults=faults, perception=a.perception,
-                      realtime=a.realtime, bags=a.bag, animate=set(a.animate))
+    results, left = run_all(scenarios, planners, a.seeds, a.jobs, a.out, a.domain_base,
+                            progress=not a.no_progress, faults=faults,
+                            perception=a.perception, realtime=a.realtime, bags=a.bag,
+                            animate=set(a.animate))
+    note = f'Interrupted: {left} of {len(results) + left} runs not done.' if left else ''
     summary = write_report(results, skipped, a.out, wall_s=time.monotonic() - t0,
-                           jobs=a.jobs, perception=a.perception)
+                           jobs=a.jobs, perception=a.perception, note=note)
     print(summary)
-    return 0
+    return INTERRUPTED if left else 0
 
 
 if __name__ == '__main__':

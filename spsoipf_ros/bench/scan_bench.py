@@ -19,6 +19,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from spsoipf_ros.bench.step_timing import ROUNDS, load_core, side_by_side
+from spsoipf_ros.cli import console, number
 from spsoipf_ros.core import laser, perception
 from spsoipf_ros.core.laser import Scan
 from spsoipf_ros.core.perception import Perception
@@ -77,9 +78,11 @@ def read_scans(path, topic='/scan'):
     from rosbags.highlevel import AnyReader
     with AnyReader([pathlib.Path(path)]) as reader:
         conns = [c for c in reader.connections if c.topic == topic]
-        if not conns:
-            raise ValueError(f'{path}: no topic {topic} (has '
-                             f'{", ".join(sorted({c.topic for c in reader.connections}))})')
+        scans = sorted({c.topic for c in reader.connections
+                        if c.msgtype == 'sensor_msgs/msg/LaserScan'})
+        if not conns or conns[0].msgtype != 'sensor_msgs/msg/LaserScan':
+            raise ValueError(f'{path}: no LaserScan topic {topic}; its LaserScan topics: '
+                             f'{", ".join(scans) or "none"} (--topic)')
         for conn, _, raw in reader.messages(connections=conns):
             m = reader.deserialize(raw, conn.msgtype)
             yield Scan(np.asarray(m.ranges, dtype=float), m.angle_min, m.angle_increment,
@@ -143,9 +146,10 @@ def plot_real(p, tracks, path):
     plt.close(fig)
 
 
+@console('spsoipf-scan-bench')
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='spsoipf-scan-bench', description=__doc__.splitlines()[0])
-    ap.add_argument('--repeats', type=int, default=300)
+    ap.add_argument('--repeats', type=number(int, 1), default=300)
     ap.add_argument('--bag', help='a recorded bag with LaserScan messages')
     ap.add_argument('--topic', default='/scan')
     ap.add_argument('--out', default='.', help='folder for the real-scan figure')
@@ -156,6 +160,7 @@ def main(argv=None):
     if a.against:
         compare(a.repeats, load_core(a.against, ('laser', 'perception')))
         return
+    scans = list(read_scans(a.bag, a.topic)) if a.bag else None   # a bad bag: at once
     print('| walkers in view | grid | circles / scan | median [ms] | p99 [ms] |')
     print('|---:|---|---:|---:|---:|')
     for walkers in (0, 10, 50):
@@ -164,7 +169,7 @@ def main(argv=None):
             print(f'| {walkers} | {"yes" if grid else "no"} | {found:.1f} | {med:.2f} | '
                   f'{p99:.2f} |', flush=True)
     if a.bag:
-        p, times, tracks = track_real(read_scans(a.bag, a.topic))
+        p, times, tracks = track_real(scans)
         s = track_stats(p, tracks)
         ms = times * 1e3
         print(f'\n{len(times)} real scans: median {np.median(ms):.2f} ms, p99 '

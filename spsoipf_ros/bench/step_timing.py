@@ -30,6 +30,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from spsoipf_ros.cli import console, number
 from spsoipf_ros.core import config, planner, types
 from spsoipf_ros.core.config import PlannerConfig
 
@@ -100,21 +101,25 @@ def search_beside():
         thread.join()
 
 
+@console('spsoipf-step-bench')
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--repeats', type=int, default=200)
-    ap.add_argument('--area', type=float, default=20.0, help='side of the obstacle square [m]')
-    ap.add_argument('--particles', type=int, nargs='+', default=[16, 64, 256])
-    ap.add_argument('--obstacles', type=int, nargs='+', default=[10, 100, 1000])
+    ap = argparse.ArgumentParser(prog='spsoipf-step-bench', description=__doc__.splitlines()[0])
+    ap.add_argument('--repeats', type=number(int, 1), default=200)
+    ap.add_argument('--area', type=number(float, 0.1), default=20.0,
+                    help='side of the obstacle square [m]')
+    ap.add_argument('--particles', type=number(int, 1), nargs='+', default=[16, 64, 256])
+    ap.add_argument('--obstacles', type=number(int, 0), nargs='+', default=[10, 100, 1000])
     ap.add_argument('--beside-search', action='store_true',
                     help='time the steps while a guidance search loops in a thread')
     ap.add_argument('--loop', nargs='+', metavar='SCENARIO',
                     help='time the pure closed loop on these scenario files instead')
-    ap.add_argument('--start-delay', type=float, nargs='+', default=[0.0], metavar='S',
+    ap.add_argument('--start-delay', type=number(float, 0.0), nargs='+', default=[0.0],
+                    metavar='S',
                     help='with --loop: run each scenario with the robot starting S s late')
     ap.add_argument('--perception', choices=('tracks', 'scan', 'both'), default='tracks',
                     help='with --loop: what the planner perceives (core.closed_loop)')
-    ap.add_argument('--seeds', type=int, default=1, help='with --loop: seeds 0..N-1 each')
+    ap.add_argument('--seeds', type=number(int, 1), default=1,
+                    help='with --loop: seeds 0..N-1 each')
     ap.add_argument('--against', metavar='CHECKOUT',
                     help='time the step of this other checkout and of this one in turn')
     a = ap.parse_args(argv)

@@ -310,4 +310,4 @@ def laser_spec(v):
 
 
 def main(args=None):
-    return spin_node(FakeWorldNode, 'fake_world.yaml', args)
+    return spin_node(FakeWorldNode, 'fake_world.yaml', 'fake_world', args)

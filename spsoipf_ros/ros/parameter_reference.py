@@ -7,6 +7,7 @@ import argparse
 import pathlib
 import sys
 
+from spsoipf_ros.cli import console
 from spsoipf_ros.core.config import PARAMETERS
 from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, PLANNER_NODE
 
@@ -54,6 +55,7 @@ def reference():
                       '## `fake_world` (node `fake_world`)', '', table(FAKE_WORLD_NODE), ''])
 
 
+@console('spsoipf-param-reference')
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='spsoipf-param-reference',
                                  description=__doc__.splitlines()[0])

@@ -1,6 +1,7 @@
 """The one place that declares node parameters: descriptions and ranges from the Spec
 tables (the planner's core table plus the node-level ones here), validation with a reason,
 and the default parameter files under config/."""
+import difflib
 import math
 import pathlib
 
@@ -155,6 +156,35 @@ def check_node_value(table, name, value):
     if not spec.low <= value <= spec.high:
         return f'{value!r} is outside [{spec.low}, {spec.high}]'
     return None
+
+
+ROS_PARAMETERS = ('use_sim_time',)
+"""Parameters rclpy declares on every node that the planner's overrides may set."""
+
+
+def checked_planner_values(values, where=''):
+    """``values`` ({name: value}) for the planner node, checked before a node is made of
+    them: a whole number for a float parameter becomes a float (20 Hz is 20.0). ValueError,
+    its message prefixed by ``where``, naming every unknown name (with the nearest known
+    one) and every bad value."""
+    out, problems = {}, {}
+    for name, value in values.items():
+        spec = PARAMETERS.get(name) or PLANNER_NODE.get(name)
+        if spec is None and name not in ROS_PARAMETERS:
+            near = difflib.get_close_matches(name, [*PARAMETERS, *PLANNER_NODE], 1)
+            problems[name] = 'no such planner parameter' + (
+                f' (did you mean {near[0]}?)' if near else '')
+            continue
+        if spec is not None and isinstance(spec.default, float) and type(value) is int:
+            value = float(value)
+        out[name] = value
+        if name in PLANNER_NODE:
+            problems[name] = check_node_value(PLANNER_NODE, name, value)
+    problems.update(check_values({k: v for k, v in out.items() if k in PARAMETERS}))
+    problems = {k: v for k, v in problems.items() if v}
+    if problems:
+        raise ValueError(where + '; '.join(f'{k}: {v}' for k, v in sorted(problems.items())))
+    return out
 
 
 def validator(current, node_table, core=True):

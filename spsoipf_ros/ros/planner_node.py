@@ -207,7 +207,8 @@ class PlannerNode(Node):
     def refuse(self, reason, asked):
         """The goal ``asked`` (its id) refused: say why, answer ``refused`` for it on
         ~/status, then the status in force again (the current goal, if any, stands)."""
-        self.get_logger().error(f'goal refused: {reason}; the current goal stands')
+        stands = '; the current goal stands' if self.nav.goal is not None else ''
+        self.get_logger().error(f'goal refused: {reason}{stands}')
         self.status_pub.publish(String(data=status_text('refused', asked)))
         self.set_status(self.status, force=True)
 
@@ -364,11 +365,11 @@ class PlannerNode(Node):
                              else self.status)
         if self.state is None or now - self.odom_received > self.values['odom_timeout']:
             return self.halt('stale_input', 'no fresh odometry')
-        if self.goal_frame != self.odom_frame:
-            self.get_logger().error(f'goal refused: its frame "{self.goal_frame}" is not the '
-                                    f'odometry frame "{self.odom_frame}" (no tf here)')
+        if self.goal_frame != self.odom_frame:      # taken before odometry named its frame
             self.nav.goal = None
-            return self.halt('idle')
+            self.halt('idle')
+            return self.refuse(f'its frame "{self.goal_frame}" is not the odometry frame '
+                               f'"{self.odom_frame}" (no tf here)', self.goal_id)
         nominal = 1.0 / self.values['control_frequency']
         period = nominal if self.command_sent is None else \
             min(max(now - self.command_sent, 0.0), 2.0 * nominal)
@@ -506,4 +507,4 @@ class PlannerNode(Node):
 
 
 def main(args=None):
-    return spin_node(PlannerNode, 'planner.yaml', args)
+    return spin_node(PlannerNode, 'planner.yaml', 'planner', args)

@@ -28,9 +28,10 @@ from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
+from spsoipf_ros.cli import console, one_line, overrides
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.bag import message_class, read_bag
-from spsoipf_ros.ros.parameters import default_params_file, node_section
+from spsoipf_ros.ros.parameters import checked_planner_values, default_params_file, node_section
 from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.qos import LATCHED
 
@@ -226,6 +227,7 @@ def plot(result, path):
     plt.close(fig)
 
 
+@console('spsoipf-replay')
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='spsoipf-replay', description=__doc__.splitlines()[0])
     ap.add_argument('bag', help='rosbag2 folder (MCAP or sqlite3)')
@@ -236,21 +238,22 @@ def main(argv=None):
                     help='feed bag topic FROM as input TO (e.g. /base_scan:=/scan)')
     ap.add_argument('--out', default='replay', help='folder for commands.csv and .png')
     a = ap.parse_args(argv)
-    try:
-        params = {}
-        if a.params:
-            params.update(node_section(yaml.safe_load(pathlib.Path(a.params).read_text()),
-                                       'spsoipf_planner'))
-        params.update({k: yaml.safe_load(v) for k, v in (s.split(':=', 1) for s in a.set)})
-        remap = dict(s.split(':=', 1) for s in a.remap)
-    except (ValueError, KeyError, OSError, TypeError) as exc:
-        ap.error(f'bad --params, -p or --remap: {exc}')
+    params = {}
+    if a.params:
+        try:
+            data = yaml.safe_load(pathlib.Path(a.params).read_text())
+            params.update(node_section(data, 'spsoipf_planner'))
+        except (AttributeError, yaml.YAMLError) as exc:
+            raise ValueError(f'--params {a.params}: not a parameter file ({one_line(exc)})')
+    params = checked_planner_values({**params, **overrides(a.set)}, '--params, -p ')
+    remap = {}
+    for pair in a.remap:
+        old, sep, new = pair.partition(':=')
+        if not sep or not old.startswith('/') or not new.startswith('/'):
+            ap.error(f'--remap {pair}: expected /FROM:=/TO')
+        remap[old] = new
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-    try:
-        recorded, replayed = replay(a.bag, params, remap)
-    except (ValueError, OSError) as exc:
-        print(f'error: {exc}', file=sys.stderr)
-        return 2
+    recorded, replayed = replay(a.bag, params, remap)
     result = compare(recorded, replayed)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -26,7 +26,7 @@ from spsoipf_ros.core.closed_loop import robot_seed
 from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.ros.planner_node import DIAGNOSTIC_NAME, PlannerNode
 from spsoipf_ros.ros.qos import LATCHED
-from spsoipf_ros.ros.run_scenario import benchmark_world, overrides, planner_values
+from spsoipf_ros.ros.run_scenario import benchmark_world, planner_values, ros_parameters
 from spsoipf_ros.ros.send_goal import GoalSender
 
 PLANNER_MAIN = 'import sys; from spsoipf_ros.ros.planner_node import main; sys.exit(main())'
@@ -51,7 +51,8 @@ def _spawn(values, namespace, domain_id, folder):
     with open(stem.with_suffix('.log'), 'w') as log:     # the child keeps its own handle
         return subprocess.Popen([sys.executable, '-c', PLANNER_MAIN, '--ros-args', '-r',
                                  f'__ns:={namespace}', '--params-file', str(path)], env=env,
-                                stdout=log, stderr=subprocess.STDOUT)
+                                stdout=log, stderr=subprocess.STDOUT,
+                                start_new_session=True)   # stopped by _stop, not Ctrl-C
 
 
 def _tail(folder, robot, lines=5):
@@ -92,7 +93,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
     nodes, procs = [], []
     folder = tempfile.TemporaryDirectory(prefix='spsoipf_fleet_')
     try:
-        client = Node('spsoipf_fleet', context=context, parameter_overrides=overrides(
+        client = Node('spsoipf_fleet', context=context, parameter_overrides=ros_parameters(
             {'use_sim_time': True}))
         nodes.append(client)
         executor = SingleThreadedExecutor(context=context)
@@ -105,7 +106,7 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
             else:
                 v = {**v, 'guidance_in_background': False}
                 nodes.append(PlannerNode(context=context, namespace=f'/{r.name}',
-                                         parameter_overrides=overrides(v)))
+                                         parameter_overrides=ros_parameters(v)))
                 executor.add_node(nodes[-1])
         senders = {r.name: GoalSender(client, f'{r.name}/spsoipf_planner/status',
                                       f'{r.name}/goal_pose') for r in scn.robots}

@@ -15,7 +15,6 @@ import time
 
 import numpy as np
 import rclpy
-import yaml
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
@@ -25,18 +24,20 @@ from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from spsoipf_ros.bench.metrics import tracking_metrics
+from spsoipf_ros.cli import console, number, overrides
 from spsoipf_ros.core.closed_loop import PERCEPTIONS
 from spsoipf_ros.core.scenario import load_scenario
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.bag import Recorder
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
-from spsoipf_ros.ros.parameters import node_file_parameters
+from spsoipf_ros.ros.parameters import checked_planner_values, node_file_parameters
 from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.qos import LATCHED
 from spsoipf_ros.ros.send_goal import GoalSender
 
 
-def overrides(values):
+def ros_parameters(values):
+    """{name: value} -> [rclpy Parameter]."""
     return [Parameter(k, value=v) for k, v in values.items()]
 
 
@@ -66,7 +67,7 @@ def benchmark_world(context, scenario_path, trajectory_file, world_params=None,
                   trajectory_file=str(trajectory_file), per_goal_runs=False)
     if realtime:
         values.update(publish_rate=REALTIME_RATE)
-    return FakeWorldNode(context=context, parameter_overrides=overrides(values))
+    return FakeWorldNode(context=context, parameter_overrides=ros_parameters(values))
 
 
 def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_timeout=600.0,
@@ -92,9 +93,9 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
     try:
         world = benchmark_world(context, scenario_path, trajectory_file, world_params,
                                 realtime)
-        planner = PlannerNode(context=context, parameter_overrides=overrides(
+        planner = PlannerNode(context=context, parameter_overrides=ros_parameters(
             planner_values(scn.robots[0], seed, planner_params)))
-        client = Node('spsoipf_run', context=context, parameter_overrides=overrides(
+        client = Node('spsoipf_run', context=context, parameter_overrides=ros_parameters(
             {'use_sim_time': True}))
         nodes = [world, planner, client]
         recorder = Recorder(client, bag) if bag else None
@@ -151,12 +152,13 @@ def run(scenario_path, planner_params=None, seed=0, trajectory_file='', wall_tim
         rclpy.try_shutdown(context=context)
 
 
+@console('spsoipf-run')
 def main(args=None):
     argv = sys.argv[1:] if args is None else args
     ap = argparse.ArgumentParser(prog='spsoipf-run', description=__doc__.splitlines()[0])
     ap.add_argument('scenario', help='scenario file')
-    ap.add_argument('--seed', type=int, default=0)
-    ap.add_argument('--out', default='out', help='folder for the CSV and PNG')
+    ap.add_argument('--seed', type=number(int, 0), default=0)
+    ap.add_argument('--out', default='out', help='folder for the CSV, PNG and JSON record')
     ap.add_argument('-p', dest='params', action='append', default=[],
                     metavar='NAME:=VALUE', help='planner parameter override')
     ap.add_argument('--bag', metavar='DIR', help='record the run as a rosbag2 (MCAP) into '
@@ -166,17 +168,11 @@ def main(args=None):
     ap.add_argument('--perception', choices=PERCEPTIONS, default='tracks',
                     help='what the world tells the planner: obstacle tracks and the map '
                     '(default), only a simulated laser, or both')
+    ap.add_argument('--json', action='store_true', help='print the whole record as one JSON '
+                    'line instead of the summary')
     a = ap.parse_args(argv)
-    try:
-        params = dict(p.split(':=', 1) for p in a.params)
-    except ValueError:
-        ap.error('-p takes NAME:=VALUE')
-    params = {k: yaml.safe_load(v) for k, v in params.items()}
-    try:
-        scn = load_scenario(a.scenario)
-    except ValueError as exc:
-        print(f'error: {exc}', file=sys.stderr)
-        return 2
+    params = checked_planner_values(overrides(a.params), '-p ')
+    scn = load_scenario(a.scenario)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     csv = out / f'{scn.name}.csv'
@@ -184,53 +180,85 @@ def main(args=None):
     if scn.fleet:
         if a.bag or a.animate:
             ap.error('--bag, --animate: for a scenario with one robot')
-        return run_fleet_main(a, scn, params, csv)
-    if a.bag and pathlib.Path(a.bag).exists():
-        ap.error(f'--bag {a.bag}: already exists')
+        result = run_fleet_main(a, scn, params, csv)
+    else:
+        if a.bag and pathlib.Path(a.bag).exists():
+            ap.error(f'--bag {a.bag}: already exists')
+        result = run_one_main(a, scn, params, csv)
+    record = out / f'{scn.name}.json'
+    result['record'] = str(record)
+    record.write_text(json.dumps(result, indent=2) + '\n')
+    print(json.dumps(result) if a.json else summary(scn, result))
+    return 0 if result['status'] == 'success' else 1
+
+
+def run_one_main(a, scn, params, csv):
+    """spsoipf-run on a scenario with one robot: the record, with its picture (and GIF)."""
     recording = None
     if a.animate:
         from spsoipf_ros.bench.animate import Recording
         recording = Recording()
     result = run(a.scenario, params, a.seed, csv, world_params={'perception': a.perception},
                  bag=a.bag, record=recording)
-    result.pop('tick_late_ms')
-    result.update(tick_percentiles(result.pop('tick_ms')))
+    result.update(tick_percentiles(result['tick_ms']))
     from spsoipf_ros.bench.plot import plot_runs, read_trajectory
-    png = out / f'{scn.name}.png'
+    png = csv.with_suffix('.png')
     plot_runs(scn, {'spsoipf': read_trajectory(csv)}, png)
     result.update(trajectory=str(csv), picture=str(png))
     if recording is not None:
-        gif = out / f'{scn.name}.gif'
+        gif = csv.with_suffix('.gif')
         result['frames'] = recording.write(scn, csv, gif)
         result['animation'] = str(gif)
-    print(json.dumps(result, indent=2))
-    return 0 if result['status'] == 'success' else 1
+    return result
+
+
+def summary(scn, result):
+    """A few lines for a person: the outcome, time, path, least clearance, the tick times
+    and where the picture and the data went."""
+    def metres(v):
+        return '-' if v is None else f'{v:.2f} m'
+    lines = [f'{scn.name}: {result["status"]} after {result.get("time", 0.0):.2f} s '
+             f'(limit {scn.time_limit:g} s)']
+    robots = result.get('robots') or {'': result}
+    for name, r in robots.items():
+        lines.append(f'  {name + ": " + r["status"] + ", " if name else ""}path '
+                     f'{metres(r.get("path_length"))}, least clearance '
+                     f'{metres(r.get("min_clearance"))}')
+    if 'tick_ms_p50' in result:
+        lines.append(f'  planner tick {result["tick_ms_p50"]:.2f} ms p50, '
+                     f'{result["tick_ms_p99"]:.2f} ms p99 over {result["ticks_timed"]} ticks')
+    files = [('picture', result.get('picture')), ('animation', result.get('animation')),
+             ('bag', result.get('bag')), ('record', result['record'])]
+    files += [('trajectory', t) for t in result.get('trajectories', [result.get('trajectory')])]
+    lines += [f'  {what}: {where}' for what, where in files if where]
+    return '\n'.join(lines)
 
 
 def tick_percentiles(ticks):
-    """{'tick_ms_p50', 'tick_ms_p99'} of tick times [ms] (none without ticks)."""
+    """{'tick_ms_p50', 'tick_ms_p99', 'ticks_timed'} of tick times [ms] (none without
+    ticks)."""
     ticks = sorted(ticks)
     if not ticks:
         return {}
     return {'tick_ms_p50': round(ticks[len(ticks) // 2], 3),
-            'tick_ms_p99': round(ticks[min(len(ticks) - 1, int(0.99 * len(ticks)))], 3)}
+            'tick_ms_p99': round(ticks[min(len(ticks) - 1, int(0.99 * len(ticks)))], 3),
+            'ticks_timed': len(ticks)}
 
 
 def run_fleet_main(a, scn, params, csv):
     """spsoipf-run on a scenario with several robots: the world here, a planner process per
-    robot (ros.run_fleet); one CSV per robot, one picture of them all."""
+    robot (ros.run_fleet); one CSV per robot, one picture of them all; the record."""
     from spsoipf_ros.bench.plot import plot_runs, read_trajectory
     from spsoipf_ros.ros.run_fleet import run as run_fleet
     result = run_fleet(a.scenario, params, a.seed, csv,
                        world_params={'perception': a.perception})
-    result.update(tick_percentiles([t for robot in result.pop('ticks').values()
+    result.update(tick_percentiles([t for robot in result['ticks'].values()
                                     for t in robot]))
     files = {r.name: csv.with_name(f'{csv.stem}__{r.name}.csv') for r in scn.robots}
     png = csv.with_suffix('.png')
     plot_runs(scn, {name: read_trajectory(f) for name, f in files.items() if f.exists()}, png)
     result.update(trajectories=[str(f) for f in files.values()], picture=str(png))
-    print(json.dumps(result, indent=2))
-    return 0 if result['status'] == 'success' else 1
+    return result
 
 
 if __name__ == '__main__':

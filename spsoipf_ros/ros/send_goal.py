@@ -22,6 +22,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from std_msgs.msg import String
 
+from spsoipf_ros.cli import console
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.goals import GOAL_LATCHED, goal_id, parse_status
 from spsoipf_ros.ros.qos import STATUS
@@ -98,7 +99,7 @@ class GoalSender:
                     if accepted and goal is not None and status != 'refused':
                         return 'preempted'
                     continue
-                if status == 'refused' and not accepted:
+                if status == 'refused':        # at once, or once odometry named its frame
                     return status
                 accepted |= status == 'navigating'
                 if accepted and (status in done or not done):
@@ -137,6 +138,7 @@ def parse_args(argv):
     return a
 
 
+@console('send_goal')
 def main(args=None):
     argv = sys.argv if args is None else args
     a = parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
