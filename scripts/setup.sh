@@ -12,7 +12,7 @@ command -v "$PY" >/dev/null || PY=python3
 .venv/bin/python -m pip install -q --no-deps -e .
 # Compile the core's numba kernels into their on-disk cache now, so that the first planner,
 # worker or test on this clone loads them in milliseconds instead of compiling for seconds.
-.venv/bin/python -c 'from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.perception import Perception
-from spsoipf_ros.core.planner import warm_up
+.venv/bin/python -c 'from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.perception.pipeline import Perception
+from spsoipf_ros.core.pilot.warm import warm_up
 warm_up(PlannerConfig()); Perception.warm_up()'

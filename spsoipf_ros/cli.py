@@ -19,7 +19,7 @@ INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT, as a shell reports it)."""
 BAD_INPUT = (OSError, ValueError, yaml.YAMLError)
 """What bad input raises: files that are not there or not readable, values out of their
-range or of the wrong form (core.scenario, core.config and the parameter files raise
+range or of the wrong form (core.sim.scenario, core.method.config and the parameter files raise
 ValueError naming the field)."""
 
 

@@ -76,7 +76,7 @@ def summary_cells(summary, planner, family):
 
 def test_oracle_table_reads_arrival_times_and_ratios(scenario_dir, tmp_path):
     from spsoipf_ros.bench.report import oracle_table
-    from spsoipf_ros.core.scenario import load_scenario
+    from spsoipf_ros.core.sim.scenario import load_scenario
     scn = load_scenario(scenario_dir / 'gnron.yaml')
     t = [0.0, 5.0, 10.0]
     xs = [scn.start[0], scn.goal[0] - 1.0, scn.goal[0]]
@@ -91,7 +91,7 @@ def test_oracle_table_reads_arrival_times_and_ratios(scenario_dir, tmp_path):
 
 def test_an_oracle_run_through_an_obstacle_does_not_count():
     from spsoipf_ros.bench.report import arrival_time
-    from spsoipf_ros.core.scenario import parse_scenario
+    from spsoipf_ros.core.sim.scenario import parse_scenario
     scn = parse_scenario({'name': 'rock', 'robot': {'start': [0, 0, 0], 'radius': 0.2},
                           'goal': [4.0, 0.0],
                           'obstacles': [{'id': 'r', 'center': [2.0, 0.0], 'radius': 0.5}]})
@@ -109,8 +109,8 @@ def test_people_metrics_contact_speed_and_intimate_time_match_the_referee(tmp_pa
     # 2 * sqrt(0.9^2 - 0.75^2) / 1 m/s = 0.995 s); then the robot drives into a rock at
     # 0.5 m/s: a moving contact, as the referee reads it too
 
-    from spsoipf_ros.bench.metrics import people_metrics
-    from spsoipf_ros.core.scenario import parse_scenario
+    from spsoipf_ros.core.sim.scenario import parse_scenario
+    from spsoipf_ros.tools.metrics import people_metrics
     data = {'name': 'passing', 'robot': {'start': [0, 0, 0], 'radius': 0.2},
             'goal': [5.0, 0.0], 'obstacles': [
                 {'id': 'walker', 'center': [-3.0, 0.75], 'radius': 0.25, 'velocity': [1.0, 0]},
@@ -140,7 +140,7 @@ def test_people_metrics_contact_speed_and_intimate_time_match_the_referee(tmp_pa
 
 
 def test_command_accelerations_read_the_strictest_rate_from_the_rows():
-    from spsoipf_ros.bench.metrics import command_accelerations
+    from spsoipf_ros.tools.metrics import command_accelerations
     t = np.round(np.arange(0, 1.0001, 0.02), 6)          # rows every physics step
     v = np.zeros_like(t)
     w = np.zeros_like(t)
@@ -208,7 +208,7 @@ def test_step_bench_against_another_checkout_loads_its_own_core():
 
     from spsoipf_ros.bench.step_timing import THIS, load_core, time_step
     other = load_core(pathlib.Path(__file__).resolve().parents[1])
-    assert other.planner.__name__ == 'spsoipf_against.core.planner'
+    assert other.planner.__name__ == 'spsoipf_against.core.method.planner'
     assert other.planner is not THIS.planner
     mine, theirs = (time_step(16, 20, 3, 20.0, core=c) for c in (THIS, other))
     assert mine[2:4] == theirs[2:4] and len(mine[-1]) == len(theirs[-1]) == 3
@@ -222,7 +222,7 @@ def test_scan_bench_against_another_checkout_times_its_own_perception(capsys):
     from spsoipf_ros.bench.scan_bench import THIS, compare, time_simulated
     from spsoipf_ros.bench.step_timing import load_core
     other = load_core(pathlib.Path(__file__).resolve().parents[1], ('laser', 'perception'))
-    assert other.perception.__name__ == 'spsoipf_against.core.perception'
+    assert other.perception.__name__ == 'spsoipf_against.core.perception.pipeline'
     assert other.perception.Perception is not THIS.perception.Perception
     mine, theirs = (time_simulated(10, True, 4, core=c) for c in (THIS, other))
     assert mine[2] == theirs[2] > 5 and len(mine[-1]) == len(theirs[-1]) == 4

@@ -1,6 +1,7 @@
 """Every console script, given bad input, answers with one line saying what is wrong and
 where, and exit status 2, never a traceback; long work stops on Ctrl-C with what it has
 done written; spsoipf-run speaks to a person and keeps the record in a file."""
+import importlib
 import json
 import os
 import pathlib
@@ -11,11 +12,13 @@ import time
 
 import pytest
 import yaml
+from rclpy.serialization import serialize_message
 from ros_fixtures import next_domain
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 BIN = pathlib.Path(sys.executable).parent
-BAG = ROOT.parent / 'shared' / 'data' / 'real_scans' / 'leg_tracker_demo_stationary_simple.bag'
 
 
 @pytest.fixture(scope='module')
@@ -24,7 +27,21 @@ def files(tmp_path_factory):
     (d / 'broken.yaml').write_text('robot: [1, 2\n')
     (d / 'no_robot.yaml').write_text('name: x\ngoal: [1, 1]\n')
     (d / 'params.yaml').write_text('spsoipf_planner: {ros__parameters: [1, 2\n')
+    write_bag(d / 'laser_bag', {'/base_scan': LaserScan(), '/chatter': String(data='hi')})
     return d
+
+
+def write_bag(path, messages):
+    """A rosbag2 (MCAP) folder with one message on each topic of ``messages``."""
+    from rosbags.rosbag2 import StoragePlugin, Writer
+
+    from spsoipf_ros.tools.bag import TYPESTORE
+    with Writer(path, version=9, storage_plugin=StoragePlugin.MCAP) as writer:
+        for topic, msg in messages.items():
+            kind = type(msg)
+            msgtype = f'{kind.__module__.split(".")[0]}/msg/{kind.__name__}'
+            conn = writer.add_connection(topic, msgtype, typestore=TYPESTORE)
+            writer.write(conn, 1, bytes(serialize_message(msg)))
 
 
 def mixed():
@@ -43,7 +60,8 @@ CASES = [
     ('spsoipf-bench', ['{d}/missing.yaml', '--out', '{d}/b'], 'no scenario to run'),
     ('spsoipf-bench-vs-oracle', ['{d}', '{d}/missing', '{d}'], 'results.csv'),
     ('spsoipf-scan-bench', ['--bag', '{d}/missing'], 'missing'),
-    ('spsoipf-scan-bench', ['--bag', str(BAG), '--topic', '/nope'], 'LaserScan topics: /scan'),
+    ('spsoipf-scan-bench', ['--bag', '{d}/laser_bag', '--topic', '/chatter'],
+     'LaserScan topics: /base_scan'),
     ('spsoipf-scan-bench', ['--repeats', '-3'], '--repeats'),
     ('spsoipf-replay', ['{d}/missing'], 'missing'),
     ('spsoipf-replay', ['{d}/missing', '--params', '{d}/params.yaml'], 'params.yaml'),
@@ -64,18 +82,46 @@ CASES = [
 ]
 
 
-@pytest.mark.parametrize('script,args,says', CASES,
-                         ids=[f'{c[0]}:{i}' for i, c in enumerate(CASES)])
-def test_bad_input_gets_one_line_and_exit_status_2(files, script, args, says):
+IN_PROCESS = {
+    'spsoipf-run': 'spsoipf_ros.tools.spsoipf_run',
+    'spsoipf-bench': 'spsoipf_ros.bench.run_bench',
+    'spsoipf-bench-vs-oracle': 'spsoipf_ros.bench.report',
+    'spsoipf-scan-bench': 'spsoipf_ros.bench.scan_bench',
+    'spsoipf-replay': 'spsoipf_ros.tools.replay',
+    'spsoipf-make-suite': 'spsoipf_ros.bench.make_suite',
+    'spsoipf-step-bench': 'spsoipf_ros.bench.step_timing',
+    'spsoipf-load-bench': 'spsoipf_ros.bench.load',
+    'spsoipf-param-reference': 'spsoipf_ros.tools.parameter_reference'}
+"""The tools whose main() is called here (argparse exits, the rest returns): the nodes and
+send_goal, which start ROS from their command line, run as the installed scripts."""
+
+
+def answer(script, args, capsys):
+    """(exit status, stderr) of ``script`` given ``args``."""
+    if script in IN_PROCESS:
+        main = importlib.import_module(IN_PROCESS[script]).main
+        try:
+            code = main(args)
+        except SystemExit as exc:
+            code = exc.code
+        return code, capsys.readouterr().err
     env = dict(os.environ, ROS_DOMAIN_ID=str(next_domain()),
                ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-    env.pop('SPSOIPF_TRACEBACK', None)
-    done = subprocess.run([str(BIN / script), *(a.format(d=files) for a in args)], env=env,
-                          capture_output=True, text=True, timeout=120)
-    assert done.returncode == 2, (done.stdout, done.stderr)
-    assert 'Traceback' not in done.stderr, done.stderr
-    last = done.stderr.strip().splitlines()[-1]
-    assert last.startswith(f'{script}: error:') and says in last, done.stderr
+    done = subprocess.run([str(BIN / script), *args], env=env, capture_output=True, text=True,
+                          timeout=120)
+    return done.returncode, done.stderr
+
+
+@pytest.mark.parametrize('script,args,says', CASES,
+                         ids=[f'{c[0]}:{i}' for i, c in enumerate(CASES)])
+def test_bad_input_gets_one_line_and_exit_status_2(files, script, args, says, capsys,
+                                                   monkeypatch):
+    monkeypatch.delenv('SPSOIPF_TRACEBACK', raising=False)
+    code, err = answer(script, [a.format(d=files) for a in args], capsys)
+    assert code == 2, err
+    assert 'Traceback' not in err, err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith(f'{script}: error:') and says in last, err
 
 
 def open_field(path, name, goal):
@@ -85,21 +131,21 @@ def open_field(path, name, goal):
 
 
 def test_spsoipf_run_prints_a_summary_and_writes_the_record(tmp_path):
+    from spsoipf_ros.core.sim.scenario import load_scenario
+    from spsoipf_ros.tools.spsoipf_run import summary
     scn = open_field(tmp_path / 'hop.yaml', 'hop', [1.5, 0.0])
     env = dict(os.environ, ROS_DOMAIN_ID=str(next_domain()))
-    run = subprocess.run([str(BIN / 'spsoipf-run'), str(scn), '--out', str(tmp_path / 'out')],
-                         env=env, capture_output=True, text=True, timeout=180)
+    run = subprocess.run([str(BIN / 'spsoipf-run'), str(scn), '--out', str(tmp_path / 'out'),
+                          '--json'], env=env, capture_output=True, text=True, timeout=180)
     assert run.returncode == 0, run.stderr
-    said = run.stdout.splitlines()
-    assert said[0].startswith('hop: success after') and len(said) <= 8, run.stdout
-    assert any('least clearance' in line for line in said)
-    record = json.loads((tmp_path / 'out' / 'hop.json').read_text())
+    line, = run.stdout.splitlines()                             # one machine-readable line
+    record = json.loads(line)
+    assert record == json.loads((tmp_path / 'out' / 'hop.json').read_text())
     assert record['status'] == 'success' and len(record['tick_ms']) == record['ticks'] > 0
-    assert f'picture: {tmp_path / "out" / "hop.png"}' in run.stdout
-    again = subprocess.run([str(BIN / 'spsoipf-run'), str(scn), '--out', str(tmp_path / 'o2'),
-                            '--json'], env=env, capture_output=True, text=True, timeout=180)
-    line, = again.stdout.splitlines()                            # one machine-readable line
-    assert json.loads(line)['status'] == 'success'
+    said = summary(load_scenario(scn), record).splitlines()      # what a person is shown
+    assert said[0] == f'hop: success after {record["time"]:.2f} s (limit 30 s)'
+    assert len(said) <= 8 and any('least clearance' in s for s in said)
+    assert f'  picture: {tmp_path / "out" / "hop.png"}' in said
 
 
 def test_ctrl_c_stops_the_bench_with_the_runs_done_written(tmp_path):

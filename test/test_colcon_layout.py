@@ -8,7 +8,10 @@ import sys
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-EXECUTABLES = ['planner', 'fake_world', 'send_goal', 'run_scenario', 'step_bench']
+EXECUTABLES = ['planner', 'fake_world', 'send_goal', 'spsoipf-run', 'spsoipf-replay',
+               'spsoipf-param-reference', 'spsoipf-bench', 'spsoipf-bench-vs-oracle',
+               'spsoipf-make-suite', 'spsoipf-step-bench', 'spsoipf-scan-bench',
+               'spsoipf-load-bench']
 
 
 @pytest.fixture(scope='module')
@@ -19,7 +22,8 @@ def install(tmp_path_factory):
     ws = tmp_path_factory.mktemp('ws')
     src = ws / 'src' / 'spsoipf_ros'
     shutil.copytree(ROOT, src, ignore=shutil.ignore_patterns(
-        '.git', 'build', 'install', 'log', 'out', '*.egg-info', '__pycache__', '.*cache'))
+        '.git', '.venv', 'build', 'install', 'log', 'out', '*.egg-info', '__pycache__',
+        '.*cache'))
     subprocess.run([colcon, 'build', '--base-paths', 'src'], cwd=ws, check=True,
                    capture_output=True, text=True, timeout=300)
     return ws / 'install' / 'spsoipf_ros'
@@ -31,6 +35,8 @@ def env_for(prefix):
 
 
 def test_executables_where_ros2_run_looks(install):
+    installed = sorted(p.name for p in (install / 'lib' / 'spsoipf_ros').iterdir())
+    assert installed == sorted(EXECUTABLES)               # one name each, no other
     for name in EXECUTABLES:
         exe = install / 'lib' / 'spsoipf_ros' / name
         assert exe.is_file() and os.access(exe, os.X_OK), exe

@@ -5,12 +5,12 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from spsoipf_ros.core.braking import holds_at_rest, passes, safe_command, safety_problem
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.costs import Problem, evaluate, struck_at_rest
-from spsoipf_ros.core.kinematics import braking_sequences
-from spsoipf_ros.core.planner import plan
-from spsoipf_ros.core.types import RobotState, Tracks
+from spsoipf_ros.core.base.kinematics import braking_sequences
+from spsoipf_ros.core.base.types import RobotState, Tracks
+from spsoipf_ros.core.method.braking import holds_at_rest, passes, safe_command, safety_problem
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.method.costs import Problem, evaluate, struck_at_rest
+from spsoipf_ros.core.method.planner import plan
 
 BLIND = ['attraction', 'speed', 'heading']
 """An objective that ignores obstacles: what the check alone does shows."""

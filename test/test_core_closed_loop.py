@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.closed_loop import run
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.faults import Faults
-from spsoipf_ros.core.scenario import load_scenario
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.sim.closed_loop import run
+from spsoipf_ros.core.sim.faults import Faults
+from spsoipf_ros.core.sim.scenario import load_scenario
 
 
 @pytest.mark.parametrize('name', ['static_circles', 'crossing_walker', 'headon_walker',

@@ -4,10 +4,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.costs import Problem, evaluate
-from spsoipf_ros.core.potentials import clearance, repulsive_potential
-from spsoipf_ros.core.types import Tracks
+from spsoipf_ros.core.base.types import Tracks
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.method.costs import Problem, evaluate
+from spsoipf_ros.core.method.potentials import clearance, repulsive_potential
 
 
 def problem(seed, n_tracks=40, **cfg):

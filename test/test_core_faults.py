@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.faults import Faults
+from spsoipf_ros.core.sim.faults import Faults
 
 
 def test_no_fault_passes_everything_through_at_once():

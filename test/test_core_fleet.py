@@ -3,12 +3,12 @@ the pure closed loop of a fleet."""
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.closed_loop import run, run_fleet
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.intents import PATH_STEPS, Intent, IntentBoard
-from spsoipf_ros.core.scenario import ScenarioError, load_scenario, parse_scenario
-from spsoipf_ros.core.types import PATH_DT, Tracks, concat_tracks
-from spsoipf_ros.core.world import World
+from spsoipf_ros.core.base.types import PATH_DT, Tracks, concat_tracks
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.pilot.intents import PATH_STEPS, Intent, IntentBoard
+from spsoipf_ros.core.sim.closed_loop import run, run_fleet
+from spsoipf_ros.core.sim.scenario import ScenarioError, load_scenario, parse_scenario
+from spsoipf_ros.core.sim.world import World
 
 TWO = {'name': 'two', 'robots': [
     {'name': 'r0', 'start': [0, 0, 0], 'goal': [4, 0], 'radius': 0.2},
@@ -92,7 +92,7 @@ def test_an_arrived_robot_parks_and_is_an_obstacle():
 def test_a_robot_parked_at_its_goal_says_no_more_intents():
     # it plans no more once parked, as a planner node that stopped publishes nothing; its
     # last plan, stamped anew each tick, had its peers predict it driving on for ever
-    from spsoipf_ros.core.closed_loop import _Driver
+    from spsoipf_ros.core.sim.closed_loop import _Driver
     scn = parse_scenario(two())
     world = World(scn)
     driver = _Driver(scn.robots[0], PlannerConfig(), 0, None, True)
@@ -116,7 +116,7 @@ def crossing_peers(n, behind=False):
 
 
 def test_the_roundabout_aims_right_of_where_peers_cross_the_course():
-    from spsoipf_ros.core.intents import ROUNDABOUT_EXIT, roundabout_point
+    from spsoipf_ros.core.pilot.intents import ROUNDABOUT_EXIT, roundabout_point
     here, goal = np.zeros(2), np.array([5.0, 0.0])
     point = roundabout_point(here, goal, crossing_peers(2), 1.5)
     assert point is not None
@@ -227,7 +227,7 @@ def test_the_priority_rule_breaks_a_perfectly_symmetric_swap(scenario_dir):
 
 
 def test_names_sort_with_numbers_by_value():
-    from spsoipf_ros.core.intents import has_priority
+    from spsoipf_ros.core.pilot.intents import has_priority
     assert has_priority('r2', 'r10') and not has_priority('r10', 'r2')
     assert has_priority('a1', 'b0') and not has_priority('r1', 'r1')
 
@@ -245,7 +245,7 @@ def test_a_peer_with_lower_priority_is_predicted_standing_but_not_at_the_goal():
 
 
 def test_a_robots_laser_sees_the_other_robots():
-    from spsoipf_ros.core.laser import LaserPose, LaserSpec
+    from spsoipf_ros.core.perception.laser import LaserPose, LaserSpec
     data = two()
     data['robots'][1].update(start=[3.0, 0.0, 0.0])
     world = World(parse_scenario(data))
@@ -274,8 +274,8 @@ def test_the_braking_check_also_takes_a_peer_standing_whatever_its_intent_says()
     # r1 stands 0.75 m ahead of r0, which drives at it at 0.6 m/s; r1's intent says it is
     # leaving sideways at 0.8 m/s. Trusting the intent, braking from full speed would pass;
     # a robot may stop at any time, so the check also takes r1 where it is, and r0 slows
-    from spsoipf_ros.core.braking import passes, safety_problem
-    from spsoipf_ros.core.costs import Problem
+    from spsoipf_ros.core.method.braking import passes, safety_problem
+    from spsoipf_ros.core.method.costs import Problem
     cfg = PlannerConfig()
     board = IntentBoard('r0')
     times = np.arange(20) * 0.1

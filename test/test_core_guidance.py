@@ -4,13 +4,13 @@ import math
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.closed_loop import run
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.guidance import BRUTE_FORCE, MIN_REPLAN, Guidance, drift, world_from
-from spsoipf_ros.core.navigator import Navigator
-from spsoipf_ros.core.scenario import load_scenario, parse_scenario
-from spsoipf_ros.core.tracking import TrackTable
-from spsoipf_ros.core.types import RobotState, Tracks, concat_tracks
+from spsoipf_ros.core.base.types import RobotState, Tracks, concat_tracks
+from spsoipf_ros.core.guidance.replan import BRUTE_FORCE, MIN_REPLAN, Guidance, drift, world_from
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.perception.tracking import TrackTable
+from spsoipf_ros.core.pilot.navigator import Navigator
+from spsoipf_ros.core.sim.closed_loop import run
+from spsoipf_ros.core.sim.scenario import load_scenario, parse_scenario
 
 CFG = PlannerConfig()
 
@@ -80,7 +80,7 @@ def test_a_robot_held_by_something_moving_near_it_waits_instead_of_giving_up():
     """Boxed in by a ring of pillars, the robot gives its goal up after blocked_timeout;
     with a walker pacing beside it (within WAIT_NEAR) it keeps waiting; with the walker
     farther off it gives up as before."""
-    from spsoipf_ros.core.navigator import WAIT_NEAR
+    from spsoipf_ros.core.pilot.navigator import WAIT_NEAR
     cfg = CFG.with_values(blocked_timeout=2.0)
     ring = np.array([[1.2 * math.cos(a), 1.2 * math.sin(a)]
                      for a in np.linspace(0, 2 * math.pi, 16, endpoint=False)])
@@ -104,8 +104,8 @@ def test_a_swarm_collapsed_onto_standing_still_is_sown_afresh_only_while_stalled
     """Every particle on the stop command, none moving: while the robot stands without
     progress for RESOW_AFTER the swarm is sown afresh; moving, or before that, it is kept
     as it is (a swarm sown every tick would dither)."""
-    from spsoipf_ros.core.navigator import COLLAPSED, RESOW_AFTER
-    from spsoipf_ros.core.swarm import Swarm
+    from spsoipf_ros.core.method.swarm import Swarm
+    from spsoipf_ros.core.pilot.navigator import COLLAPSED, RESOW_AFTER
 
     def collapsed(n=CFG.particles):
         at = np.tile([-CFG.limits.low[0] / (CFG.limits.high[0] - CFG.limits.low[0]), 0.5],
@@ -134,7 +134,7 @@ def test_the_recovery_turns_towards_the_path_in_sight_not_the_target_behind_a_bl
     ``barn_scattered_20`` left one, which then stood until it gave up): the plan itself
     turns it left, the heading term facing the point of the path it can drive to (facing
     the target, it stood), and so does the recovery rotation."""
-    from spsoipf_ros.core.map_field import MapField
+    from spsoipf_ros.core.guidance.map_field import MapField
     scn = load_scenario(scenario_dir / 'barn_scattered' / 'barn_scattered_20.yaml')
     walls = MapField.from_grid_map(scn.map)
     nav = Navigator(CFG, np.random.default_rng(0))
@@ -152,8 +152,8 @@ def test_a_stalled_robot_within_the_margin_of_a_wall_turns_away_from_it_first():
     # facing north-east along the wall towards its goal: every rollout meets the barrier.
     # Stalled for a third of blocked_timeout it turns to the way its clearance grows
     # (south, to its right), not later to the path it already faces
-    from spsoipf_ros.core.map_field import MapField
-    from spsoipf_ros.core.scenario import GridMap
+    from spsoipf_ros.core.guidance.map_field import MapField
+    from spsoipf_ros.core.sim.scenario import GridMap
     occupied = np.zeros((80, 160), bool)
     occupied[45:, :] = True                                       # y >= 0.25 m
     walls = MapField.from_grid_map(GridMap(occupied, 0.05, np.array([-2.0, -2.0])))
@@ -237,7 +237,7 @@ def test_drift_is_the_farthest_a_disc_moved_or_grew_with_or_without_a_tree(count
 def test_walls_that_come_across_a_path_planned_without_any_make_it_replan():
     # a straight path planned before the map came: the wall crosses its one leg, away from
     # its corners (a first search asked for as the goal came, before the map)
-    from spsoipf_ros.core.map_field import MapField
+    from spsoipf_ros.core.guidance.map_field import MapField
     occupied = np.zeros((40, 40), bool)
     occupied[:, 19:21] = True                                  # a wall along x = 0
     walls = MapField(occupied, 0.1, (-2.0, -2.0))

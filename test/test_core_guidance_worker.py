@@ -9,20 +9,27 @@ from dataclasses import replace
 import guidance_doubles
 import numpy as np
 
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.guidance import search
-from spsoipf_ros.core.guidance_worker import NICENESS, GuidanceWorker, Request, Result
-from spsoipf_ros.core.map_field import MapField
-from spsoipf_ros.core.navigator import Navigator
-from spsoipf_ros.core.scenario import load_scenario
-from spsoipf_ros.core.static_world import StaticWorld
-from spsoipf_ros.core.types import RobotState, Tracks
-from spsoipf_ros.core.world import World
+from spsoipf_ros.core.base.types import RobotState, Tracks
+from spsoipf_ros.core.guidance.map_field import MapField
+from spsoipf_ros.core.guidance.replan import search
+from spsoipf_ros.core.guidance.static_world import StaticWorld
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.pilot.navigator import Navigator
+from spsoipf_ros.core.pilot.worker import NICENESS, GuidanceWorker, Request, Result
+from spsoipf_ros.core.sim.scenario import load_scenario
+from spsoipf_ros.core.sim.world import World
 
 CFG = PlannerConfig()
 WAIT = 30.0
 """Longest wait [s] of wall time for the worker (its process starts slowly on a loaded
 machine); the loops end as soon as it answers."""
+
+
+QUIET = replace(CFG, guidance_replan_period=600.0, blocked_timeout=600.0)
+"""A navigator that replans only when asked, new goal or answer: no periodic replan, and no
+recovery of a robot that never moves (these tests' robots stand still while their ticks'
+clock runs ahead of the wall's; on a loaded machine a third of blocked_timeout passed
+before the worker's first answer, and the recovery rightly asked for another)."""
 
 
 def request(stamp, goal, world=None):
@@ -168,14 +175,11 @@ def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
 
 def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
     # plan_ahead hands the search over with the goal; the ticks meanwhile ask for no other
-    # (none runs twice for one world) and take it up when it is done. The ticks' clock
-    # runs ahead of the wall's: on a loaded machine the search came back older than
-    # guidance_replan_period, rightly asked for again at once, so that is long here
+    # (none runs twice for one world) and take it up when it is done (QUIET: see there)
     worker = GuidanceWorker(guidance_doubles.slow_search)
     asked, submit = [], worker.submit
     worker.submit = lambda r: (asked.append(r.stamp), submit(r))
-    nav = Navigator(replace(CFG, guidance_replan_period=600.0), np.random.default_rng(0),
-                    worker)
+    nav = Navigator(QUIET, np.random.default_rng(0), worker)
     nav.set_goal([6.0, 0.0])
     rock = Tracks([[3.0, 0.0]], [0.5])
     try:
@@ -195,13 +199,11 @@ def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
 def test_a_search_done_but_not_yet_due_on_the_navigators_clock_is_not_asked_again():
     # the search finished in wall time, but its answer counts only from stamp + the time
     # it took on the navigator's clock: a tick before then finds the worker with nothing
-    # to run, yet the answer is in hand; it was asked for a second time. (A replan period
-    # long enough that the answer, once taken, is not due for a replan of its own.)
+    # to run, yet the answer is in hand; it was asked for a second time (QUIET: see there)
     worker = GuidanceWorker(guidance_doubles.slow_search)
     asked, submit = [], worker.submit
     worker.submit = lambda r: (asked.append(r.stamp), submit(r))
-    nav = Navigator(replace(CFG, guidance_replan_period=600.0), np.random.default_rng(0),
-                    worker)
+    nav = Navigator(QUIET, np.random.default_rng(0), worker)
     nav.set_goal([6.0, 0.0])
     rock = Tracks([[3.0, 0.0]], [0.5])
     try:

@@ -1,7 +1,7 @@
 """The compiled filter steps against the textbook matrix forms of the Kalman filter."""
 import numpy as np
 
-from spsoipf_ros.core.kalman_filter import correct, innovations, mahalanobis, predict
+from spsoipf_ros.core.perception.kalman_filter import correct, innovations, mahalanobis, predict
 
 H = np.eye(2, 4)
 

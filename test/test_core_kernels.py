@@ -1,13 +1,13 @@
-"""The compiled loops of core.kernels against array formulas written out here, and the
+"""The compiled loops of core.base.kernels against array formulas written out here, and the
 plain-Python fallback (no numba) against the compiled code."""
 import math
 
 import numpy as np
 import pytest
 
-from spsoipf_ros.core import kernels
-from spsoipf_ros.core.map_field import MapField
-from spsoipf_ros.core.static_world import CostToGo, StaticWorld
+from spsoipf_ros.core.base import kernels
+from spsoipf_ros.core.guidance.map_field import MapField
+from spsoipf_ros.core.guidance.static_world import CostToGo, StaticWorld
 
 
 def scene(seed, n=12, k=8, m=5):
@@ -111,7 +111,7 @@ def test_mean_to_end_and_first_within():
 
 @pytest.mark.parametrize('seed', range(2))
 def test_the_plain_python_fallback_gives_what_the_compiled_code_gives(seed):
-    """Without numba, core.compiled.jit leaves the functions as they are written."""
+    """Without numba, core.base.compiled.jit leaves the functions as they are written."""
     rng, x, y, ox, oy, radii = scene(seed)
     c = kernels.disc_clearances(x, y, ox, oy, radii)
     for name, args in [('disc_clearances', (x, y, ox, oy, radii)),

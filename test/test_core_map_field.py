@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 from scipy.ndimage import distance_transform_edt
 
-from spsoipf_ros.core.map_field import FINE, MapField, squared_distances
-from spsoipf_ros.core.static_world import StaticWorld
+from spsoipf_ros.core.guidance.map_field import FINE, MapField, squared_distances
+from spsoipf_ros.core.guidance.static_world import StaticWorld
 
 
 def field(seed=0, res=0.15):

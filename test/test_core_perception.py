@@ -6,12 +6,12 @@ import math
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.kalman_tracker import KalmanTracker, TrackerConfig, duplicates
-from spsoipf_ros.core.laser import LaserPose, LaserSpec, Scan, cast
-from spsoipf_ros.core.local_map import LocalMap, LocalMapConfig, pass_beams
-from spsoipf_ros.core.perception import Perception
-from spsoipf_ros.core.pose_history import PoseHistory
-from spsoipf_ros.core.segmentation import (
+from spsoipf_ros.core.perception.kalman_tracker import KalmanTracker, TrackerConfig, duplicates
+from spsoipf_ros.core.perception.laser import LaserPose, LaserSpec, Scan, cast
+from spsoipf_ros.core.perception.local_map import LocalMap, LocalMapConfig, pass_beams
+from spsoipf_ros.core.perception.pipeline import Perception
+from spsoipf_ros.core.perception.pose_history import PoseHistory
+from spsoipf_ros.core.perception.segmentation import (
     SegmentationConfig,
     circles,
     median_ranges,
@@ -141,7 +141,7 @@ def test_a_near_walker_at_three_centimetres_of_noise_is_one_circle():
 
 
 def test_the_levels_groups_are_cut_at_are_medians_that_keep_edges():
-    """core.segmentation.median_ranges (compiled and not) against np.median over the
+    """core.perception.segmentation.median_ranges (compiled and not) against np.median over the
     returns within the arc, on ranges with steps and missing beams."""
     rng = np.random.default_rng(3)
     beams = np.sort(rng.choice(400, 300, replace=False))
@@ -181,8 +181,8 @@ def cut_at_peaks(r, s, e, shortest, prominence):
 
 
 def test_groups_are_cut_at_every_peak_between_two_objects():
-    """core.segmentation.split_at_peaks (compiled, and uncompiled) against the rule written
-    out recursively, on random ranges of one to four valleys (objects) per group."""
+    """core.perception.segmentation.split_at_peaks (compiled, and uncompiled) against the rule
+    written out recursively, on random ranges of one to four valleys (objects) per group."""
     rng, cuts = np.random.default_rng(5), 0
     for _ in range(200):
         r = np.concatenate([2.0 + rng.uniform(0.0, 0.3) * np.linspace(-1, 1, n) ** 2
@@ -280,8 +280,8 @@ def test_moving_ids_name_the_tracks_that_move():
 
 
 def test_a_track_inside_a_better_one_is_a_duplicate_unless_both_pass_each_other():
-    """core.kalman_tracker.duplicates (compiled, and uncompiled) against the rule written
-    out with numpy over all pairs, on random tracks crowded in a 2 m square."""
+    """core.perception.kalman_tracker.duplicates (compiled, and uncompiled) against the rule
+    written out with numpy over all pairs, on random tracks crowded in a 2 m square."""
     rng, found, passed = np.random.default_rng(4), 0, 0
     for _ in range(200):
         n = int(rng.integers(0, 12))
@@ -553,7 +553,7 @@ def test_laser_mounting_pose():
                                          (2 * np.pi / 90, -3.02, -2.97),
                                          (4.0 / 90, -2.95, -3.0)])
 def test_the_free_space_pass_lowers_the_cells_each_one_s_nearest_beam_passed(inc, x0, y0):
-    """core.local_map.pass_beams (compiled, with its own atan2, walking along the rows)
+    """core.perception.local_map.pass_beams (compiled, with its own atan2, walking along the rows)
     against the rule written out with numpy in float64, for lasers with a blind side
     narrower and wider than half a turn, one that sees all round and a grid whose middle
     row runs through the laser; cells within 1e-6 beams of a tie are left out."""

@@ -8,11 +8,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.kinematics import Limits, arc_step, pursuit, ramp, rollout
-from spsoipf_ros.core.planner import plan
-from spsoipf_ros.core.swarm import evolutionary_factor
-from spsoipf_ros.core.types import RobotState, Tracks
+from spsoipf_ros.core.base.kinematics import Limits, arc_step, pursuit, ramp, rollout
+from spsoipf_ros.core.base.types import RobotState, Tracks
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.method.planner import plan
+from spsoipf_ros.core.method.swarm import evolutionary_factor
 
 CFG = PlannerConfig()
 
@@ -24,8 +24,8 @@ def field(n=5, seed=0):
 
 
 def test_core_does_not_import_rclpy():
-    code = ('import sys, spsoipf_ros.core.planner, spsoipf_ros.core.closed_loop, '
-            'spsoipf_ros.core.scenario; '
+    code = ('import sys, spsoipf_ros.core.method.planner, spsoipf_ros.core.sim.closed_loop, '
+            'spsoipf_ros.core.sim.scenario; '
             'bad = [m for m in sys.modules if m.split(".")[0] in '
             '("rclpy", "geometry_msgs", "nav_msgs", "visualization_msgs")]; '
             'print(bad); sys.exit(1 if bad else 0)')
@@ -40,13 +40,16 @@ def test_warm_up_compiles_every_kernel_a_run_calls():
     compiled them already."""
     code = """if True:
         from pathlib import Path
-        from spsoipf_ros.core import (kalman_tracker, kernels, kinematics, local_map,
-                                      map_field, segmentation, swarm, tracking)
-        from spsoipf_ros.core.closed_loop import run
-        from spsoipf_ros.core.config import PlannerConfig
-        from spsoipf_ros.core.perception import Perception
-        from spsoipf_ros.core.planner import warm_up
-        from spsoipf_ros.core.scenario import load_scenario
+        from spsoipf_ros.core.base import kernels, kinematics
+        from spsoipf_ros.core.guidance import map_field
+        from spsoipf_ros.core.method import swarm
+        from spsoipf_ros.core.perception import (kalman_tracker, local_map, segmentation,
+                                                 tracking)
+        from spsoipf_ros.core.sim.closed_loop import run
+        from spsoipf_ros.core.method.config import PlannerConfig
+        from spsoipf_ros.core.perception.pipeline import Perception
+        from spsoipf_ros.core.pilot.warm import warm_up
+        from spsoipf_ros.core.sim.scenario import load_scenario
         def signatures():
             return {(m.__name__, n): len(getattr(m, n).signatures)
                     for m in (kalman_tracker, kernels, kinematics, local_map, map_field,
@@ -258,7 +261,7 @@ def test_pursuit_along_a_path_keeps_to_it_round_a_bend_and_stops_at_its_end():
 
 
 def test_dead_reckoning_carries_a_delayed_pose_by_the_commands_sent_since():
-    from spsoipf_ros.core.kinematics import dead_reckon
+    from spsoipf_ros.core.base.kinematics import dead_reckon
     pose = np.array([1.0, 2.0, 0.0])
     # standing still, then 0.8 m/s straight from t = 10.1 s: at 10.4 s, 0.24 m on
     sent = [(9.9, 0.0, 0.0), (10.1, 0.8, 0.0), (10.2, 0.8, 0.0), (10.3, 0.8, 0.0)]
@@ -301,8 +304,8 @@ def test_a_robot_facing_a_block_turns_to_the_path_in_sight_not_to_a_target_behin
     # turning back round it (its farthest point in sight behind the robot, to the left):
     # facing the target, every way forward meets the block and turning away costs heading,
     # so the robot stood; facing the point in sight, it turns towards it
-    from spsoipf_ros.core.map_field import MapField
-    from spsoipf_ros.core.scenario import GridMap
+    from spsoipf_ros.core.guidance.map_field import MapField
+    from spsoipf_ros.core.sim.scenario import GridMap
     occupied = np.zeros((40, 40), bool)
     occupied[:, 23:27] = True                              # x in [0.3, 0.7] m
     walls = MapField.from_grid_map(GridMap(occupied, 0.1, np.array([-2.0, -2.0])))

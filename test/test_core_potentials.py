@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.influence import influence_distance
-from spsoipf_ros.core.potentials import (
+from spsoipf_ros.core.method.influence import influence_distance
+from spsoipf_ros.core.method.potentials import (
     attractive_force,
     attractive_potential,
     repulsive_force,

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.static_world import StaticWorld, route, shortest_path
+from spsoipf_ros.core.guidance.static_world import StaticWorld, route, shortest_path
 
 NO_BOXES = np.zeros((0, 4))
 

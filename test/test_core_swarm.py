@@ -4,11 +4,11 @@ which tracks the swarm is scored against."""
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.costs import Problem, evaluate
-from spsoipf_ros.core.planner import plan, select_tracks
-from spsoipf_ros.core.swarm import Swarm, adaptive_inertia, init_swarm, move, remember
-from spsoipf_ros.core.types import RobotState, Tracks
+from spsoipf_ros.core.base.types import RobotState, Tracks
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.method.costs import Problem, evaluate
+from spsoipf_ros.core.method.planner import plan, select_tracks
+from spsoipf_ros.core.method.swarm import Swarm, adaptive_inertia, init_swarm, move, remember
 
 CFG = PlannerConfig(braking_check=False)
 

@@ -6,10 +6,10 @@ import math
 import numpy as np
 import pytest
 
-from spsoipf_ros.core.config import PlannerConfig
-from spsoipf_ros.core.costs import TERMS, Batch, Problem
-from spsoipf_ros.core.planner import preferred_speed
-from spsoipf_ros.core.types import RobotState, Tracks
+from spsoipf_ros.core.base.types import RobotState, Tracks
+from spsoipf_ros.core.method.config import PlannerConfig
+from spsoipf_ros.core.method.costs import TERMS, Batch, Problem
+from spsoipf_ros.core.method.planner import preferred_speed
 
 W_MAX = math.pi / 6
 

@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from spsoipf_ros.core.tracking import HISTORY, TrackTable
+from spsoipf_ros.core.perception.tracking import HISTORY, TrackTable
 
 
 def test_constant_velocity_tracks_are_exact_in_one_batch():

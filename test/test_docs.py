@@ -3,7 +3,7 @@ commit hashes in the pages (a figure names the command that made it, not a commi
 import pathlib
 import re
 
-from spsoipf_ros.ros.parameter_reference import main, reference
+from spsoipf_ros.tools.parameter_reference import main, reference
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HASH = re.compile(r'\b(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}\b')

@@ -10,12 +10,12 @@ from rclpy.serialization import deserialize_message
 from ros_fixtures import next_domain, ros_context
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 
-from spsoipf_ros.bench.animate import animate, frame_times
-from spsoipf_ros.bench.plot import read_trajectory
-from spsoipf_ros.core.scenario import load_scenario
-from spsoipf_ros.ros.bag import TYPESTORE, bag_topics, message_class, read_bag
-from spsoipf_ros.ros.replay import compare, replay
-from spsoipf_ros.ros.run_scenario import run
+from spsoipf_ros.core.sim.scenario import load_scenario
+from spsoipf_ros.tools.animate import animate, frame_times
+from spsoipf_ros.tools.bag import TYPESTORE, bag_topics, message_class, read_bag
+from spsoipf_ros.tools.plot import read_trajectory
+from spsoipf_ros.tools.replay import compare, replay
+from spsoipf_ros.tools.run_scenario import run
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 INLINE = {'guidance_in_background': False}

@@ -6,8 +6,8 @@ import pytest
 from referee import ONE_STEP, referee
 from ros_fixtures import next_domain
 
-from spsoipf_ros.bench.metrics import command_accelerations
-from spsoipf_ros.ros.run_scenario import run
+from spsoipf_ros.tools.metrics import command_accelerations
+from spsoipf_ros.tools.run_scenario import run
 
 
 @pytest.mark.parametrize('name', ['static_circles', 'crossing_walker', 'headon_walker',

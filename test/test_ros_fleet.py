@@ -24,7 +24,7 @@ from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.goals import goal_id, status_text, subscribe_goals
 from spsoipf_ros.ros.planner_node import PlannerNode
 from spsoipf_ros.ros.qos import STATUS
-from spsoipf_ros.ros.run_fleet import run
+from spsoipf_ros.tools.run_fleet import run
 
 
 def names(node):
@@ -184,7 +184,7 @@ def test_send_goal_takes_a_namespace():
 
 def test_spsoipf_run_drives_a_fleet_with_a_planner_process_per_robot(
         scenario_dir, tmp_path, capsys, monkeypatch):
-    from spsoipf_ros.ros.run_scenario import main
+    from spsoipf_ros.tools.spsoipf_run import main
     monkeypatch.setenv('ROS_DOMAIN_ID', str(next_domain()))
     assert main([str(scenario_dir / 'fleet' / 'swap_2.yaml'), '--out', str(tmp_path)]) == 0
     said = capsys.readouterr().out.splitlines()        # a summary for a person

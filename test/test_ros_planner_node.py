@@ -21,7 +21,7 @@ from ros_fixtures import planner_rig, ros_context, spin_until
 from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
-from spsoipf_ros.core.config import PARAMETERS
+from spsoipf_ros.core.method.config import PARAMETERS
 from spsoipf_ros.ros import cdr_writer, convert
 from spsoipf_ros.ros.fake_world_node import FakeWorldNode
 from spsoipf_ros.ros.goals import parse_status
@@ -221,7 +221,7 @@ def test_config_files_cover_every_parameter_with_valid_values():
     planner = yaml.safe_load(open(default_params_file('planner.yaml')))
     values = planner['/**/spsoipf_planner']['ros__parameters']
     assert set(values) == set(PARAMETERS) | set(PLANNER_NODE)
-    from spsoipf_ros.core.config import PlannerConfig
+    from spsoipf_ros.core.method.config import PlannerConfig
     PlannerConfig(**{k: values[k] for k in PARAMETERS})
     world = yaml.safe_load(open(default_params_file('fake_world.yaml')))
     assert set(world['/**/fake_world']['ros__parameters']) == set(FAKE_WORLD_NODE)

@@ -13,10 +13,10 @@ from ros_fixtures import next_domain, planner_rig, spin_until
 from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import MarkerArray
 
-from spsoipf_ros.core.laser import LaserSpec
+from spsoipf_ros.core.perception.laser import LaserSpec
 from spsoipf_ros.ros import convert
-from spsoipf_ros.ros.run_scenario import run
 from spsoipf_ros.ros.send_goal import goal_message
+from spsoipf_ros.tools.run_scenario import run
 
 SPEC = LaserSpec(noise=0.0)
 
@@ -157,7 +157,7 @@ def test_closed_loop_through_the_laser_alone(scenario_dir, tmp_path):
 
 
 def test_the_node_s_perception_defaults_are_the_core_s():
-    from spsoipf_ros.core.perception import Perception
+    from spsoipf_ros.core.perception.pipeline import Perception
     from spsoipf_ros.ros.parameters import PLANNER_NODE
     node = Perception.from_parameters({k: s.default for k, s in PLANNER_NODE.items()})
     core = Perception()

@@ -3,14 +3,14 @@ import numpy as np
 import pytest
 import yaml
 
-from spsoipf_ros.core.scenario import (
+from spsoipf_ros.core.sim.scenario import (
     ScenarioError,
     load_scenario,
     obstacle_positions,
     parse_scenario,
 )
-from spsoipf_ros.core.scenario_lint import _wall_clearance, walkers_through
-from spsoipf_ros.core.world import World
+from spsoipf_ros.core.sim.scenario_lint import _wall_clearance, walkers_through
+from spsoipf_ros.core.sim.world import World
 
 BASE = {'name': 't', 'robot': {'start': [0, 0, 0], 'radius': 0.2}, 'goal': [5, 0]}
 

@@ -6,7 +6,7 @@ from collections import defaultdict
 import numpy as np
 
 from spsoipf_ros.bench.cells import fmt
-from spsoipf_ros.core.config import PARAMETERS
+from spsoipf_ros.core.method.config import PARAMETERS
 
 
 def fleet_runs(rows):

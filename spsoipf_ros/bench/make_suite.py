@@ -17,8 +17,8 @@ from scipy.ndimage import gaussian_filter
 
 from spsoipf_ros.bench import fleet_families
 from spsoipf_ros.cli import console, number
-from spsoipf_ros.core.scenario import cell_boxes
-from spsoipf_ros.core.static_world import StaticWorld, shortest_path
+from spsoipf_ros.core.base.geometry import cell_boxes
+from spsoipf_ros.core.guidance.static_world import StaticWorld, shortest_path
 
 START, GOAL, ROBOT_RADIUS = (0.0, 0.0, 0.0), (10.0, 0.0), 0.2
 PASSAGE_MARGIN = 0.1

@@ -9,16 +9,16 @@ import numpy as np
 
 from spsoipf_ros.bench.cells import fmt
 from spsoipf_ros.bench.fleet_report import fleet_table
-from spsoipf_ros.bench.metrics import people_metrics, trajectory_metrics
 from spsoipf_ros.bench.planners import control_period
-from spsoipf_ros.bench.plot import plot_runs, read_trajectory
 from spsoipf_ros.cli import console
-from spsoipf_ros.core.config import PARAMETERS
-from spsoipf_ros.core.scenario import ObstacleMotion
-from spsoipf_ros.core.static_world import StaticWorld, shortest_path
+from spsoipf_ros.core.guidance.static_world import StaticWorld, shortest_path
+from spsoipf_ros.core.method.config import PARAMETERS
+from spsoipf_ros.core.sim.scenario import ObstacleMotion
+from spsoipf_ros.tools.metrics import people_metrics, trajectory_metrics
+from spsoipf_ros.tools.plot import plot_runs, read_trajectory
 
 TRACKING = ('pos_rmse', 'vel_rmse', 'vel_unknown', 'missed', 'false', 'id_switches')
-"""Tracking quality of laser runs (bench.metrics.tracking_metrics), as columns track_*."""
+"""Tracking quality of laser runs (tools.metrics.tracking_metrics), as columns track_*."""
 COLUMNS = ('scenario', 'family', 'planner', 'seed', 'robot', 'perception', 'status', 'success',
            'collision', 'timeout', 'time_s', 'path_length_m', 'optimal_length_m',
            'min_clearance_m', 'contact_speed', 'moving_contact', 'min_moving_clearance_m',
@@ -183,7 +183,7 @@ def read_csv(path):
 
 def summary_table(rows):
     """Markdown table per planner and family: runs, success, collisions (and those while
-    driving, bench.metrics.MOVING_CONTACT), timeouts, path over optimal and time (medians
+    driving, tools.metrics.MOVING_CONTACT), timeouts, path over optimal and time (medians
     over successful runs), time in a moving obstacle's intimate zone, smoothness and tick
     time."""
     groups = defaultdict(list)
@@ -369,7 +369,7 @@ def arrival_time(scn, traj):
 
 def oracle_table(rows, scenarios, oracle_dir):
     """Markdown table per planner against the oracle's runs (``oracle_dir``/<scenario>__*.csv,
-    the reference planner of ../shared/tools/oracle): success on the scenarios the oracle
+    a reference planner's runs, named as ours): success on the scenarios the oracle
     solves (a collision-free arrival in time: runs that cross a map cell, which the oracle
     does not model, do not count), and arrival time over the oracle's (median, 90th
     percentile, worst)."""
@@ -398,13 +398,13 @@ def main(argv=None):
     comparison of a benchmark's results.csv."""
     import argparse
 
-    from spsoipf_ros.bench.run_bench import collect
+    from spsoipf_ros.core.sim.scenario import load_scenarios
     ap = argparse.ArgumentParser(prog='spsoipf-bench-vs-oracle',
                                  description=main.__doc__.split('\n')[0])
     ap.add_argument('scenarios')
     ap.add_argument('results', help='output folder of spsoipf-bench')
     ap.add_argument('oracle', help='output folder of oracle.py')
     a = ap.parse_args(argv)
-    scenarios = {s.name: s for s in collect([a.scenarios])[0].values()}
+    scenarios = {s.name: s for s in load_scenarios([a.scenarios])[0].values()}
     print(oracle_table(read_csv(pathlib.Path(a.results) / 'results.csv'), scenarios, a.oracle))
     return 0

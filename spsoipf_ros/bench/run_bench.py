@@ -7,7 +7,7 @@ world in lockstep, J processes side by side, each in its own ROS domain.
 writes DIR/results.csv (one row per run, per robot in a fleet),
 DIR/trajectories/<scenario>__<planner>__s<seed>.csv (``__<robot>`` appended in a fleet),
 DIR/summary.md and one figure per scenario, DIR/<scenario>.png. A scenario with several
-robots runs the fake world and one planner process per robot (ros.run_fleet); --bag and
+robots runs the fake world and one planner process per robot (tools.run_fleet); --bag and
 --animate are for one-robot scenarios.
 """
 import argparse
@@ -22,33 +22,12 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from spsoipf_ros.bench.planners import PLANNERS, control_period, planner_overrides
 from spsoipf_ros.cli import INTERRUPTED, console, number
-from spsoipf_ros.core.closed_loop import PERCEPTIONS
-from spsoipf_ros.core.scenario import load_scenario
+from spsoipf_ros.core.sim.closed_loop import PERCEPTIONS
+from spsoipf_ros.core.sim.scenario import load_scenario, load_scenarios
 
 _DOMAIN = {}
 FAULTS = ('odom_noise', 'track_noise', 'track_dropout', 'message_delay', 'cmd_loss',
           'scan_noise', 'scan_dropout')
-
-
-def collect(paths):
-    """Scenario files named or inside the folders named (``*.yaml``, sorted), parsed.
-    Returns ({path: Scenario}, {path: reason it was skipped})."""
-    files = []
-    for p in map(pathlib.Path, paths):
-        files += sorted(p.glob('*.yaml')) if p.is_dir() else [p]
-    good, bad = {}, {}
-    for f in files:
-        try:
-            good[f] = load_scenario(f)
-        except (ValueError, OSError) as exc:
-            bad[f] = str(exc)
-    names = {}
-    for f, scn in list(good.items()):
-        if scn.name in names:
-            bad[f] = f'scenario name {scn.name!r} already used by {names[scn.name]}'
-            del good[f]
-        names.setdefault(scn.name, f)
-    return good, bad
 
 
 def _init_worker(domains):
@@ -68,14 +47,14 @@ def _run_one(*args):
 
 def _run_once(scenario_path, planner, seed, trajectory_file, wall_timeout, fault, perception,
               realtime, bag, gif):
-    from spsoipf_ros.bench.animate import Recording
-    from spsoipf_ros.ros.run_scenario import run
+    from spsoipf_ros.tools.animate import Recording
+    from spsoipf_ros.tools.run_scenario import run
     t0 = time.monotonic()
     world = {'perception': perception, 'lockstep_period': control_period(planner)}
     if fault is not None:
         world.update({fault[0]: fault[1], 'fault_seed': seed})
     if load_scenario(scenario_path).fleet:          # a planner process per robot
-        from spsoipf_ros.ros.run_fleet import run as run_fleet
+        from spsoipf_ros.tools.run_fleet import run as run_fleet
         return run_fleet(scenario_path, planner_overrides(planner), seed, trajectory_file,
                          wall_timeout=wall_timeout, domain_id=_DOMAIN.get('id'),
                          world_params=world, realtime=realtime)
@@ -124,7 +103,7 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
     outcome)] with :func:`label`.
 
     scenarios: {path: Scenario}; faults: None (no fault) or (fake-world parameter, level);
-    perception: what the fake world tells the planner (core.closed_loop.PERCEPTIONS);
+    perception: what the fake world tells the planner (core.sim.closed_loop.PERCEPTIONS);
     realtime: the world runs at wall-clock rate instead of in lockstep; bags: record each
     run as a rosbag2 (MCAP) into out/bags/<scenario>__<planner>__s<seed>; animate:
     scenario names whose runs are also written as GIFs, out/<scenario>__<planner>__s<seed>.gif;
@@ -246,7 +225,7 @@ def main(argv=None):
         ap.error(str(exc))
     if not (0 <= a.domain_base and a.domain_base + a.jobs - 1 <= 232):
         ap.error('--domain-base: domains must lie in 0..232')
-    scenarios, skipped = collect(a.scenarios)
+    scenarios, skipped = load_scenarios(a.scenarios)
     for path, reason in skipped.items():
         print(f'skipped {path}: {reason}', file=sys.stderr)
     if not scenarios:

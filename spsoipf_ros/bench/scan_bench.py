@@ -20,9 +20,10 @@ import numpy as np
 
 from spsoipf_ros.bench.step_timing import ROUNDS, load_core, side_by_side
 from spsoipf_ros.cli import console, number
-from spsoipf_ros.core import laser, perception
-from spsoipf_ros.core.laser import Scan
-from spsoipf_ros.core.perception import Perception
+from spsoipf_ros.core.perception import laser
+from spsoipf_ros.core.perception import pipeline as perception
+from spsoipf_ros.core.perception.laser import Scan
+from spsoipf_ros.core.perception.pipeline import Perception
 
 THIS = SimpleNamespace(laser=laser, perception=perception)
 """This version's laser and perception modules (what is timed by default)."""
@@ -74,7 +75,7 @@ def compare(repeats, other):
 
 def read_scans(path, topic='/scan'):
     """The sensor_msgs/LaserScan messages of a bag (ROS 1 or rosbag2, by the ``rosbags``
-    package) on ``topic``, as core.laser.Scan, in order."""
+    package) on ``topic``, as core.perception.laser.Scan, in order."""
     from rosbags.highlevel import AnyReader
     with AnyReader([pathlib.Path(path)]) as reader:
         conns = [c for c in reader.connections if c.topic == topic]

@@ -7,7 +7,7 @@ the table reports how many that was, and how many the narrow phase then kept on 
 With ``--beside-search``, a guidance search (400 still discs over 20 m, across it) runs
 over and over in a thread of the same process meanwhile: what the tick would suffer if
 the guidance ran in a thread rather than in its worker process. With ``--loop SCENARIO...``
-it times the pure closed loop instead (``core.closed_loop.run``, the planner of
+it times the pure closed loop instead (``core.sim.closed_loop.run``, the planner of
 config/planner.yaml, the guidance inline): simulated over wall time per scenario, after
 one run to warm up, with its outcome; ``--start-delay S...`` runs each with the robot
 standing S seconds first (the crowds' outcomes hang on when it sets off), ``--seeds N``
@@ -31,8 +31,9 @@ from types import SimpleNamespace
 import numpy as np
 
 from spsoipf_ros.cli import console, number
-from spsoipf_ros.core import config, planner, types
-from spsoipf_ros.core.config import PlannerConfig
+from spsoipf_ros.core.base import types
+from spsoipf_ros.core.method import config, planner
+from spsoipf_ros.core.method.config import PlannerConfig
 
 THIS = SimpleNamespace(config=config, planner=planner, types=types)
 """This version's core modules (what the steps are timed with by default)."""
@@ -40,16 +41,27 @@ ROUNDS = 10
 """Rounds of ``repeats / ROUNDS`` steps each version takes in turn with ``--against``."""
 
 
+LAYOUT = {'config': 'method.config', 'planner': 'method.planner', 'types': 'base.types',
+          'laser': 'perception.laser', 'perception': 'perception.pipeline'}
+"""Where the modules ``load_core`` is asked for live in core (in a checkout from before
+core was split by concern, each is ``core.<name>``)."""
+
+
 def load_core(checkout, modules=('config', 'planner', 'types')):
     """The core of another checkout of this repository, imported as the package
     ``spsoipf_against`` (a copy in a temporary folder: its modules import each other
-    relatively) -> its ``modules`` (names in core)."""
+    relatively) -> a namespace of its ``modules`` (keys of LAYOUT)."""
     root = Path(tempfile.mkdtemp(prefix='spsoipf_against_'))
     shutil.copytree(Path(checkout) / 'spsoipf_ros' / 'core', root / 'spsoipf_against' / 'core')
     (root / 'spsoipf_against' / '__init__.py').touch()
     sys.path.insert(0, str(root))
-    return SimpleNamespace(**{name: importlib.import_module(f'spsoipf_against.core.{name}')
-                              for name in modules})
+
+    def module(name):
+        try:
+            return importlib.import_module(f'spsoipf_against.core.{LAYOUT[name]}')
+        except ModuleNotFoundError:                  # a checkout of the flat layout
+            return importlib.import_module(f'spsoipf_against.core.{name}')
+    return SimpleNamespace(**{name: module(name) for name in modules})
 
 
 def time_step(particles, obstacles, repeats, area, seed=0, core=THIS):
@@ -82,7 +94,7 @@ def time_step(particles, obstacles, repeats, area, seed=0, core=THIS):
 @contextlib.contextmanager
 def search_beside():
     """A guidance search looping in a thread while the block runs."""
-    from spsoipf_ros.core.static_world import StaticWorld, route
+    from spsoipf_ros.core.guidance.static_world import StaticWorld, route
     rng = np.random.default_rng(1)
     world = StaticWorld(rng.uniform(-10, 10, (400, 2)), rng.uniform(0.1, 0.3, 400),
                         np.zeros((0, 4)))
@@ -117,7 +129,7 @@ def main(argv=None):
                     metavar='S',
                     help='with --loop: run each scenario with the robot starting S s late')
     ap.add_argument('--perception', choices=('tracks', 'scan', 'both'), default='tracks',
-                    help='with --loop: what the planner perceives (core.closed_loop)')
+                    help='with --loop: what the planner perceives (core.sim.closed_loop)')
     ap.add_argument('--seeds', type=number(int, 1), default=1,
                     help='with --loop: seeds 0..N-1 each')
     ap.add_argument('--against', metavar='CHECKOUT',
@@ -132,15 +144,15 @@ def main(argv=None):
 
 
 def time_loop(paths, delays=(0.0,), perception='tracks', seeds=1):
-    """Print simulated over wall time of core.closed_loop.run on each scenario file, the
+    """Print simulated over wall time of core.sim.closed_loop.run on each scenario file, the
     run's outcome and the command speed at its end (at a collision: the contact's), for
     each start delay [s] (the robot standing while the walkers walk) and each seed below
     ``seeds``, the planner perceiving by ``perception``; then the outcomes per delay."""
-    from spsoipf_ros.bench.metrics import MOVING_CONTACT
-    from spsoipf_ros.core.closed_loop import run
-    from spsoipf_ros.core.config import PARAMETERS
-    from spsoipf_ros.core.scenario import load_scenario
+    from spsoipf_ros.core.method.config import PARAMETERS
+    from spsoipf_ros.core.sim.closed_loop import run
+    from spsoipf_ros.core.sim.scenario import load_scenario
     from spsoipf_ros.ros.parameters import node_file_parameters
+    from spsoipf_ros.tools.metrics import MOVING_CONTACT
     values = node_file_parameters('planner.yaml', 'spsoipf_planner')
     cfg = PlannerConfig(**{k: v for k, v in values.items() if k in PARAMETERS})
     print('| scenario | seed | start delay [s] | status | speed at the end [m/s] | '

@@ -15,9 +15,9 @@ from sensor_msgs.msg import LaserScan
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
 from visualization_msgs.msg import Marker, MarkerArray
 
-from spsoipf_ros.core.intents import Intent
-from spsoipf_ros.core.laser import Scan
-from spsoipf_ros.core.types import RobotState
+from spsoipf_ros.core.base.types import RobotState
+from spsoipf_ros.core.perception.laser import Scan
+from spsoipf_ros.core.pilot.intents import Intent
 from spsoipf_ros.ros.marker_cdr import read_markers
 
 MAX_COORDINATE = 1e6     # [m]; anything larger is a corrupt message, not a place
@@ -251,7 +251,7 @@ def _transform(x, y, yaw):
 
 
 def intent_from_message(msg):
-    """trajectory_msgs/MultiDOFJointTrajectory -> (core.intents.Intent on the stamps'
+    """trajectory_msgs/MultiDOFJointTrajectory -> (core.pilot.intents.Intent on the stamps'
     clock, frame_id); refuses a message that is not one robot's, points without a
     transform, non-finite or out-of-range coordinates and times that do not increase."""
     if len(msg.joint_names) != 1 or not msg.joint_names[0]:
@@ -270,7 +270,7 @@ def intent_from_message(msg):
 
 
 def scan_from_message(msg):
-    """sensor_msgs/LaserScan -> core.laser.Scan; refuses (ValueError naming the field) a
+    """sensor_msgs/LaserScan -> core.perception.laser.Scan; refuses (ValueError naming the field) a
     ranges length that disagrees with the angles, a zero, negative or non-finite angle
     increment, range_min > range_max, non-finite angles or range limits."""
     for name in ('angle_min', 'angle_max', 'angle_increment', 'range_min', 'range_max'):
@@ -291,7 +291,7 @@ def scan_from_message(msg):
 
 
 def scan_message(scan, frame_id, scan_time=0.0):
-    """core.laser.Scan -> sensor_msgs/LaserScan (ranges as float32)."""
+    """core.perception.laser.Scan -> sensor_msgs/LaserScan (ranges as float32)."""
     msg = LaserScan()
     msg.header.frame_id, msg.header.stamp = frame_id, sec_to_stamp(scan.stamp)
     msg.angle_min = float(scan.angle_min)

@@ -32,12 +32,12 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
-from spsoipf_ros.core.closed_loop import robot_seed
-from spsoipf_ros.core.faults import Faults
-from spsoipf_ros.core.laser import PRESETS, LaserPose, LaserSpec
-from spsoipf_ros.core.scenario import load_scenario
-from spsoipf_ros.core.scenario_lint import walkers_through
-from spsoipf_ros.core.world import World
+from spsoipf_ros.core.perception.laser import PRESETS, LaserPose, LaserSpec
+from spsoipf_ros.core.sim.closed_loop import robot_seed
+from spsoipf_ros.core.sim.faults import Faults
+from spsoipf_ros.core.sim.scenario import load_scenario
+from spsoipf_ros.core.sim.scenario_lint import walkers_through
+from spsoipf_ros.core.sim.world import World
 from spsoipf_ros.ros import convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.goals import subscribe_goals
@@ -45,7 +45,7 @@ from spsoipf_ros.ros.parameters import FAKE_WORLD_NODE, declare, validator
 from spsoipf_ros.ros.qos import LATCHED
 
 OVERLAPS_LOGGED = 3
-"""Overlaps of walkers (core.scenario_lint) named one by one at start; the rest counted."""
+"""Overlaps of walkers (core.sim.scenario_lint) named one by one at start; the rest counted."""
 
 
 def topic(robot, name):
@@ -109,7 +109,7 @@ class FakeWorldNode(Node):
             if len(overlaps) > OVERLAPS_LOGGED:
                 more = len(overlaps) - OVERLAPS_LOGGED
                 self.get_logger().warn(f'{self.scenario.name}: and {more} more such '
-                                       'overlaps (core.scenario_lint)')
+                                       'overlaps (core.sim.scenario_lint)')
         self.ports = [Port(self, i, r, Faults(
             np.random.default_rng(robot_seed(v['fault_seed'], i)), v['odom_noise'],
             v['track_noise'], v['track_dropout'], v['message_delay'], v['cmd_loss']))
@@ -300,7 +300,8 @@ class FakeWorldNode(Node):
 
 
 def laser_spec(v):
-    """The simulated laser (core.laser.LaserSpec) of the fake world's parameter values."""
+    """The simulated laser (core.perception.laser.LaserSpec) of the fake world's parameter
+    values."""
     if v['scan_preset']:
         spec = PRESETS[v['scan_preset']]
     else:

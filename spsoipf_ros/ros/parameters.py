@@ -13,9 +13,9 @@ from rcl_interfaces.msg import (
     SetParametersResult,
 )
 
-from spsoipf_ros.core.closed_loop import PERCEPTIONS
-from spsoipf_ros.core.config import PARAMETERS, Spec, check_values
-from spsoipf_ros.core.laser import PRESETS
+from spsoipf_ros.core.method.config import PARAMETERS, Spec, check_values
+from spsoipf_ros.core.perception.laser import PRESETS
+from spsoipf_ros.core.sim.closed_loop import PERCEPTIONS
 
 PACKAGE = 'spsoipf_ros'
 
@@ -67,7 +67,7 @@ PLANNER_NODE = {
     'stamped': Spec(False, 'Publish cmd_vel as TwistStamped (ros2_control diff drive)'),
     'publish_swarm': Spec(True, 'Publish the swarm and the plan for RViz'),
     'share_intents': Spec(True, 'Fleets: publish the planned path on intents_topic and '
-                          'predict the peers publishing theirs along them (core.intents); '
+                          'predict the peers publishing theirs along them (core.pilot.intents); '
                           'takes effect at the next start'),
     'intents_topic': Spec('/fleet/intents', 'The topic the planners of a fleet share their '
                           'intents on (trajectory_msgs/MultiDOFJointTrajectory); takes '

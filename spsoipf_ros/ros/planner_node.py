@@ -18,18 +18,18 @@ from std_msgs.msg import Header, String
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 from visualization_msgs.msg import MarkerArray
 
-from spsoipf_ros.core.config import PARAMETERS, PlannerConfig
-from spsoipf_ros.core.guidance import search
-from spsoipf_ros.core.guidance_worker import GuidanceWorker
-from spsoipf_ros.core.intents import IntentBoard
-from spsoipf_ros.core.kinematics import dead_reckon
-from spsoipf_ros.core.map_field import MapField, combine
-from spsoipf_ros.core.navigator import Navigator
-from spsoipf_ros.core.perception import Perception, perceived
-from spsoipf_ros.core.planner import warm_up
-from spsoipf_ros.core.pose_history import PoseHistory
-from spsoipf_ros.core.tracking import TrackTable
-from spsoipf_ros.core.types import RobotState
+from spsoipf_ros.core.base.kinematics import dead_reckon
+from spsoipf_ros.core.base.types import RobotState
+from spsoipf_ros.core.guidance.map_field import MapField, combine
+from spsoipf_ros.core.guidance.replan import search
+from spsoipf_ros.core.method.config import PARAMETERS, PlannerConfig
+from spsoipf_ros.core.perception.pipeline import Perception, perceived
+from spsoipf_ros.core.perception.pose_history import PoseHistory
+from spsoipf_ros.core.perception.tracking import TrackTable
+from spsoipf_ros.core.pilot.intents import IntentBoard
+from spsoipf_ros.core.pilot.navigator import Navigator
+from spsoipf_ros.core.pilot.warm import warm_up
+from spsoipf_ros.core.pilot.worker import GuidanceWorker
 from spsoipf_ros.ros import cdr_writer, convert
 from spsoipf_ros.ros.entry import spin_node
 from spsoipf_ros.ros.goals import goal_id, status_text, subscribe_goals
@@ -59,7 +59,7 @@ SHUTDOWN_ACK = 2.0
 
 
 class PlannerNode(Node):
-    """guidance_search: the search the guidance worker runs (core.guidance.search; a test
+    """guidance_search: the search the guidance worker runs (core.guidance.replan.search; a test
     double in tests); other keyword arguments go to rclpy's Node."""
 
     def __init__(self, guidance_search=search, **kwargs):
@@ -396,7 +396,7 @@ class PlannerNode(Node):
         return decision
 
     def perceived(self, now):
-        """(obstacles, those standing still: core.types.Tracks, the walls: a MapField or
+        """(obstacles, those standing still: core.base.types.Tracks, the walls: a MapField or
         None) at now [s], from the track table, the laser and the map."""
         self.tracks.expire(now)
         tracks, still = perceived(now, self.tracks, self.perception, self.cfg.static_time)
