@@ -24,7 +24,38 @@ def test_parameter_reference_names_every_parameter_with_its_range():
 
 def test_readme_is_a_short_manual_and_no_page_names_a_commit():
     readme = (ROOT / 'README.md').read_text()
-    assert len(readme.splitlines()) <= 200
+    assert len(readme.splitlines()) < 150
     for page in [ROOT / 'README.md', ROOT / 'CHANGELOG.rst', *(ROOT / 'docs').glob('*.md')]:
         found = HASH.findall(page.read_text())
         assert not found, (page.name, found)
+
+
+LINK = re.compile(r'\]\(([^)\s]+)\)')
+
+
+def slug(heading):
+    """A heading's anchor as GitHub makes it: lower case, punctuation dropped, spaces to -."""
+    text = re.sub(r'[^\w\- ]', '', heading.strip().lower())
+    return text.replace(' ', '-')
+
+
+def anchors(page):
+    return {slug(line.lstrip('#')) for line in page.read_text().splitlines()
+            if line.startswith('#')}
+
+
+def test_every_link_in_the_manual_leads_to_a_page_and_heading_of_this_repository():
+    pages = [ROOT / 'README.md', *(ROOT / 'docs').glob('*.md')]
+    broken = []
+    for page in pages:
+        for target in LINK.findall(page.read_text()):
+            if target.startswith(('http://', 'https://', 'mailto:')):
+                continue
+            path, _, anchor = target.partition('#')
+            dest = (page.parent / path).resolve() if path else page
+            if ROOT not in dest.parents and dest != ROOT or not dest.exists() \
+                    or (anchor and dest.suffix == '.md' and anchor not in anchors(dest)):
+                broken.append((page.name, target))
+    assert not broken, broken
+    text = ' '.join(p.read_text() for p in pages)
+    assert '../shared' not in text                  # nothing a user reads points outside
