@@ -172,12 +172,20 @@ class PlannerNode(Node):
     def now(self):
         return self.get_clock().now().nanoseconds * 1e-9
 
-    def on_odometry(self, msg):
+    def converted(self, what, conversion, *args):
+        """``conversion(*args)`` (a ros.convert function), or None, with a warning that
+        ``what`` was dropped and why (the message named the field that was wrong)."""
         try:
-            state, _, frame = convert.odometry_to_state(msg)
+            return conversion(*args)
         except ValueError as exc:
-            self.get_logger().warn(f'odometry dropped: {exc}', throttle_duration_sec=2.0)
+            self.get_logger().warn(f'{what} dropped: {exc}', throttle_duration_sec=2.0)
+            return None
+
+    def on_odometry(self, msg):
+        got = self.converted('odometry', convert.odometry_to_state, msg)
+        if got is None:
             return
+        state, _, frame = got
         self.state, self.odom_frame, self.odom_received = state, frame, self.now()
         stamp = convert.stamp_to_sec(msg.header.stamp) or self.odom_received
         self.odom_stamp = stamp
@@ -214,11 +222,10 @@ class PlannerNode(Node):
 
     def on_obstacles(self, raw):
         now = self.now()
-        try:
-            u, problems = convert.marker_updates(raw, now)
-        except ValueError as exc:
-            self.get_logger().warn(f'obstacles dropped: {exc}', throttle_duration_sec=2.0)
+        got = self.converted('obstacles', convert.marker_updates, raw, now)
+        if got is None:
             return
+        u, problems = got
         for p in problems:
             self.get_logger().warn(f'track dropped: {p}', throttle_duration_sec=2.0)
         if u.clear:
@@ -232,11 +239,10 @@ class PlannerNode(Node):
 
     def on_intent(self, msg):
         """A peer's intent (or this robot's own, which the board ignores)."""
-        try:
-            intent, frame = convert.intent_from_message(msg)
-        except ValueError as exc:
-            self.get_logger().warn(f'intent dropped: {exc}', throttle_duration_sec=2.0)
+        got = self.converted('intent', convert.intent_from_message, msg)
+        if got is None:
             return
+        intent, frame = got
         if self.odom_frame is not None and frame != self.odom_frame:
             self.get_logger().warn(f'intent of {intent.robot} dropped: its frame "{frame}" is '
                                    f'not the odometry frame "{self.odom_frame}" (no tf here)',
@@ -248,11 +254,10 @@ class PlannerNode(Node):
         """A laser scan, placed with the robot's pose at its stamp, into the perception
         (``scan_ms`` on /diagnostics: the last one's time to here [ms])."""
         t0, now = time.perf_counter(), self.now()
-        try:
-            scan = convert.scan_from_message(msg)
-        except ValueError as exc:
-            self.get_logger().warn(f'scan dropped: {exc}', throttle_duration_sec=2.0)
+        got = self.converted('scan', convert.scan_from_message, msg)
+        if got is None:
             return
+        scan = got
         age = self.values['scan_max_age']
         if abs(scan.stamp - now) > age:
             self.get_logger().warn(f'scan dropped: its stamp {scan.stamp:.3f} s is '
@@ -283,11 +288,10 @@ class PlannerNode(Node):
                 msg.header.stamp, unknown=grid.logodds == 0))
 
     def on_plan(self, msg):
-        try:
-            points, frame = convert.path_points(msg)
-        except ValueError as exc:
-            self.get_logger().warn(f'plan dropped: {exc}', throttle_duration_sec=2.0)
+        got = self.converted('plan', convert.path_points, msg)
+        if got is None:
             return
+        points, frame = got
         if not frame:
             self.get_logger().error('plan refused: it has no header.frame_id')
             return
