@@ -149,8 +149,10 @@ def test_spsoipf_run_prints_a_summary_and_writes_the_record(tmp_path):
 
 
 def test_ctrl_c_stops_the_bench_with_the_runs_done_written(tmp_path):
-    # one job, six runs: Ctrl-C (to the process group, as a terminal sends it) once the
-    # first is done lets the one under way end, runs no more, and writes the report
+    # one job, six runs in real time (each takes its simulated seconds: in lockstep a
+    # loaded machine saw all six done before the signal came): Ctrl-C (to the process
+    # group, as a terminal sends it) once the first is done lets the ones under way end,
+    # runs no more, and writes the report
     folder = tmp_path / 'scenarios'
     folder.mkdir()
     for k in range(3):
@@ -158,7 +160,8 @@ def test_ctrl_c_stops_the_bench_with_the_runs_done_written(tmp_path):
     out = tmp_path / 'out'
     env = dict(os.environ, SPSOIPF_BENCH_DOMAIN=str(next_domain()))
     bench = subprocess.Popen([str(BIN / 'spsoipf-bench'), str(folder), '--planner', 'spsoipf',
-                              '--seeds', '2', '--jobs', '1', '--out', str(out)], env=env,
+                              '--seeds', '2', '--jobs', '1', '--realtime', '--out', str(out)],
+                             env=env,
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                              start_new_session=True)
     try:
