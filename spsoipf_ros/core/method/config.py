@@ -26,7 +26,6 @@ class Spec:
     choices: tuple = None
 
 
-_INF = math.inf
 PARAMETERS = {
     # robot and limits
     'robot_radius': Spec(0.2, 'Radius of the robot disc [m]', 0.0, 10.0),

@@ -10,7 +10,6 @@ import numpy as np
 
 from ..base.compiled import jit
 from ..base.kernels import spread_factor
-from ..base.kinematics import clip
 
 
 @dataclass
@@ -49,12 +48,6 @@ def init_swarm(rng, n, speed_fraction):
 def to_commands(unit, low, high):
     """(..., 2) unit-square points -> (v, w) commands in [low, high]."""
     return low + unit * (high - low)
-
-
-def to_unit(commands, low, high):
-    """Inverse of :func:`to_commands`, clipped into the unit square."""
-    width = np.maximum(high - low, 1e-12)
-    return clip((commands - low) / width, 0.0, 1.0)
 
 
 def evolutionary_factor(positions, best_index):
