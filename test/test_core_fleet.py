@@ -97,7 +97,7 @@ def test_a_robot_parked_at_its_goal_says_no_more_intents():
     world = World(scn)
     driver = _Driver(scn.robots[0], PlannerConfig(), 0, None, True)
     rng = np.random.default_rng(0)
-    driver.tick(world, 0, None, True, False, None, None, rng)
+    driver.tick(world, 0, None, True, False, None, None, rng, 0.1)
     assert driver.intent('r0', world.t, world.bodies[0]) is not None
     world.bodies[0].status = 'success'
     assert driver.intent('r0', world.t, world.bodies[0]) is None

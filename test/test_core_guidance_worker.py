@@ -150,7 +150,7 @@ def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
     # a rock between robot and goal, so a search is needed; the double answers straight
     # after 0.6 s: the ticks meanwhile aim at the goal itself, then follow the path
     worker = GuidanceWorker(guidance_doubles.slow_search)
-    nav = Navigator(CFG, np.random.default_rng(0), worker)
+    nav = Navigator(QUIET, np.random.default_rng(0), worker)
     nav.set_goal([6.0, 0.0])
     rock = Tracks([[3.0, 0.0]], [0.5])
     try:

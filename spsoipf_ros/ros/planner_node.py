@@ -18,14 +18,13 @@ from std_msgs.msg import Header, String
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 from visualization_msgs.msg import MarkerArray
 
-from spsoipf_ros.core.base.kinematics import dead_reckon
-from spsoipf_ros.core.base.types import RobotState
 from spsoipf_ros.core.guidance.map_field import MapField, combine
 from spsoipf_ros.core.guidance.replan import search
 from spsoipf_ros.core.method.config import PARAMETERS, PlannerConfig
 from spsoipf_ros.core.perception.pipeline import Perception, perceived
 from spsoipf_ros.core.perception.pose_history import PoseHistory
 from spsoipf_ros.core.perception.tracking import TrackTable
+from spsoipf_ros.core.pilot.inputs import carried, nearest
 from spsoipf_ros.core.pilot.intents import IntentBoard
 from spsoipf_ros.core.pilot.navigator import Navigator
 from spsoipf_ros.core.pilot.warm import warm_up
@@ -156,7 +155,7 @@ class PlannerNode(Node):
         if touched('control_frequency'):
             if getattr(self, 'timer', None) is not None:
                 self.destroy_timer(self.timer)
-            self.timer = self.create_timer(1.0 / v['control_frequency'], self.on_tick)
+            self.timer = self.create_timer(self.period, self.on_tick)
 
     def on_parameters_set(self, params):
         for p in params:
@@ -169,6 +168,11 @@ class PlannerNode(Node):
             f'{p.name}={p.value}' for p in params))
 
     # -- inputs ----------------------------------------------------------------------
+    @property
+    def period(self):
+        """The control period [s], 1 / control_frequency."""
+        return 1.0 / self.values['control_frequency']
+
     def now(self):
         return self.get_clock().now().nanoseconds * 1e-9
 
@@ -231,7 +235,8 @@ class PlannerNode(Node):
         if u.clear:
             self.tracks.clear()
         self.tracks.remove(u.deleted)
-        keep = self.nearest(u.positions)
+        keep = nearest(u.positions, None if self.state is None else self.state.position,
+                       self.values['max_tracks'])
         stamps = u.stamps[keep]
         skewed = np.abs(stamps - now) > self.tracks.timeout       # clock skew: trust receipt
         self.tracks.update_many([u.keys[i] for i in keep], u.positions[keep],
@@ -304,15 +309,6 @@ class PlannerNode(Node):
             self.get_logger().info(f'following an external plan of {len(points)} poses to '
                                    f'({points[-1][0]:.2f}, {points[-1][1]:.2f}) in {frame}')
 
-    def nearest(self, positions):
-        """Indices of the ``max_tracks`` of ``positions`` (K, 2) [m] nearest the robot (the
-        load-shedding rule: the others are not refreshed and expire if they stay far)."""
-        cap = self.values['max_tracks']
-        if not cap or len(positions) <= cap or self.state is None:
-            return np.arange(len(positions))
-        dist = np.hypot(*(positions - self.state.position).T)
-        return np.sort(np.argpartition(dist, cap - 1)[:cap])
-
     def on_map(self, msg):
         try:
             occupied, res, origin, frame = convert.map_from_occupancy(msg)
@@ -345,7 +341,7 @@ class PlannerNode(Node):
         now = self.now()
         until = self.timer.time_until_next_call()      # rcl already moved the schedule on
         late = 0.0 if until is None else \
-            max(0.0, 1.0 / self.values['control_frequency'] - until * 1e-9)
+            max(0.0, self.period - until * 1e-9)
         decision = self._tick(now)
         done = time.perf_counter()
         to_command = self.commanded if self.commanded > t0 else done
@@ -374,7 +370,7 @@ class PlannerNode(Node):
             self.halt('idle')
             return self.refuse(f'its frame "{self.goal_frame}" is not the odometry frame '
                                f'"{self.odom_frame}" (no tf here)', self.goal_id)
-        nominal = 1.0 / self.values['control_frequency']
+        nominal = self.period
         period = nominal if self.command_sent is None else \
             min(max(now - self.command_sent, 0.0), 2.0 * nominal)
         state = self.current_state(now)
@@ -429,16 +425,8 @@ class PlannerNode(Node):
         self.set_status(status)
 
     def current_state(self, now):
-        """The robot now: the newest odometry, carried from its stamp to now [s] by the
-        commands sent since (a delayed pose would put the robot where it was; at 0.8 m/s,
-        0.3 s of delay is 24 cm), with the command in force as its velocity. Odometry
-        stamped in the future, or older than odom_timeout, is taken as it is."""
-        s = self.state
-        age = now - self.odom_stamp
-        if not 0.0 < age <= self.values['odom_timeout'] or not self.sent:
-            return s
-        x, y, yaw = dead_reckon((s.x, s.y, s.yaw), self.odom_stamp, now, list(self.sent))
-        return RobotState(x, y, yaw, *self.sent[-1][1:])
+        """The robot now [s]: the newest odometry carried to now (core.pilot.inputs)."""
+        return carried(self.state, self.odom_stamp, now, self.sent, self.values['odom_timeout'])
 
     def publish_command(self, command):
         """Publish ``command`` (v, w) clamped to the limits; it becomes the command the next

@@ -150,7 +150,7 @@ def replay(bag, params=None, remap=None, domain_id=None):
         while time.monotonic() < deadline and not all(
                 pub.get_subscription_count() for pub in player.pubs.values()):
             executor.spin_once(timeout_sec=0.05)
-        period = int(round(1e9 / planner.values['control_frequency']))
+        period = int(round(1e9 * planner.period))
         player.tick_clock(0)
         sent = 0
         for c in steps(inputs, clock, period):

@@ -260,8 +260,8 @@ def check_values(values):
     """Map of parameter name -> reason for every unacceptable entry of ``values``,
     including constraints between parameters (v_min <= v_max)."""
     problems = {n: p for n, p in ((n, check_value(n, v)) for n, v in values.items()) if p}
-    lo = values.get('min_linear_velocity', 0.0)
-    hi = values.get('max_linear_velocity', 0.8)
+    lo = values.get('min_linear_velocity', PARAMETERS['min_linear_velocity'].default)
+    hi = values.get('max_linear_velocity', PARAMETERS['max_linear_velocity'].default)
     if not problems and lo > hi:
         problems['min_linear_velocity'] = f'{lo} > max_linear_velocity {hi}'
     return problems

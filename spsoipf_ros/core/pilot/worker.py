@@ -58,6 +58,10 @@ SAME_WALLS = 'the walls of the request before'
 (core.guidance.map_field.MapField) it was sent the last time (a map's clearance field is half a
 megabyte or more: pickled and pushed through the pipe on every replan, it slowed the ticks around
 it)."""
+LAUNCH_WAIT = 30.0
+"""Longest wait [s] on close for a process still starting (the fork server's first start
+imports the core: a second on an idle machine, several on a loaded one; given up on
+sooner, the process started after close and was never joined)."""
 REAP_TIMEOUT = 5.0
 """Longest wait [s], in the reader thread, for a process whose pipe closed to be reaped."""
 _QUIT = object()
@@ -272,13 +276,14 @@ class GuidanceWorker:
             return done
 
     def close(self, timeout=2.0):
-        """Stop the process and join it (terminated if it does not stop in ``timeout``)."""
+        """Stop the process and join it (terminated if it does not stop in ``timeout``
+        [s]); one still starting is waited for up to LAUNCH_WAIT first."""
         with self._cond:
             if self._closed:
                 return
             self._closed = True
             if self._launching:               # let the start finish, then stop it
-                self._cond.wait_for(lambda: not self._launching, timeout)
+                self._cond.wait_for(lambda: not self._launching, LAUNCH_WAIT)
             proc = self._proc
             if self._outbox is not None:
                 self._outbox.put(None)

@@ -39,8 +39,9 @@ class _Driver:
         self.board = IntentBoard.of(spec.name, self.cfg) if intents else None
         self.command, self.decisions, self.state, self.next_scan = np.zeros(2), [], None, 0.0
 
-    def tick(self, world, i, faults, use_tracks, use_scan, laser, walls, rng):
-        """Perceive robot i's world now and decide; returns the command in force (2,)."""
+    def tick(self, world, i, faults, use_tracks, use_scan, laser, walls, rng, period):
+        """Perceive robot i's world now and decide, as the planner node does, for a
+        command held ``period`` [s] (the control period); returns the command in force (2,)."""
         body, cfg, now = world.bodies[i], self.cfg, world.t
         centers, radii = world.discs(i)
         pose, kept = (body.x, body.y, body.yaw), np.ones(len(radii), bool)
@@ -63,7 +64,8 @@ class _Driver:
         if self.board is not None:
             tracks = self.board.apply(tracks, now, self.nav.goal, cfg.robot_radius)[0]
         d = self.nav.tick(now, self.state, tracks, still,
-                          combine(walls, self.percept.walls() if use_scan else None))
+                          combine(walls, self.percept.walls() if use_scan else None),
+                          period, period)
         self.decisions.append(d)
         if faults is None or not faults.command_lost():
             self.command = d.command
@@ -104,7 +106,8 @@ def run_fleet(scenario, cfg, seed=0, control_period=0.1, faults=None,
     use_tracks, use_scan = perception != 'scan', perception != 'tracks'
     walls = MapField.from_grid_map(scenario.map) if use_tracks else None
     while world.status == 'running':
-        commands = [d.tick(world, i, faults, use_tracks, use_scan, laser, walls, rng)
+        commands = [d.tick(world, i, faults, use_tracks, use_scan, laser, walls, rng,
+                           control_period)
                     if world.bodies[i].status == 'running' and world.t >= start_delay - 1e-9
                     else np.zeros(2) for i, d in enumerate(drivers)]
         if intents and len(drivers) > 1:
