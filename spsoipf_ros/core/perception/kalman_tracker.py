@@ -1,78 +1,17 @@
 """Multi-target tracking of circle measurements: a constant-velocity Kalman filter per
-track, held in arrays, and assignment by ``scipy.optimize.linear_sum_assignment``.
+track, held in arrays, measurements assigned by ``scipy.optimize.linear_sum_assignment``.
 
-State per track: (x, y, vx, vy) [m, m/s] with its 4 x 4 covariance, driven by white
-acceleration of spectral density ``accel_noise`` [m^2/s^3]; a measurement is a centre
-with noise ``measurement_noise`` [m] per axis. Per scan: predict every track to the
-stamp, assign measurements to tracks minimising the Mahalanobis distances within the
-gate (chi-square, 2 degrees of freedom, and at most ``gate_distance`` [m]), then pair
-what is left by distance within ``manoeuvre_gate`` [m] (a walker turning round leaves the
-prediction's gate; its velocity covariance is widened so the filter follows), update the
-assigned tracks, start a tentative track at each measurement left over whose centre
-does not lie inside a track (a second piece of a tracked object, split off by noise, is
-not a new object), drop what was not seen for too long. A track is confirmed after
-``confirm_hits`` hits; tentative ones are dropped when missed ``tentative_misses`` scans
-in a row, confirmed ones coast
-(predicted, their covariance growing) until ``timeout`` [s] without a hit, or
-``hidden_timeout`` [s] while the scan could not have seen them (behind the robot, out of
-range or behind something nearer): a walker that passes behind a pillar or the robot's
-back is still there; a moving track whose predicted position spreads beyond
-``max_position_std`` [m] is lost: no longer given out (a disc grown by that spread is
-placed nowhere useful), and it takes no measurement in the assignment, but it is kept
-until ``hidden_timeout`` after its last hit to take a measurement that the assignment
-left over, in its gate and not inside another track's disc, before that starts a new
-track (a walker that came out from behind a pillar after its spread outgrew the limit,
-re-born, had no velocity for another second). A track standing still takes only a
-measurement centred within its disc (a pillar's track, its gate grown while the pillar
-was hidden, took a walker coming out from behind it 0.95 m away and, still standing,
-followed the walker for seconds, marking the grid along its way). Only moving tracks are
-predicted; the others stay where they were last seen, with the spread they had then.
-
-Moving and standing still are told apart by evidence, not by the filter's velocity (whose
-spread, from the acceleration it allows, is 0.2-0.3 m/s at 10 Hz even for a pillar, and a
-fitted centre that shifts as the view changes, a box seen past its corner or two map
-cells seen apart and then together, is no motion): each hit is weighed under the
-constant-velocity filter and under a standing model (a position drifting by
-``standing_drift`` [m^2/s]); their log-likelihood ratio, summed with memory
-``evidence_memory`` per scan (each scan's ratio clipped to [-1, 1], so one jump of a
-fitted centre is no proof of motion, only a run of them; a partly hidden object's hit is
-not weighed: under ``partial_noise`` the two models explain it about equally, and such
-hits, counted, faded a walker's evidence, followed for 10 s, below moving within half a
-second, its velocity unknown again as it neared the robot), above ``moving_evidence``
-makes a confirmed track moving (its velocity is given), and it stays moving after its
-last scan above, for as long as its run of scans above lasted and ``release_time`` [s]
-at most, unless the ratio falls to ``moving_release`` (a walker turning back fits
-neither model for a few scans: with the one threshold its velocity went unknown for
-0.6 s just as it came back at the robot, which drove on into it; held for good, circles
-on blocks' corners that had passed the threshold once held a robot in a BARN-like field
-for good too, and held a whole ``release_time`` after each run of a few scans, such a
-circle sliding to and fro stayed moving nearly throughout, and drove a robot against a
-block in avoiding it), below minus
-``standing_evidence`` standing still (velocity zero, no velocity spread; it joins the
-static world as MarkerArray tracks do) until the ratio turns positive. A walker passes it
-within a few scans (the standing model lags ever more), a pillar whose fitted centre
-jumps does not. In between, the velocity counts as unknown (eq. 8's third case), not as
-the filter's guess: a pillar predicted to charge the robot leaves the planner no safe
-command; only the braking check takes the filter's guess (its mean, without the spread)
-as the track's path, so that a walker just out from behind another is not driven into.
-A confirmed track whose filtered centre has kept within ``settle_radius`` [m]
-of one point for ``settle_time`` [s] stands still too, whatever the ratio says, until it
-strays from there: a circle fitted to a block's corner slides to and fro as the robot's
-view of it turns, which the constant-velocity model explains about as well as standing,
-and its unknown motion held the robot before a gap for the rest of a run.
-Two tracks whose centres lie inside each other's discs are one object seen twice: the
-one with fewer hits is dropped, unless both move and their velocities differ by more than
-``passing_speed`` [m/s] (two walkers passing each other, seen as one group while they
-overlap), or one moves and the other, confirmed and not standing, has a velocity that
-differs from it by that much and by more than their spreads (a walker seen for a second
-only, its motion not yet evident by the likelihood ratio, was dropped as a duplicate of
-a walker passing behind it, whose track then followed its circle; the walker behind was
-re-born 2 s later, its velocity unknown, 1.3 m from the robot; without the spreads, a
-circle on a block's corner, its velocity a guess, was kept beside a false moving one and
-held a robot among blocks). A measurement that falls in the gates of two or more moving
-tracks may be such a merged pair: its centre is trusted as a partly hidden one's is, so
-that the tracks coast through the pass on their velocities instead of one of them being
-pulled onto the other's path.
+State per track: (x, y, vx, vy) [m, m/s] and its 4 x 4 covariance, under white
+acceleration ``accel_noise`` [m^2/s^3]; a measurement is a circle's centre with noise
+``measurement_noise`` [m] per axis. Per scan (:meth:`KalmanTracker.update`): predict the moving
+tracks to the stamp, assign within a chi-square gate and ``gate_distance`` [m] (then by
+distance within ``manoeuvre_gate``), update, start tentative tracks from what is left,
+confirm after ``confirm_hits``, coast unseen tracks up to ``timeout`` (``hidden_timeout``
+where the laser could not see them), keep lost ones to take a measurement left over,
+drop duplicates. Each track is moving, standing or unknown by the evidence of its hits
+(a log-likelihood ratio against a standing model, and a settle rule), not by the
+filter's velocity. Why each rule is as it is: docs/perception.md, "What happens to a
+scan", steps 4 and 5.
 """
 from dataclasses import dataclass
 

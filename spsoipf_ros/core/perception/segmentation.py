@@ -1,44 +1,17 @@
 """A scan's returns cut into groups, and the small compact groups measured as circles.
 
-Groups: consecutive returns (in beam order) stay together while the gap between them is
-within the adaptive breakpoint distance of Borges & Aldon (2004),
-``r sin(dphi) / sin(lambda - dphi) + 3 sigma``: what a surface at the grazing angle
-``lambda`` would leave between two beams dphi apart at range r, plus the range noise.
-Beams with no return in between widen dphi; a gap of ``lambda / 2`` or more always breaks.
-The groups are cut (here and in the split below) on each return's median range over the
-returns within ``smooth_arc`` of it (:func:`median_ranges`), the circles fitted to the
-returns themselves: near the laser a walker spans a hundred beams or more, and on the raw
-ranges, whose differences have sqrt(2) sigma of noise, some pair among so many passed
-3 sigma, as did some return against the least of its neighbours in the split, so that at
-3 cm of noise a walker 0.6-1.5 m away came out as two or more circles in 30-70 % of the
-scans, their centres 0.2 m off. A median keeps a step (an object's edge) where it is; far
-off, where the beams lie ``smooth_arc`` apart, it takes each return alone.
+- Groups: consecutive returns stay together while their gap is within Borges & Aldon's
+  (2004) adaptive breakpoint, ``r sin(dphi) / sin(lambda - dphi) + 3 sigma``, decided on
+  each return's median range over ``smooth_arc`` (:func:`median_ranges`); a group in
+  which two objects touch in the view is cut where its ranges peak (:func:`_split`).
+- Faces: a group on every beam between its ends, ``flat_chord`` [m] or more long and
+  within ``flat_rms`` [m] of a line, is structure, not a circle (:func:`_flat`).
+- Circles: any other group no wider than ``max_diameter`` [m]: Kasa's algebraic fit for
+  every group at once (:func:`fit_circles`), refined by Gauss-Newton steps of the
+  geometric fit, kept where plausible for a solid seen from the laser
+  (:func:`visible_chord`, :func:`_clipped`), else the circle spanning the group.
 
-Split: a group in which two objects touch in the view (a walker in front of another, a
-walker against a pillar) is cut where its ranges peak between the two (:func:`_split`).
-
-Faces: a group of returns on every beam between its ends, ``flat_chord`` or more end to
-end and within ``flat_rms`` (root mean square) of a straight line, is the face of a block
-or a wall, not a circle (:func:`_flat`): measured as a circle, a face's disc bulges into
-the free space before it (by up to half its width) and its centre, shifting as the view
-changes, leaves its motion unknown; no walker is so wide and so straight.
-
-Circles: any other group no wider than ``max_diameter`` is fitted with Kasa's algebraic circle
-(a linear least-squares fit, closed form; every group of a scan in one compiled pass,
-:func:`fit_circles`), refined by a few Gauss-Newton steps of the geometric fit (Kasa's
-alone puts the centre of a noisy short arc several cm towards the laser and its radius
-short: more than the 5 cm safety margin at 3 cm of range noise). The fit is accepted
-where it is plausible for a solid seen from the laser: radius within [0.45 chord,
-max_radius + 2 range_noise] (one above max_radius shrunk to it, :func:`_clipped`), the
-centre beyond the points, five returns at least, and, unless something
-hides part of it, no wider in the view than the group: a disc of radius r at distance D
-shows a chord of 2 r sqrt(1 - (r / D)^2) between its tangents, less the ends the beams
-meet at under the grazing angle (:func:`visible_chord`), of which the group's end
-returns miss at most a beam's spacing each, plus twice the range noise (a small square's
-face and corner, fitted as a circle, came out with up to 2.5 times its half-diagonal as
-radius). Otherwise (short or flat arcs, where any fit is unstable, and a person's two
-legs) the circle is the one spanning the group: radius half its chord (at least
-``min_radius``), centre half a radius behind the points' mean, away from the laser.
+Why each rule is as it is: docs/perception.md, "What happens to a scan", steps 2 and 3.
 """
 import math
 from dataclasses import dataclass
