@@ -173,15 +173,21 @@ def test_navigator_ticks_without_waiting_and_adopts_the_path_when_it_comes():
         worker.close()
 
 
-def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
-    # plan_ahead hands the search over with the goal; the ticks meanwhile ask for no other
-    # (none runs twice for one world) and take it up when it is done (QUIET: see there)
+def asking_navigator():
+    """(worker, navigator to (6, 0) with it, the stamps of the searches asked for, a rock
+    on the way): the worker's searches take 0.6 s, the navigator is QUIET."""
     worker = GuidanceWorker(guidance_doubles.slow_search)
     asked, submit = [], worker.submit
     worker.submit = lambda r: (asked.append(r.stamp), submit(r))
     nav = Navigator(QUIET, np.random.default_rng(0), worker)
     nav.set_goal([6.0, 0.0])
-    rock = Tracks([[3.0, 0.0]], [0.5])
+    return worker, nav, asked, Tracks([[3.0, 0.0]], [0.5])
+
+
+def test_the_first_search_is_asked_for_as_the_goal_comes_and_only_once():
+    # plan_ahead hands the search over with the goal; the ticks meanwhile ask for no other
+    # (none runs twice for one world) and take it up when it is done (QUIET: see there)
+    worker, nav, asked, rock = asking_navigator()
     try:
         nav.plan_ahead(0.0, np.zeros(2), rock)
         assert asked == [0.0] and not worker.idle
@@ -200,12 +206,7 @@ def test_a_search_done_but_not_yet_due_on_the_navigators_clock_is_not_asked_agai
     # the search finished in wall time, but its answer counts only from stamp + the time
     # it took on the navigator's clock: a tick before then finds the worker with nothing
     # to run, yet the answer is in hand; it was asked for a second time (QUIET: see there)
-    worker = GuidanceWorker(guidance_doubles.slow_search)
-    asked, submit = [], worker.submit
-    worker.submit = lambda r: (asked.append(r.stamp), submit(r))
-    nav = Navigator(QUIET, np.random.default_rng(0), worker)
-    nav.set_goal([6.0, 0.0])
-    rock = Tracks([[3.0, 0.0]], [0.5])
+    worker, nav, asked, rock = asking_navigator()
     try:
         nav.plan_ahead(0.0, np.zeros(2), rock)
         assert worker.wait_finished(WAIT)

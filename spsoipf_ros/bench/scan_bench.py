@@ -124,9 +124,7 @@ def track_stats(p, tracks):
 
 
 def plot_real(p, tracks, path):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    from spsoipf_ros.tools.plot import plt, save
     fig, ax = plt.subplots(figsize=(7, 6))
     m = p.map
     n = m.cells * m.cfg.resolution
@@ -142,9 +140,7 @@ def plot_real(p, tracks, path):
     ax.set_ylabel('y [m]')
     ax.set_title('confirmed moving tracks living 2 s or more, over the local grid')
     ax.legend(loc='upper right')
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, path)
 
 
 @console('spsoipf-scan-bench')

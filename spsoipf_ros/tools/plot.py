@@ -12,6 +12,13 @@ from matplotlib.patches import Circle, Rectangle  # noqa: E402
 from spsoipf_ros.core.sim.scenario import obstacle_positions  # noqa: E402
 
 
+def save(fig, path, dpi=110):
+    """Write ``fig`` to ``path`` laid out tight, and close it."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+
+
 def read_trajectory(path):
     """Trajectory CSV -> (T, 6) array t, x, y, yaw, v, w."""
     with open(path) as f:
@@ -52,6 +59,4 @@ def plot_runs(scenario, trajectories, path, title=None):
     ax.set_title(title or scenario.name)
     ax.legend(loc='best', fontsize=8)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, path)

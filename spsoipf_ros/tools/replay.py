@@ -209,9 +209,7 @@ def compare(recorded, replayed):
 
 def plot(result, path):
     """v and w over time, recorded and replayed, into ``path`` (PNG)."""
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    from spsoipf_ros.tools.plot import plt, save
     a = np.array(result['rows']).reshape(-1, 5)
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 5))
     for ax, col, name in ((axes[0], 1, 'v [m/s]'), (axes[1], 2, 'w [rad/s]')):
@@ -222,9 +220,7 @@ def plot(result, path):
     axes[0].legend()
     axes[1].set_xlabel('time [s]')
     axes[0].set_title(f'v: rms {result["v_rms"]:.3f} m/s, w: rms {result["w_rms"]:.3f} rad/s')
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save(fig, path, dpi=100)
 
 
 @console('spsoipf-replay')
