@@ -25,6 +25,8 @@ def test_parameter_reference_names_every_parameter_with_its_range():
 def test_readme_is_a_short_manual_and_no_page_names_a_commit():
     readme = (ROOT / 'README.md').read_text()
     assert len(readme.splitlines()) < 150
+    for page in ('benchmark.md', 'perception.md'):              # current tables, not history
+        assert len((ROOT / 'docs' / page).read_text().splitlines()) < 400, page
     for page in [ROOT / 'README.md', ROOT / 'CHANGELOG.rst', *(ROOT / 'docs').glob('*.md')]:
         found = HASH.findall(page.read_text())
         assert not found, (page.name, found)
