@@ -60,7 +60,6 @@ def number(kind=float, low=-math.inf, high=math.inf):
         if not math.isfinite(value) or not low <= value <= high:
             raise argparse.ArgumentTypeError(f'{text} is outside [{low:g}, {high:g}]')
         return value
-    parse.__name__ = kind.__name__
     return parse
 
 

@@ -140,8 +140,6 @@ def run_all(scenarios, planners, seeds, jobs, out, domain_base, wall_timeout=600
             try:
                 for fut in as_completed(pending):
                     pending.discard(fut)
-                    if fut.cancelled():
-                        continue
                     scn, planner, seed = futures[fut]
                     try:
                         outcome = fut.result()

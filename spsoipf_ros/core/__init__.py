@@ -7,6 +7,6 @@ tested alone. Its packages, each importing only those listed before it:
 - ``guidance``: the static world (map, discs standing), its cost-to-go and when to replan.
 - ``perception``: from laser scans to obstacle tracks and a rolling grid.
 - ``pilot``: the control loop's state across ticks (goal, progress, recovery, the guidance
-  worker, fleet intents), called the same way by the node and the pure loop.
+  worker, fleet intents) and what becomes of the inputs before a tick.
 - ``sim``: scenarios, the simulated world, faults, and the pure closed loop.
 """

@@ -162,28 +162,41 @@ ROS_PARAMETERS = ('use_sim_time',)
 """Parameters rclpy declares on every node that the planner's overrides may set."""
 
 
+def problems(changed, merged, node_table, core=True):
+    """{name: reason} for the values of ``changed`` ({name: value}) that ``node_table``
+    refuses, and, with ``core``, for the core parameters of ``merged`` (the values that
+    would be in force: constraints between parameters are checked on all of them)."""
+    found = {name: check_node_value(node_table, name, value)
+             for name, value in changed.items() if name in node_table}
+    if core:
+        found.update(check_values({k: v for k, v in merged.items() if k in PARAMETERS}))
+    return {k: v for k, v in found.items() if v}
+
+
+def reasons(found):
+    """The reasons of ``problems`` on one line, by name."""
+    return '; '.join(f'{k}: {v}' for k, v in sorted(found.items()))
+
+
 def checked_planner_values(values, where=''):
     """``values`` ({name: value}) for the planner node, checked before a node is made of
     them: a whole number for a float parameter becomes a float (20 Hz is 20.0). ValueError,
     its message prefixed by ``where``, naming every unknown name (with the nearest known
     one) and every bad value."""
-    out, problems = {}, {}
+    out, unknown = {}, {}
     for name, value in values.items():
         spec = PARAMETERS.get(name) or PLANNER_NODE.get(name)
         if spec is None and name not in ROS_PARAMETERS:
             near = difflib.get_close_matches(name, [*PARAMETERS, *PLANNER_NODE], 1)
-            problems[name] = 'no such planner parameter' + (
+            unknown[name] = 'no such planner parameter' + (
                 f' (did you mean {near[0]}?)' if near else '')
             continue
         if spec is not None and isinstance(spec.default, float) and type(value) is int:
             value = float(value)
         out[name] = value
-        if name in PLANNER_NODE:
-            problems[name] = check_node_value(PLANNER_NODE, name, value)
-    problems.update(check_values({k: v for k, v in out.items() if k in PARAMETERS}))
-    problems = {k: v for k, v in problems.items() if v}
-    if problems:
-        raise ValueError(where + '; '.join(f'{k}: {v}' for k, v in sorted(problems.items())))
+    found = {**problems(out, out, PLANNER_NODE), **unknown}
+    if found:
+        raise ValueError(where + reasons(found))
     return out
 
 
@@ -191,20 +204,10 @@ def validator(current, node_table, core=True):
     """An on-set-parameters callback: checks the changed values (merged with ``current``,
     a dict of the values in force) and refuses the whole set with the reasons."""
     def on_set(params):
-        merged = dict(current)
-        merged.update({p.name: p.value for p in params})
-        problems = {}
-        for p in params:
-            if p.name in node_table:
-                reason = check_node_value(node_table, p.name, p.value)
-                if reason:
-                    problems[p.name] = reason
-        if core:
-            problems.update(check_values({k: v for k, v in merged.items() if k in PARAMETERS}))
-        if problems:
-            return SetParametersResult(
-                successful=False,
-                reason='; '.join(f'{k}: {v}' for k, v in sorted(problems.items())))
+        changed = {p.name: p.value for p in params}
+        found = problems(changed, {**current, **changed}, node_table, core)
+        if found:
+            return SetParametersResult(successful=False, reason=reasons(found))
         return SetParametersResult(successful=True)
     return on_set
 

@@ -51,12 +51,22 @@ _COLUMNS = {                      # per track: (shape of its entry, dtype)
 
 @dataclass(frozen=True)
 class TrackerConfig:
-    """See the module's docstring (partial_noise: of a partly hidden object's centre
-    [m]). initial_speed: standard deviation [m/s] of a new
-    track's velocity per axis; radius_smoothing: low-pass factor of the radius in (0, 1]
-    as it shrinks (partial views), radius_rise as it grows; standing_drift,
-    evidence_memory, moving_evidence, moving_release, release_time, standing_evidence,
-    passing_speed, settle_radius, settle_time: see the module's docstring."""
+    """Noise: ``measurement_noise`` of a centre and ``partial_noise`` of a partly hidden
+    object's centre [m] per axis, ``accel_noise`` the white acceleration [m^2/s^3],
+    ``initial_speed`` a new track's velocity spread per axis [m/s]. Assignment: within
+    the chi-square gate and ``gate_distance`` [m], then ``manoeuvre_gate`` [m] by distance.
+    Life: confirmed after ``confirm_hits``; tentative dropped after ``tentative_misses``
+    scans unseen, confirmed after ``timeout`` [s] unseen (``hidden_timeout`` [s] where the
+    laser could not see it); lost once its position spreads past ``max_position_std`` [m].
+    Radius: low-pass factor in (0, 1] as it shrinks (``radius_smoothing``) and grows
+    (``radius_rise``). Motion: the standing model's drift ``standing_drift`` [m^2/s]; the
+    log-likelihood ratio, moving to standing, each scan's clipped to [-1, 1] and summed
+    with ``evidence_memory`` per scan, makes a track moving above ``moving_evidence``,
+    held so after its run above for that run's length, at most ``release_time`` [s],
+    unless it falls to ``moving_release``; standing below minus ``standing_evidence``. A
+    track kept within ``settle_radius`` [m] of one point for ``settle_time`` [s] stands.
+    Two tracks inside each other are one object unless they pass each other, their
+    velocities more than ``passing_speed`` [m/s] apart."""
 
     measurement_noise: float = 0.05
     partial_noise: float = 0.3
